@@ -1,1 +1,9 @@
-//! x
+//! hydro-core: the runtime of hydro.
+//!
+//! Network assembly, the IDA-class DAE solver, events, fluids, lookup
+//! tables, signal sources and results. It never depends on syn or on the
+//! macro crate: the `component!` compiler emits code against the contract in
+//! [`component`], and everything here runs that code.
+
+pub mod dae;
+pub mod test_models;

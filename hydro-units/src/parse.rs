@@ -39,7 +39,9 @@ pub(crate) fn tokenize(expr: &str) -> Result<Vec<Token>, UnitError> {
             }
             '+' | '-' | '0'..='9' => {
                 if matches!(c, '+' | '-') && out.last() != Some(&Token::Caret) {
-                    return Err(err(format!("`{c}` is allowed only as the sign of an exponent")));
+                    return Err(err(format!(
+                        "`{c}` is allowed only as the sign of an exponent"
+                    )));
                 }
                 let start = i;
                 i += 1;

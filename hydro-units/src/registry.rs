@@ -136,7 +136,9 @@ pub enum UnitError {
         to: String,
     },
     /// A unit name that does not begin with a letter or holds other characters than letters and digits.
-    #[error("invalid unit name `{0}`: a unit name begins with a letter and holds only letters and numbers")]
+    #[error(
+        "invalid unit name `{0}`: a unit name begins with a letter and holds only letters and numbers"
+    )]
     InvalidName(String),
     /// A name defined twice.
     #[error("`{0}` is already defined in the unit registry")]
@@ -194,7 +196,8 @@ const PREFIXES: &[(&str, f64)] = &[
 
 fn valid_name(name: &str) -> bool {
     let mut chars = name.chars();
-    chars.next().is_some_and(|c| c.is_ascii_alphabetic()) && chars.all(|c| c.is_ascii_alphanumeric())
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic())
+        && chars.all(|c| c.is_ascii_alphanumeric())
 }
 
 impl Default for Registry {
@@ -279,7 +282,9 @@ impl Registry {
         for (name, conversion, expr) in table {
             r.add_unit(name, *conversion, expr).expect("built-in unit");
         }
-        for name in ["m", "g", "s", "N", "Pa", "J", "W", "l", "bar", "Hz", "A", "V"] {
+        for name in [
+            "m", "g", "s", "N", "Pa", "J", "W", "l", "bar", "Hz", "A", "V",
+        ] {
             if let Some(d) = r.defs.get_mut(name) {
                 d.prefixable = true;
             }
@@ -296,7 +301,11 @@ impl Registry {
                 Def {
                     conversion: factor,
                     expression: "K".into(),
-                    unit: Unit { factor, offset, dim },
+                    unit: Unit {
+                        factor,
+                        offset,
+                        dim,
+                    },
                     prefixable: false,
                     order,
                 },
@@ -341,7 +350,12 @@ impl Registry {
     }
 
     /// Adds `name = conversion * expression` (`pm_addunit`).
-    pub fn add_unit(&mut self, name: &str, conversion: f64, expression: &str) -> Result<(), UnitError> {
+    pub fn add_unit(
+        &mut self,
+        name: &str,
+        conversion: f64,
+        expression: &str,
+    ) -> Result<(), UnitError> {
         if !valid_name(name) {
             return Err(UnitError::InvalidName(name.into()));
         }
@@ -465,9 +479,19 @@ impl Registry {
             .iter()
             .zip(dim.0)
             .filter(|(_, e)| *e != 0)
-            .map(|((_, u), e)| if e == 1 { u.clone() } else { format!("{u}^{e}") })
+            .map(|((_, u), e)| {
+                if e == 1 {
+                    u.clone()
+                } else {
+                    format!("{u}^{e}")
+                }
+            })
             .collect();
-        if parts.is_empty() { "1".into() } else { parts.join("*") }
+        if parts.is_empty() {
+            "1".into()
+        } else {
+            parts.join("*")
+        }
     }
 }
 

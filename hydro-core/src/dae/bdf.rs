@@ -1,0 +1,581 @@
+//! Variable-order (1-5), variable-step BDF in fixed-leading-coefficient form.
+//!
+//! The history is kept as IDA keeps it: modified divided differences
+//! `phi[0..=k]` with `psi[i] = t_{n+1} - t_{n-i}`. Each step predicts,
+//! corrects by modified Newton on the iteration matrix dF/dy + cj·dF/dy',
+//! runs the local error test, then picks the next order and step size by
+//! IDA's rules (start-up phase doubling h and raising k; afterwards h only
+//! doubles or shrinks by 10-50%). Step and order selection, the error
+//! estimates and the counters follow SUNDIALS IDA 6.4.1 as summarised in the
+//! project notes, so that our counters can be compared with IDA's.
+
+use super::linalg::{self, LinearSolver};
+use super::{DaeSystem, Options, SolveError, Stats, wrms};
+
+/// Highest supported order.
+pub(crate) const MAXORD: usize = 5;
+const U: f64 = f64::EPSILON;
+
+/// What one call of [`Ida::step`] achieved.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepOutcome {
+    /// A step was taken; the solver is now at this time.
+    Step(f64),
+    /// Root functions changed sign: time of the root and, per function, the direction (+1, -1) or 0.
+    Root(f64, Vec<i32>),
+}
+
+/// The integrator: owns the system and its history.
+pub struct Ida<S: DaeSystem> {
+    pub(crate) sys: S,
+    pub(crate) opts: Options,
+    pub(crate) n: usize,
+    pub(crate) tn: f64,
+    pub(crate) h: f64,
+    hused: f64,
+    pub(crate) k: usize,
+    kused: usize,
+    ns: usize,
+    phase: u8,
+    pub(crate) phi: Vec<Vec<f64>>,
+    psi: [f64; MAXORD + 1],
+    alpha: [f64; MAXORD + 1],
+    beta: [f64; MAXORD + 1],
+    sigma: [f64; MAXORD + 1],
+    gamma: [f64; MAXORD + 1],
+    pub(crate) cj: f64,
+    pub(crate) cjold: f64,
+    pub(crate) cjlast: f64,
+    pub(crate) cjratio: f64,
+    pub(crate) ss: f64,
+    ck: f64,
+    pub(crate) ewt: Vec<f64>,
+    pub(crate) yy: Vec<f64>,
+    pub(crate) yp: Vec<f64>,
+    pub(crate) ee: Vec<f64>,
+    pub(crate) lin: Box<dyn LinearSolver>,
+    pub(crate) jvals: Vec<f64>,
+    pub(crate) differential: Vec<bool>,
+    mask: Option<Vec<bool>>,
+    /// Counters.
+    pub stats: Stats,
+    pub(crate) roots: super::roots::RootState,
+    pub(crate) first_step_done: bool,
+    pub(crate) force_setup: bool,
+}
+
+impl<S: DaeSystem> Ida<S> {
+    /// Prepares a run from (t0, y0, y'0); call `calc_ic` first if they are not consistent.
+    pub fn new(
+        sys: S,
+        t0: f64,
+        y0: &[f64],
+        yp0: &[f64],
+        opts: Options,
+    ) -> Result<Self, SolveError> {
+        let n = sys.len();
+        if y0.len() != n || yp0.len() != n {
+            return Err(SolveError::Input(format!(
+                "initial vectors have lengths {} and {}, the system has {n} unknowns",
+                y0.len(),
+                yp0.len()
+            )));
+        }
+        if !(opts.rtol >= 0.0) || opts.atol.iter().any(|a| !(*a >= 0.0)) {
+            return Err(SolveError::Input("tolerances must be non-negative".into()));
+        }
+        if opts.atol.len() != 1 && opts.atol.len() != n {
+            return Err(SolveError::Input(format!(
+                "atol has {} entries; give one or {n}",
+                opts.atol.len()
+            )));
+        }
+        if !(1..=MAXORD).contains(&opts.max_order) {
+            return Err(SolveError::Input(format!(
+                "max_order must be 1 to {MAXORD}"
+            )));
+        }
+        let pattern = sys.pattern();
+        let lin = linalg::build(opts.linear_solver, n, &pattern)
+            .map_err(|_| SolveError::Singular { t: t0 })?;
+        let differential = sys.differential();
+        let mask = opts.suppress_alg.then(|| differential.clone());
+        let n_roots = sys.n_roots();
+        let mut phi = vec![vec![0.0; n]; MAXORD + 1];
+        phi[0].copy_from_slice(y0);
+        phi[1].copy_from_slice(yp0);
+        let mut ida = Ida {
+            sys,
+            opts,
+            n,
+            tn: t0,
+            h: 0.0,
+            hused: 0.0,
+            k: 1,
+            kused: 0,
+            ns: 0,
+            phase: 0,
+            phi,
+            psi: [0.0; MAXORD + 1],
+            alpha: [0.0; MAXORD + 1],
+            beta: [0.0; MAXORD + 1],
+            sigma: [0.0; MAXORD + 1],
+            gamma: [0.0; MAXORD + 1],
+            cj: 0.0,
+            cjold: 0.0,
+            cjlast: 0.0,
+            cjratio: 1.0,
+            ss: 20.0,
+            ck: 0.0,
+            ewt: vec![0.0; n],
+            yy: y0.to_vec(),
+            yp: yp0.to_vec(),
+            ee: vec![0.0; n],
+            lin,
+            jvals: vec![0.0; pattern.len()],
+            differential,
+            mask,
+            stats: Stats::default(),
+            roots: super::roots::RootState::new(n_roots, t0),
+            first_step_done: false,
+            force_setup: true,
+        };
+        ida.set_weights(y0)?;
+        ida.init_roots()?;
+        Ok(ida)
+    }
+
+    /// The system being solved.
+    pub fn system(&self) -> &S {
+        &self.sys
+    }
+
+    /// Mutable access to the system (e.g. to switch modes at an event, then [`Ida::reinit`]).
+    pub fn system_mut(&mut self) -> &mut S {
+        &mut self.sys
+    }
+
+    /// Current time of the integrator.
+    pub fn time(&self) -> f64 {
+        self.tn
+    }
+
+    /// Order used on the last step.
+    pub fn last_order(&self) -> usize {
+        self.kused
+    }
+
+    /// Step size used on the last step.
+    pub fn last_step(&self) -> f64 {
+        self.hused
+    }
+
+    pub(crate) fn set_weights(&mut self, y: &[f64]) -> Result<(), SolveError> {
+        for i in 0..self.n {
+            let atol = if self.opts.atol.len() == 1 {
+                self.opts.atol[0]
+            } else {
+                self.opts.atol[i]
+            };
+            let w = self.opts.rtol * y[i].abs() + atol;
+            if w <= 0.0 {
+                return Err(SolveError::Input(format!(
+                    "error weight of unknown {i} is zero (atol = 0 needs y != 0)"
+                )));
+            }
+            self.ewt[i] = 1.0 / w;
+        }
+        Ok(())
+    }
+
+    pub(crate) fn norm(&self, v: &[f64]) -> f64 {
+        wrms(v, &self.ewt, None)
+    }
+
+    fn err_norm(&self, v: &[f64]) -> f64 {
+        wrms(v, &self.ewt, self.mask.as_deref())
+    }
+
+    /// Restarts from a new consistent state after an event: history discarded, order 1.
+    pub fn reinit(&mut self, t: f64, y: &[f64], yp: &[f64]) -> Result<(), SolveError> {
+        self.tn = t;
+        self.phi[0].copy_from_slice(y);
+        self.phi[1].copy_from_slice(yp);
+        self.yy.copy_from_slice(y);
+        self.yp.copy_from_slice(yp);
+        self.k = 1;
+        self.kused = 0;
+        self.hused = 0.0;
+        self.ns = 0;
+        self.phase = 0;
+        self.first_step_done = false;
+        self.force_setup = true;
+        self.set_weights(y)?;
+        self.roots = super::roots::RootState::new(self.sys.n_roots(), t);
+        self.init_roots()
+    }
+
+    /// Solution and derivative at `t` by the interpolating polynomial (IDAGetSolution).
+    pub fn solution_at(&self, t: f64, y: &mut [f64], yp: &mut [f64]) {
+        y.copy_from_slice(&self.phi[0]);
+        yp.iter_mut().for_each(|v| *v = 0.0);
+        if !self.first_step_done {
+            for i in 0..self.n {
+                y[i] += (t - self.tn) * self.phi[1][i];
+                yp[i] = self.phi[1][i];
+            }
+            return;
+        }
+        let delt = t - self.tn;
+        let mut c = 1.0;
+        let mut d = 0.0;
+        let mut gam = delt / self.psi[0];
+        let kord = self.kused.max(1);
+        for j in 1..=kord {
+            d = d * gam + c / self.psi[j - 1];
+            c *= gam;
+            gam = (delt + self.psi[j - 1]) / self.psi[j];
+            for i in 0..self.n {
+                y[i] += c * self.phi[j][i];
+                yp[i] += d * self.phi[j][i];
+            }
+        }
+    }
+
+    fn initial_step(&mut self, tout: f64, tstop: Option<f64>) {
+        let span = (tout - self.tn).abs();
+        let mut h = 0.001 * span;
+        if h == 0.0 {
+            h = 1e-6;
+        }
+        let ypnorm = self.norm(&self.phi[1].clone());
+        if ypnorm > 0.5 / h {
+            h = 0.5 / ypnorm;
+        }
+        h = h.min(self.opts.hmax);
+        if let Some(ts) = tstop {
+            let left = (ts - self.tn) * (1.0 - 4.0 * U);
+            if left > 0.0 && h > left {
+                h = left;
+            }
+        }
+        self.h = h;
+        for v in self.phi[1].iter_mut() {
+            *v *= h;
+        }
+        self.k = 1;
+        self.kused = 0;
+        self.hused = 0.0;
+        self.psi[0] = h;
+        self.cj = 1.0 / h;
+        self.cjlast = self.cj;
+        self.phase = 0;
+        self.ns = 0;
+    }
+
+    /// Takes one step towards `tout` (used only to size the first step), never passing `tstop`.
+    pub fn step(&mut self, tout: f64, tstop: Option<f64>) -> Result<StepOutcome, SolveError> {
+        if let Some(root) = self.check_roots_after_previous()? {
+            return Ok(root);
+        }
+        if !self.first_step_done {
+            self.initial_step(tout, tstop);
+        } else {
+            self.set_weights(&self.phi[0].clone())?;
+            if let Some(ts) = tstop
+                && (self.tn + self.h - ts) * self.h > 0.0
+            {
+                self.h = (ts - self.tn) * (1.0 - 4.0 * U);
+            }
+        }
+        if self.stats.steps >= self.opts.max_steps {
+            return Err(SolveError::TooManySteps(self.opts.max_steps, self.tn));
+        }
+        self.take_step()?;
+        self.first_step_done = true;
+        if let Some(root) = self.check_roots_after_step()? {
+            return Ok(root);
+        }
+        Ok(StepOutcome::Step(self.tn))
+    }
+
+    fn set_coeffs(&mut self) {
+        if self.h != self.hused || self.k != self.kused {
+            self.ns = 0;
+        }
+        self.ns = (self.ns + 1).min(self.kused + 2);
+        let k = self.k;
+        if k + 1 >= self.ns {
+            self.beta[0] = 1.0;
+            self.alpha[0] = 1.0;
+            self.sigma[0] = 1.0;
+            self.gamma[0] = 0.0;
+            let mut temp1 = self.h;
+            for i in 1..=k {
+                let temp2 = self.psi[i - 1];
+                self.psi[i - 1] = temp1;
+                self.beta[i] = self.beta[i - 1] * self.psi[i - 1] / temp2;
+                temp1 = temp2 + self.h;
+                self.alpha[i] = self.h / temp1;
+                self.sigma[i] = i as f64 * self.sigma[i - 1] * self.alpha[i];
+                self.gamma[i] = self.gamma[i - 1] + self.alpha[i - 1] / self.h;
+            }
+            self.psi[k] = temp1;
+        }
+        let mut alphas = 0.0;
+        let mut alpha0 = 0.0;
+        for i in 0..k {
+            alphas -= 1.0 / (i as f64 + 1.0);
+            alpha0 -= self.alpha[i];
+        }
+        self.cjlast = self.cj;
+        self.cj = -alphas / self.h;
+        self.ck = (self.alpha[k] + alphas - alpha0).abs().max(self.alpha[k]);
+        if self.ns <= k {
+            for i in self.ns..=k {
+                let b = self.beta[i];
+                self.phi[i].iter_mut().for_each(|v| *v *= b);
+            }
+        }
+    }
+
+    fn restore(&mut self, saved_t: f64) {
+        self.tn = saved_t;
+        for i in 1..=self.k {
+            self.psi[i - 1] = self.psi[i] - self.h;
+        }
+        if self.ns <= self.k {
+            for i in self.ns..=self.k {
+                let b = self.beta[i];
+                self.phi[i].iter_mut().for_each(|v| *v /= b);
+            }
+        }
+    }
+
+    pub(crate) fn predict(&mut self) {
+        for i in 0..self.n {
+            let mut y = 0.0;
+            let mut yp = 0.0;
+            for j in 0..=self.k {
+                y += self.phi[j][i];
+                if j > 0 {
+                    yp += self.gamma[j] * self.phi[j][i];
+                }
+            }
+            self.yy[i] = y;
+            self.yp[i] = yp;
+        }
+    }
+
+    fn take_step(&mut self) -> Result<(), SolveError> {
+        let saved_t = self.tn;
+        let mut ncf = 0;
+        let mut nef = 0;
+        if !self.first_step_done {
+            self.cjold = 1.0 / self.h;
+            self.force_setup = true;
+        }
+        loop {
+            self.set_coeffs();
+            self.tn = saved_t + self.h;
+            // Newton corrector.
+            let nls = self.correct();
+            let (knew, err_knew, errs) = match nls {
+                Ok(()) => {
+                    let t = self.error_test();
+                    if t.0 {
+                        self.complete_step(t.1, t.2, t.3);
+                        return Ok(());
+                    }
+                    (t.1, t.2, t.3)
+                }
+                Err(e) => {
+                    self.restore(saved_t);
+                    self.stats.step_newton_fails += 1;
+                    ncf += 1;
+                    self.phase = 1;
+                    if ncf >= 10 || self.h.abs() <= 1e-14 * saved_t.abs().max(1.0) {
+                        return Err(e);
+                    }
+                    let eta = 0.25;
+                    self.h *= eta;
+                    if !self.first_step_done {
+                        self.psi[0] = self.h;
+                        self.phi[1].iter_mut().for_each(|v| *v *= eta);
+                    }
+                    continue;
+                }
+            };
+            let _ = errs;
+            // Error-test failure.
+            self.restore(saved_t);
+            self.stats.error_test_fails += 1;
+            nef += 1;
+            self.phase = 1;
+            if nef >= 10 || self.h.abs() <= 1e-14 * saved_t.abs().max(1.0) {
+                return Err(SolveError::ErrorTest {
+                    t: saved_t,
+                    h: self.h,
+                });
+            }
+            let eta = match nef {
+                1 => {
+                    self.k = knew;
+                    let e = 0.9 * (2.0 * err_knew + 1e-4).powf(-1.0 / (self.k as f64 + 1.0));
+                    e.clamp(0.25, 0.9)
+                }
+                2 => {
+                    self.k = knew;
+                    0.25
+                }
+                _ => {
+                    self.k = 1;
+                    0.25
+                }
+            };
+            self.h *= eta;
+            if !self.first_step_done {
+                self.psi[0] = self.h;
+                self.phi[1].iter_mut().for_each(|v| *v *= eta);
+            }
+        }
+    }
+
+    /// The local error test. Returns (passed, knew, err_knew, [err_{k-2}, err_{k-1}, err_k]).
+    fn error_test(&mut self) -> (bool, usize, f64, [f64; 3]) {
+        let k = self.k;
+        let enorm = self.err_norm(&self.ee);
+        let errk = self.sigma[k] * enorm;
+        let terk = (k as f64 + 1.0) * errk;
+        let mut knew = k;
+        let mut errkm1 = 0.0;
+        let mut errkm2 = 0.0;
+        if k > 1 {
+            let mut delta: Vec<f64> = self.phi[k]
+                .iter()
+                .zip(&self.ee)
+                .map(|(a, b)| a + b)
+                .collect();
+            errkm1 = self.sigma[k - 1] * self.err_norm(&delta);
+            let terkm1 = k as f64 * errkm1;
+            if k > 2 {
+                for (d, p) in delta.iter_mut().zip(&self.phi[k - 1]) {
+                    *d += p;
+                }
+                errkm2 = self.sigma[k - 2] * self.err_norm(&delta);
+                let terkm2 = (k as f64 - 1.0) * errkm2;
+                if terkm1.max(terkm2) <= terk {
+                    knew = k - 1;
+                }
+            } else if terkm1 <= 0.5 * terk {
+                knew = k - 1;
+            }
+        }
+        let err_knew = if knew == k - 1 { errkm1 } else { errk };
+        (
+            self.ck * enorm <= 1.0,
+            knew,
+            err_knew,
+            [errkm2, errkm1, errk],
+        )
+    }
+
+    fn complete_step(&mut self, knew: usize, _err_knew: f64, errs: [f64; 3]) {
+        let [_, errkm1, errk] = errs;
+        let k = self.k;
+        self.stats.steps += 1;
+        let kdiff = k as isize - self.kused as isize;
+        self.kused = k;
+        self.hused = self.h;
+        if knew == k.saturating_sub(1) && knew != k || k == self.opts.max_order {
+            self.phase = 1;
+        }
+        if self.phase == 0 {
+            if self.stats.steps > 1 {
+                self.k += 1;
+                let mut hnew = 2.0 * self.h;
+                if hnew.abs() > self.opts.hmax {
+                    hnew = self.opts.hmax * hnew.signum();
+                }
+                self.h = hnew;
+            }
+        } else {
+            #[derive(PartialEq)]
+            enum Action {
+                Lower,
+                Maintain,
+                Raise,
+            }
+            let terk = (k as f64 + 1.0) * errk;
+            let terkm1 = k as f64 * errkm1;
+            let mut action = None;
+            if knew + 1 == k {
+                action = Some(Action::Lower);
+            } else if k == self.opts.max_order || k + 1 >= self.ns || kdiff == 1 {
+                action = Some(Action::Maintain);
+            }
+            let mut errkp1 = 0.0;
+            let action = action.unwrap_or_else(|| {
+                let delta: Vec<f64> = self
+                    .ee
+                    .iter()
+                    .zip(&self.phi[k + 1])
+                    .map(|(a, b)| a - b)
+                    .collect();
+                errkp1 = self.err_norm(&delta) / (k as f64 + 2.0);
+                let terkp1 = (k as f64 + 2.0) * errkp1;
+                if k == 1 {
+                    if terkp1 >= 0.5 * terk {
+                        Action::Maintain
+                    } else {
+                        Action::Raise
+                    }
+                } else if terkm1 <= terk.min(terkp1) {
+                    Action::Lower
+                } else if terkp1 >= terk {
+                    Action::Maintain
+                } else {
+                    Action::Raise
+                }
+            });
+            let err_knew = match action {
+                Action::Raise => {
+                    self.k += 1;
+                    errkp1
+                }
+                Action::Lower => {
+                    self.k -= 1;
+                    errkm1
+                }
+                Action::Maintain => errk,
+            };
+            let tmp = (2.0 * err_knew + 1e-4).powf(-1.0 / (self.k as f64 + 1.0));
+            let eta = if tmp >= 2.0 {
+                let mut e = tmp.min(2.0);
+                if (e * self.h).abs() > self.opts.hmax {
+                    e = self.opts.hmax / self.h.abs();
+                }
+                e
+            } else if tmp <= 1.0 {
+                tmp.clamp(0.5, 0.9)
+            } else {
+                1.0
+            };
+            self.h *= eta;
+        }
+        // Save ee for a possible order increase, then update the history.
+        let ku = self.kused;
+        if ku < self.opts.max_order {
+            let ee = self.ee.clone();
+            self.phi[ku + 1].copy_from_slice(&ee);
+        }
+        for i in 0..self.n {
+            self.phi[ku][i] += self.ee[i];
+        }
+        for j in (0..ku).rev() {
+            for i in 0..self.n {
+                self.phi[j][i] += self.phi[j + 1][i];
+            }
+        }
+    }
+}

@@ -1,0 +1,234 @@
+//! Consistent initial conditions (IDA's `IDACalcIC`) and start from steady state.
+//!
+//! [`InitMode::Derivatives`] keeps the differential unknowns at their given
+//! values and solves F(t0, y, y') = 0 for the algebraic unknowns and the
+//! derivatives of the differential ones (IDA_YA_YDP_INIT), by Newton with an
+//! Armijo line search on the iteration matrix with cj = 1/h_ic.
+//! [`InitMode::SteadyState`] solves F(t0, y, 0) = 0 for every unknown (the
+//! Solver Configuration block's "Start simulation from steady state"); when
+//! plain Newton fails it falls back to pseudo-transient continuation
+//! (implicit Euler steps of growing size until y' vanishes).
+
+use super::bdf::Ida;
+use super::{DaeSystem, SolveError};
+
+/// What the initial-condition calculation solves for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InitMode {
+    /// Algebraic unknowns and derivatives of the differential ones.
+    Derivatives,
+    /// Every unknown, with y' = 0.
+    SteadyState,
+}
+
+const EPICCON: f64 = 0.01 * 0.33;
+
+impl<S: DaeSystem> Ida<S> {
+    /// Makes (y0, y'0) consistent; `tout1` is the first output time (sizes h_ic).
+    pub fn calc_ic(&mut self, mode: InitMode, tout1: f64) -> Result<(), SolveError> {
+        let mut y = self.phi[0].clone();
+        let mut yp = self.phi[1].clone();
+        match mode {
+            InitMode::Derivatives => {
+                for _pass in 0..2 {
+                    self.set_weights(&y)?;
+                    self.ic_derivatives(&mut y, &mut yp, tout1)?;
+                }
+            }
+            InitMode::SteadyState => {
+                yp.iter_mut().for_each(|v| *v = 0.0);
+                self.set_weights(&y)?;
+                if self
+                    .ic_newton(&mut y, &mut yp, 0.0, &vec![true; self.n], 40)
+                    .is_err()
+                {
+                    self.pseudo_transient(&mut y, &mut yp)?;
+                }
+            }
+        }
+        self.reinit(self.tn, &y, &yp)
+    }
+
+    fn ic_derivatives(
+        &mut self,
+        y: &mut Vec<f64>,
+        yp: &mut Vec<f64>,
+        tout1: f64,
+    ) -> Result<(), SolveError> {
+        let mut hic = 0.001 * (tout1 - self.tn).abs();
+        let ypn = self.norm(yp);
+        if ypn > 0.5 / hic {
+            hic = 0.5 / ypn;
+        }
+        if hic == 0.0 {
+            hic = 1e-6;
+        }
+        let alg: Vec<bool> = self.differential.iter().map(|d| !d).collect();
+        let (y0, yp0) = (y.clone(), yp.clone());
+        let mut last = None;
+        for _ in 0..5 {
+            match self.ic_newton(y, yp, 1.0 / hic, &alg, 10) {
+                Ok(()) => return Ok(()),
+                Err(e) => {
+                    last = Some(e);
+                    y.copy_from_slice(&y0);
+                    yp.copy_from_slice(&yp0);
+                    hic *= 0.1;
+                }
+            }
+        }
+        Err(last.unwrap_or_else(|| SolveError::Initialization("no convergence".into())))
+    }
+
+    /// Newton with line search. `solve_y[i]`: unknown i is y_i (else y'_i, updated with cj·δ).
+    fn ic_newton(
+        &mut self,
+        y: &mut [f64],
+        yp: &mut [f64],
+        cj: f64,
+        solve_y: &[bool],
+        maxit_per_jac: usize,
+    ) -> Result<(), SolveError> {
+        let n = self.n;
+        let all_diff = solve_y.iter().all(|s| !s) && cj > 0.0;
+        let mut r = vec![0.0; n];
+        for _jac in 0..4 {
+            self.setup_matrix(y, yp, cj)?;
+            self.eval_res(y, yp, &mut r)?;
+            self.lin
+                .solve(&mut r)
+                .map_err(|_| SolveError::Initialization(self.singular_message()))?;
+            let mut delta = r.clone();
+            let mut fnorm = self.ic_norm(&delta, cj, all_diff);
+            if fnorm <= EPICCON {
+                return Ok(());
+            }
+            let mut slow = false;
+            for _it in 0..maxit_per_jac {
+                // line search on f = ½‖J⁻¹F‖²
+                let f0 = 0.5 * fnorm * fnorm;
+                let mut lambda = 1.0;
+                let (ys, yps) = (y.to_vec(), yp.to_vec());
+                let minlam = f64::EPSILON.powf(2.0 / 3.0) / fnorm.max(1e-300);
+                loop {
+                    for i in 0..n {
+                        if solve_y[i] {
+                            y[i] = ys[i] - lambda * delta[i];
+                        } else {
+                            yp[i] = yps[i] - lambda * cj * delta[i];
+                        }
+                    }
+                    let ok = self.eval_res(y, yp, &mut r).is_ok() && self.lin.solve(&mut r).is_ok();
+                    let fnew = if ok {
+                        0.5 * self.ic_norm(&r, cj, all_diff).powi(2)
+                    } else {
+                        f64::INFINITY
+                    };
+                    if fnew <= f0 - 2e-4 * lambda * f0 || fnew < 0.5 * EPICCON * EPICCON {
+                        break;
+                    }
+                    lambda *= 0.5;
+                    if lambda < minlam {
+                        y.copy_from_slice(&ys);
+                        yp.copy_from_slice(&yps);
+                        return Err(SolveError::Initialization(self.residual_message(y, yp)));
+                    }
+                }
+                let newnorm = self.ic_norm(&r, cj, all_diff);
+                delta.copy_from_slice(&r);
+                if newnorm <= EPICCON {
+                    return Ok(());
+                }
+                if newnorm > 0.9 * fnorm {
+                    slow = true;
+                    fnorm = newnorm;
+                    break;
+                }
+                fnorm = newnorm;
+            }
+            let _ = slow;
+        }
+        Err(SolveError::Initialization(self.residual_message(y, yp)))
+    }
+
+    fn ic_norm(&self, v: &[f64], cj: f64, all_diff: bool) -> f64 {
+        let n = self.norm(v);
+        if all_diff { n * cj.abs().max(1.0) } else { n }
+    }
+
+    fn eval_res(&mut self, y: &[f64], yp: &[f64], r: &mut [f64]) -> Result<(), SolveError> {
+        self.stats.residual_evals += 1;
+        let bad = self.sys.residual(self.tn, y, yp, r).is_err() || r.iter().any(|v| !v.is_finite());
+        if bad {
+            return Err(SolveError::Initialization(
+                "the residual cannot be evaluated at the initial values".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    fn residual_message(&mut self, y: &[f64], yp: &[f64]) -> String {
+        let mut r = vec![0.0; self.n];
+        if self.sys.residual(self.tn, y, yp, &mut r).is_err() {
+            return "the residual cannot be evaluated".into();
+        }
+        let (i, v) = r
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .map(|(i, v)| (i, *v))
+            .unwrap_or((0, 0.0));
+        format!("largest remaining residual {v:e} in equation {i}")
+    }
+
+    fn singular_message(&self) -> String {
+        "the initial iteration matrix is singular".into()
+    }
+
+    fn pseudo_transient(&mut self, y: &mut [f64], yp: &mut [f64]) -> Result<(), SolveError> {
+        let n = self.n;
+        let mut tau = 1e-6;
+        let solve_y = vec![true; n];
+        for _ in 0..200 {
+            let yold = y.to_vec();
+            // implicit Euler: F(y, (y - yold)/tau) = 0, unknown y
+            let cj = 1.0 / tau;
+            let mut ok = false;
+            for _ in 0..10 {
+                let mut r = vec![0.0; n];
+                for i in 0..n {
+                    yp[i] = (y[i] - yold[i]) * cj;
+                }
+                if self.eval_res(y, yp, &mut r).is_err() {
+                    break;
+                }
+                self.setup_matrix(y, yp, cj)?;
+                if self.lin.solve(&mut r).is_err() {
+                    break;
+                }
+                for i in 0..n {
+                    if solve_y[i] {
+                        y[i] -= r[i];
+                    }
+                }
+                if self.norm(&r) < 1e-6 {
+                    ok = true;
+                    break;
+                }
+            }
+            if !ok {
+                y.copy_from_slice(&yold);
+                tau *= 0.25;
+                continue;
+            }
+            yp.iter_mut().for_each(|v| *v = 0.0);
+            if self.ic_newton(y, yp, 0.0, &solve_y, 10).is_ok() {
+                return Ok(());
+            }
+            tau *= 4.0;
+        }
+        Err(SolveError::Initialization(
+            "no steady state found (Newton and pseudo-transient continuation both failed)".into(),
+        ))
+    }
+}

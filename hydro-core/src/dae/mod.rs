@@ -1,0 +1,171 @@
+//! The implicit DAE solver: F(t, y, y') = 0 of index 1, in the manner of SUNDIALS IDA.
+//!
+//! In: a [`DaeSystem`] (residual, sparse iteration matrix dF/dy + cj·dF/dy',
+//! root functions, which unknowns are differential). Out: the solution at the
+//! requested times, the located roots and IDA-like [`Stats`]. The solver never
+//! panics on a failing model: every failure is a [`SolveError`] returned with
+//! what was computed up to it.
+//!
+//! Modules: [`linalg`] (dense and sparse LU behind one interface), `bdf`
+//! (the variable-order variable-step fixed-leading-coefficient BDF),
+//! `newton` (the modified Newton corrector), `init` (consistent initial
+//! conditions), `roots` (zero-crossing location, Illinois method).
+
+mod bdf;
+mod init;
+pub mod linalg;
+mod newton;
+mod roots;
+
+pub use bdf::{Ida, StepOutcome};
+pub use init::InitMode;
+
+/// A residual evaluation that could not be completed (a variable left its domain).
+///
+/// The solver treats it as recoverable: it shrinks the step and tries again.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("residual evaluation failed: {0}")]
+pub struct ResidualError(pub String);
+
+/// A system F(t, y, y') = 0.
+pub trait DaeSystem {
+    /// Number of unknowns (and equations).
+    fn len(&self) -> usize;
+    /// True for a system with no unknowns.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Evaluates the residual into `r`.
+    fn residual(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        r: &mut [f64],
+    ) -> Result<(), ResidualError>;
+    /// The structural non-zeros (row, column) of dF/dy + cj·dF/dy', fixed for the run.
+    fn pattern(&self) -> Vec<(usize, usize)>;
+    /// Fills the values of dF/dy + cj·dF/dy' in the order of [`DaeSystem::pattern`].
+    fn jacobian(&mut self, t: f64, y: &[f64], yp: &[f64], cj: f64, values: &mut [f64]);
+    /// For each unknown, whether its derivative appears (differential) or not (algebraic).
+    fn differential(&self) -> Vec<bool>;
+    /// Number of root functions.
+    fn n_roots(&self) -> usize {
+        0
+    }
+    /// Evaluates the root functions into `g`.
+    fn roots(&mut self, _t: f64, _y: &[f64], _yp: &[f64], _g: &mut [f64]) {}
+}
+
+/// Tolerances and limits of a run.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance, one for all unknowns or one per unknown.
+    pub atol: Vec<f64>,
+    /// Largest step allowed (infinite by default).
+    pub hmax: f64,
+    /// Maximum BDF order (1 to 5).
+    pub max_order: usize,
+    /// Exclude algebraic unknowns from the local error test (IDA's suppressalg).
+    pub suppress_alg: bool,
+    /// Maximum number of steps per call to the integrator.
+    pub max_steps: usize,
+    /// Unknowns constrained to stay non-negative (IDA's constraints = 1).
+    pub nonnegative: Vec<bool>,
+    /// Linear solver choice.
+    pub linear_solver: linalg::Choice,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            rtol: 1e-4,
+            atol: vec![1e-6],
+            hmax: f64::INFINITY,
+            max_order: 5,
+            suppress_alg: false,
+            max_steps: 500_000,
+            nonnegative: Vec::new(),
+            linear_solver: linalg::Choice::Auto,
+        }
+    }
+}
+
+/// Work counters, named as IDA names them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// Steps taken (nst).
+    pub steps: usize,
+    /// Residual evaluations by the corrector and initialisation (nre).
+    pub residual_evals: usize,
+    /// Jacobian evaluations (nje; one per linear-solver setup).
+    pub jacobian_evals: usize,
+    /// Newton iterations (nni).
+    pub newton_iters: usize,
+    /// Newton convergence failures, including those recovered by a fresh Jacobian (nnf).
+    pub newton_fails: usize,
+    /// Steps failed because the corrector did not converge (ncfn).
+    pub step_newton_fails: usize,
+    /// Error-test failures (netf).
+    pub error_test_fails: usize,
+    /// Root-function evaluations (nge).
+    pub root_evals: usize,
+    /// Located roots (events).
+    pub roots: usize,
+}
+
+/// Why a run stopped early.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SolveError {
+    /// The error test failed too often in one step, or the step became too small.
+    #[error("error test failed repeatedly at t = {t:e} s with h = {h:e} s")]
+    ErrorTest {
+        /// Time reached.
+        t: f64,
+        /// Last step size tried.
+        h: f64,
+    },
+    /// The corrector failed to converge too often in one step.
+    #[error("newton iteration failed to converge at t = {t:e} s with h = {h:e} s{}", detail.as_ref().map(|d| format!("; {d}")).unwrap_or_default())]
+    Convergence {
+        /// Time reached.
+        t: f64,
+        /// Last step size tried.
+        h: f64,
+        /// The equation with the largest residual, if known.
+        detail: Option<String>,
+    },
+    /// The iteration matrix is singular.
+    #[error("iteration matrix is singular at t = {t:e} s")]
+    Singular {
+        /// Time reached.
+        t: f64,
+    },
+    /// Consistent initial conditions could not be found.
+    #[error("could not find consistent initial conditions: {0}")]
+    Initialization(String),
+    /// Too many steps.
+    #[error("maximum number of steps ({0}) reached at t = {1:e} s")]
+    TooManySteps(usize, f64),
+    /// The inputs are unusable (bad tolerances, wrong sizes, ...).
+    #[error("invalid solver input: {0}")]
+    Input(String),
+}
+
+/// Weighted root-mean-square norm with weights `w`, optionally masked.
+pub(crate) fn wrms(v: &[f64], w: &[f64], mask: Option<&[bool]>) -> f64 {
+    let n = v.len().max(1) as f64;
+    let s: f64 = match mask {
+        Some(m) => v
+            .iter()
+            .zip(w)
+            .zip(m)
+            .filter(|(_, keep)| **keep)
+            .map(|((a, b), _)| (a * b).powi(2))
+            .sum(),
+        None => v.iter().zip(w).map(|(a, b)| (a * b).powi(2)).sum(),
+    };
+    (s / n).sqrt()
+}

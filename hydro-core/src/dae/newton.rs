@@ -1,0 +1,133 @@
+//! The modified Newton corrector of one BDF step (IDA's `IDANls`).
+//!
+//! Unknown: the correction `ee` from the predictor, with `y = y_pred + ee`
+//! and `y' = y'_pred + cj·ee`. The iteration matrix dF/dy + cj·dF/dy' is
+//! re-evaluated on the first step, when cj/cj_old leaves [0.6, 5/3], and after
+//! a convergence failure with a stale matrix; solutions with a stale matrix
+//! are scaled by 2/(1 + cj/cj_old). Convergence test: rate-based, with
+//! epcon = 0.33 and at most 4 iterations.
+
+use super::bdf::Ida;
+use super::{DaeSystem, SolveError};
+
+const EPCON: f64 = 0.33;
+const MAXIT: usize = 4;
+const DCJ: f64 = 0.25;
+
+impl<S: DaeSystem> Ida<S> {
+    /// Re-evaluates and factorises the iteration matrix at the current iterate.
+    pub(crate) fn setup_matrix(
+        &mut self,
+        y: &[f64],
+        yp: &[f64],
+        cj: f64,
+    ) -> Result<(), SolveError> {
+        self.stats.jacobian_evals += 1;
+        self.sys.jacobian(self.tn, y, yp, cj, &mut self.jvals);
+        self.lin
+            .factor(&self.jvals)
+            .map_err(|_| SolveError::Singular { t: self.tn })
+    }
+
+    /// Solves the corrector equation; on success `yy`, `yp`, `ee` hold the corrected step.
+    pub(crate) fn correct(&mut self) -> Result<(), SolveError> {
+        self.predict();
+        let ypred = self.yy.clone();
+        let yppred = self.yp.clone();
+        let mut call_setup = self.force_setup;
+        self.cjratio = if self.cjold > 0.0 {
+            self.cj / self.cjold
+        } else {
+            1.0
+        };
+        let lo = (1.0 - DCJ) / (1.0 + DCJ);
+        if self.cjratio < lo || self.cjratio > 1.0 / lo {
+            call_setup = true;
+        }
+        if self.cj != self.cjlast {
+            self.ss = 100.0;
+        }
+        let mut retried = false;
+        loop {
+            self.ee.iter_mut().for_each(|v| *v = 0.0);
+            self.yy.copy_from_slice(&ypred);
+            self.yp.copy_from_slice(&yppred);
+            if call_setup {
+                let (y, yp) = (self.yy.clone(), self.yp.clone());
+                self.setup_matrix(&y, &yp, self.cj)?;
+                self.cjold = self.cj;
+                self.cjratio = 1.0;
+                self.ss = 20.0;
+                self.force_setup = false;
+            }
+            match self.newton_iterate() {
+                Ok(()) => return Ok(()),
+                Err(e) => {
+                    self.stats.newton_fails += 1;
+                    if !retried && !call_setup {
+                        retried = true;
+                        call_setup = true;
+                        continue;
+                    }
+                    return Err(e);
+                }
+            }
+        }
+    }
+
+    fn newton_iterate(&mut self) -> Result<(), SolveError> {
+        let n = self.n;
+        let mut r = vec![0.0; n];
+        let mut oldnrm = 0.0;
+        let toldel = 1e-4 * EPCON;
+        for m in 0..MAXIT {
+            self.stats.newton_iters += 1;
+            self.stats.residual_evals += 1;
+            let failed = self
+                .sys
+                .residual(self.tn, &self.yy, &self.yp, &mut r)
+                .is_err()
+                || r.iter().any(|v| !v.is_finite());
+            if failed {
+                return Err(self.conv_error());
+            }
+            self.lin
+                .solve(&mut r)
+                .map_err(|_| SolveError::Singular { t: self.tn })?;
+            if self.cjratio != 1.0 {
+                let s = 2.0 / (1.0 + self.cjratio);
+                r.iter_mut().for_each(|v| *v *= s);
+            }
+            for i in 0..n {
+                self.ee[i] -= r[i];
+                self.yy[i] -= r[i];
+                self.yp[i] -= self.cj * r[i];
+            }
+            let delnrm = self.norm(&r);
+            if m == 0 {
+                oldnrm = delnrm;
+                if delnrm <= 1e-4 * toldel {
+                    return Ok(());
+                }
+            } else {
+                let rate = (delnrm / oldnrm).powf(1.0 / m as f64);
+                if rate > 0.9 || !rate.is_finite() {
+                    return Err(self.conv_error());
+                }
+                self.ss = rate / (1.0 - rate);
+            }
+            if self.ss * delnrm <= EPCON {
+                return Ok(());
+            }
+        }
+        Err(self.conv_error())
+    }
+
+    fn conv_error(&self) -> SolveError {
+        SolveError::Convergence {
+            t: self.tn,
+            h: self.h,
+            detail: None,
+        }
+    }
+}

@@ -1,0 +1,171 @@
+//! Zero-crossing location after each step (IDA's `IDARcheck`/`IDARootfind`).
+//!
+//! The root functions are evaluated at the end of every successful step on
+//! the interpolating polynomial, so no extra step work is done. A sign change
+//! over (t_lo, t_hi] is located by the Illinois-modified secant method to
+//! `ttol = 100·U·(|t_n| + |h|)`; the reported root is the upper end of the
+//! final bracket, so the functions there already have their new sign.
+//! Functions exactly zero at the start of an interval are left out until
+//! they move off zero.
+
+use super::bdf::Ida;
+use super::{DaeSystem, SolveError, StepOutcome};
+
+/// Root-finding state kept between steps.
+pub(crate) struct RootState {
+    tlo: f64,
+    glo: Vec<f64>,
+    recheck: bool,
+}
+
+impl RootState {
+    pub(crate) fn new(n: usize, t: f64) -> Self {
+        RootState {
+            tlo: t,
+            glo: vec![0.0; n],
+            recheck: false,
+        }
+    }
+}
+
+fn changed(lo: f64, hi: f64) -> bool {
+    lo != 0.0 && (hi == 0.0 || (lo < 0.0) != (hi < 0.0))
+}
+
+impl<S: DaeSystem> Ida<S> {
+    fn g_at(&mut self, t: f64) -> Vec<f64> {
+        let mut y = vec![0.0; self.n];
+        let mut yp = vec![0.0; self.n];
+        self.solution_at(t, &mut y, &mut yp);
+        let mut g = vec![0.0; self.sys.n_roots()];
+        self.stats.root_evals += 1;
+        self.sys.roots(t, &y, &yp, &mut g);
+        g
+    }
+
+    pub(crate) fn init_roots(&mut self) -> Result<(), SolveError> {
+        if self.sys.n_roots() == 0 {
+            return Ok(());
+        }
+        let (y, yp) = (self.phi[0].clone(), self.phi[1].clone());
+        let mut g = vec![0.0; self.sys.n_roots()];
+        self.stats.root_evals += 1;
+        self.sys.roots(self.tn, &y, &yp, &mut g);
+        self.roots = RootState {
+            tlo: self.tn,
+            glo: g,
+            recheck: false,
+        };
+        Ok(())
+    }
+
+    pub(crate) fn check_roots_after_previous(&mut self) -> Result<Option<StepOutcome>, SolveError> {
+        if !self.roots.recheck {
+            return Ok(None);
+        }
+        self.roots.recheck = false;
+        self.check_roots_after_step()
+    }
+
+    pub(crate) fn check_roots_after_step(&mut self) -> Result<Option<StepOutcome>, SolveError> {
+        if self.sys.n_roots() == 0 {
+            return Ok(None);
+        }
+        let thi = self.tn;
+        let ghi = self.g_at(thi);
+        let any = self
+            .roots
+            .glo
+            .iter()
+            .zip(&ghi)
+            .any(|(l, h)| changed(*l, *h));
+        if !any {
+            self.roots.tlo = thi;
+            self.roots.glo = ghi;
+            return Ok(None);
+        }
+        let (troot, groot) = self.illinois(self.roots.tlo, self.roots.glo.clone(), thi, ghi);
+        let dirs = self
+            .roots
+            .glo
+            .iter()
+            .zip(&groot)
+            .map(|(l, h)| {
+                if changed(*l, *h) {
+                    if *l < 0.0 { 1 } else { -1 }
+                } else {
+                    0
+                }
+            })
+            .collect();
+        self.stats.roots += 1;
+        self.roots.tlo = troot;
+        self.roots.glo = groot;
+        self.roots.recheck = true;
+        Ok(Some(StepOutcome::Root(troot, dirs)))
+    }
+
+    fn illinois(
+        &mut self,
+        mut tlo: f64,
+        mut glo: Vec<f64>,
+        mut thi: f64,
+        mut ghi: Vec<f64>,
+    ) -> (f64, Vec<f64>) {
+        let ttol = 100.0 * f64::EPSILON * (self.tn.abs() + self.h.abs());
+        let mut alpha = 1.0;
+        let mut side = 0;
+        let mut sideprev = -1;
+        let mut passes = 0;
+        while (thi - tlo).abs() > ttol && passes < 200 {
+            passes += 1;
+            // the component with the largest |g_hi| / |g_hi - g_lo| among those that changed
+            let mut imax = 0;
+            let mut best = -1.0;
+            for i in 0..glo.len() {
+                if changed(glo[i], ghi[i]) {
+                    let r = ghi[i].abs() / (ghi[i] - glo[i]).abs();
+                    if r > best {
+                        best = r;
+                        imax = i;
+                    }
+                }
+            }
+            if passes > 2 {
+                if side == sideprev {
+                    alpha = if side == 2 { alpha * 2.0 } else { alpha * 0.5 };
+                } else {
+                    alpha = 1.0;
+                }
+            }
+            let mut tmid = if ghi[imax] == 0.0 {
+                0.5 * (tlo + thi)
+            } else {
+                thi - (thi - tlo) * ghi[imax] / (ghi[imax] - alpha * glo[imax])
+            };
+            let interval = thi - tlo;
+            if (tmid - tlo).abs() < 0.5 * ttol {
+                let frac = interval.abs() / ttol;
+                let sub = if frac > 5.0 { 0.1 } else { 0.5 / frac };
+                tmid = tlo + sub * interval;
+            }
+            if (thi - tmid).abs() < 0.5 * ttol {
+                let frac = interval.abs() / ttol;
+                let sub = if frac > 5.0 { 0.1 } else { 0.5 / frac };
+                tmid = thi - sub * interval;
+            }
+            let gmid = self.g_at(tmid);
+            sideprev = side;
+            if glo.iter().zip(&gmid).any(|(l, m)| changed(*l, *m)) {
+                thi = tmid;
+                ghi = gmid;
+                side = 1;
+            } else {
+                tlo = tmid;
+                glo = gmid;
+                side = 2;
+            }
+        }
+        (thi, ghi)
+    }
+}
