@@ -7,3 +7,9 @@
 
 pub mod dae;
 pub mod test_models;
+pub mod component;
+pub mod fluid;
+pub mod network;
+pub mod math;
+pub mod param;
+pub mod table;

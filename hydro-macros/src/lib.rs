@@ -1,1 +1,90 @@
-//! x
+//! The `component!` compiler: Simscape-style component declarations to
+//! residual and exact Jacobian code, at build time.
+//!
+//! # Pipeline
+//! `parse` (syn, spans kept) -> `lower` (name resolution, dimensional
+//! analysis, equation count, conditions to zero crossings; the checks) ->
+//! `ir` (hash-consed DAG; CSE by construction) -> `diff` (symbolic
+//! derivatives) -> `simplify` (constant folding, identities, canonical
+//! order; applied to every new node) -> `codegen` (Rust items against
+//! hydro-core's `component` contract). Mistakes are collected and reported
+//! together with their spans; `fallback` emits a stub beside them.
+//!
+//! # The DSL
+//! ```text
+//! component! {
+//!     /// Doc of the component (manual name first).
+//!     pub Name {
+//!         nodes { /// doc
+//!                 A: hydraulic, R: translational, S: rotational }
+//!         inputs { U: "m" }                      // physical-signal inputs (unit)
+//!         outputs { P: "Pa" }                    // physical-signal outputs (variables)
+//!         parameters {
+//!             area: 1e-4 "m^2",                  // scalar, default in the given unit
+//!             cd: 0.7,                           // dimensionless
+//!             n: int 5,                          // integer
+//!             spec: "By volume" in ["By volume", "By length and diameter"],
+//!             xs: [0.0, 1.0] "mm",               // vector
+//!             zs: [[1.0, 2.0], [3.0, 4.0]] "Pa", // matrix (rows)
+//!         }
+//!         checks { area > 0; increasing(xs); len(xs) == len(ys); }
+//!         fluid { rho, nu, beta, alpha }          // properties of the loop's fluid
+//!         variables { q: 0.0 "m^3/s", x: x0 "m" high }   // start (parameter expression), unit, priority
+//!         branches { q: A.q -> B.q; f: R.f -> *; }        // through variables; `*` = reference
+//!         intermediates { p = A.p - B.p; }
+//!         equations {
+//!             if abs(q) >= qcr { q == ...; } else { q == ...; }   // events on dynamic conditions
+//!             der(x) == v;
+//!             y == if spec == "By volume" { a } else { b };       // static: parameter-only condition
+//!             z == interp1(xs, ys, u, "Linear", "From last 2 points");
+//!         }
+//!     }
+//! }
+//! ```
+//! `^` is power and binds tighter than `*`, `/` and unary minus. Functions:
+//! der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan,
+//! asin, acos, atan, atan2, sinh, cosh, tanh, interp1 (xs, ys, x, method,
+//! extrapolation), interp2 (xs, ys, zs, x, y, method, extrapolation); `time`
+//! and `PI`. The differentiation rule of each is documented in `diff`.
+//! Every `if` whose condition depends on unknowns or time is an event: the
+//! relation `lhs op rhs` gets the zero-crossing function `lhs - rhs`, and the
+//! branch in force (the mode) is held between located events. `min`, `max`,
+//! `abs` and `sign` are evaluated directly and do not create events.
+
+mod ast;
+mod codegen;
+mod diff;
+mod fallback;
+mod ir;
+mod lower;
+mod parse;
+mod simplify;
+
+#[cfg(test)]
+mod tests;
+
+use proc_macro::TokenStream;
+
+/// Declares a component; see the crate documentation for the language.
+#[proc_macro]
+pub fn component(input: TokenStream) -> TokenStream {
+    expand(input.into()).into()
+}
+
+fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
+    let def: ast::ComponentDef = match syn::parse2(input) {
+        Ok(d) => d,
+        Err(e) => return e.into_compile_error(),
+    };
+    let result = lower::Lowerer::new(&def)
+        .lower()
+        .and_then(|model| codegen::generate(&def, model));
+    match result {
+        Ok(tokens) => tokens,
+        Err(e) => {
+            let mut out = e.into_compile_error();
+            out.extend(fallback::stub(&def));
+            out
+        }
+    }
+}

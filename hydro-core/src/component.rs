@@ -1,0 +1,346 @@
+//! The contract between the `component!` compiler and the runtime.
+//!
+//! A block sees its unknowns as *slots*, laid out in this order: one across
+//! variable per conserving node (`A.p`, `R.v`, ...), one value per signal
+//! input, then its own variables (branch through-variables, outputs and
+//! internal variables). The assembler maps slots to the network's unknowns.
+//! A block writes one residual per own variable; the Jacobian entries with
+//! respect to slots and slot derivatives come as values over the static
+//! patterns [`ComponentInfo::jac_y`] and [`ComponentInfo::jac_yp`].
+//!
+//! Every `if` condition of a block that depends on unknowns or time is a
+//! relation `lhs op rhs` with a zero-crossing function g = lhs - rhs. The
+//! branch in force is a *mode*: the relation's truth value, held constant
+//! between located events and passed to the block in [`Eval::modes`].
+
+use std::marker::PhantomData;
+
+use crate::fluid::FluidProps;
+
+/// Physical domains of conserving ports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Domain {
+    /// Across p [Pa], through q [m^3/s].
+    Hydraulic,
+    /// Across v [m/s], through f [N].
+    Translational,
+    /// Across w [rad/s], through t [N*m].
+    Rotational,
+}
+
+impl Domain {
+    /// Names of the across and through variables and their SI units.
+    pub fn variables(self) -> (&'static str, &'static str, &'static str, &'static str) {
+        match self {
+            Domain::Hydraulic => ("p", "Pa", "q", "m^3/s"),
+            Domain::Translational => ("v", "m/s", "f", "N"),
+            Domain::Rotational => ("w", "rad/s", "t", "N*m"),
+        }
+    }
+
+    /// Lowercase name, as `hydro blocks --json` prints it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Domain::Hydraulic => "hydraulic",
+            Domain::Translational => "translational",
+            Domain::Rotational => "rotational",
+        }
+    }
+}
+
+/// Marker types that make port connections type-checked by domain.
+pub mod domain {
+    use super::Domain;
+
+    /// A domain marker type.
+    pub trait DomainType: Copy + 'static {
+        /// The domain.
+        const DOMAIN: Domain;
+    }
+
+    macro_rules! marker {
+        ($($(#[$m:meta])* $t:ident),*) => {$(
+            $(#[$m])*
+            #[derive(Clone, Copy, Debug)]
+            pub struct $t;
+            impl DomainType for $t {
+                const DOMAIN: Domain = Domain::$t;
+            }
+        )*};
+    }
+    marker!(
+        /// Hydraulic domain marker.
+        Hydraulic,
+        /// Mechanical translational domain marker.
+        Translational,
+        /// Mechanical rotational domain marker.
+        Rotational
+    );
+}
+
+/// Index of a block in its circuit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BlockId(pub usize);
+
+/// A conserving port of domain `D` of a block in a circuit.
+#[derive(Clone, Copy, Debug)]
+pub struct Port<D> {
+    /// The block.
+    pub block: BlockId,
+    /// Index of the node among the block's nodes.
+    pub index: usize,
+    _domain: PhantomData<D>,
+}
+
+impl<D> Port<D> {
+    /// The port `index` of `block`.
+    pub fn new(block: BlockId, index: usize) -> Self {
+        Port {
+            block,
+            index,
+            _domain: PhantomData,
+        }
+    }
+}
+
+/// A physical-signal input port.
+#[derive(Clone, Copy, Debug)]
+pub struct Input {
+    /// The block.
+    pub block: BlockId,
+    /// Index among the block's inputs.
+    pub index: usize,
+}
+
+/// A physical-signal output port (a variable of its block).
+#[derive(Clone, Copy, Debug)]
+pub struct Output {
+    /// The block.
+    pub block: BlockId,
+    /// Index of the variable among the block's variables.
+    pub var: usize,
+}
+
+/// A conserving node of a block.
+#[derive(Clone, Copy, Debug)]
+pub struct NodeInfo {
+    /// Port name as in the manual (`A`, `B`, `P`, `T`, `R`, `C`, ...).
+    pub name: &'static str,
+    /// Domain.
+    pub domain: Domain,
+    /// Doc comment.
+    pub doc: &'static str,
+}
+
+/// A physical-signal port.
+#[derive(Clone, Copy, Debug)]
+pub struct SignalInfo {
+    /// Port name.
+    pub name: &'static str,
+    /// Unit expression (SI) of the signal.
+    pub unit: &'static str,
+    /// For outputs: the variable that carries the signal.
+    pub var: usize,
+    /// Doc comment.
+    pub doc: &'static str,
+}
+
+/// Initialisation priority of a variable's start value (as Simscape's).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Priority {
+    /// A guess only.
+    Low,
+    /// To be honoured.
+    High,
+}
+
+/// A variable of a block.
+#[derive(Clone, Copy, Debug)]
+pub struct VarInfo {
+    /// Name.
+    pub name: &'static str,
+    /// SI unit expression.
+    pub unit: &'static str,
+    /// Start-value priority.
+    pub priority: Priority,
+    /// Doc comment.
+    pub doc: &'static str,
+}
+
+/// A through variable flowing from node `from` to node `to` through the block (None: to reference).
+#[derive(Clone, Copy, Debug)]
+pub struct BranchInfo {
+    /// Index of the variable among the block's variables.
+    pub var: usize,
+    /// Node the flow leaves (enters the block from).
+    pub from: Option<usize>,
+    /// Node the flow enters.
+    pub to: Option<usize>,
+}
+
+/// The default of a parameter, in SI.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamDefault {
+    /// A scalar.
+    Scalar(f64),
+    /// An integer.
+    Integer(i64),
+    /// A vector.
+    Vector(&'static [f64]),
+    /// A matrix, row-major.
+    Matrix(&'static [&'static [f64]]),
+    /// One of the options.
+    Option(&'static str),
+}
+
+/// A parameter of a block.
+#[derive(Clone, Copy, Debug)]
+pub struct ParamInfo {
+    /// Rust name of the parameter.
+    pub name: &'static str,
+    /// SI unit expression ("1" for dimensionless).
+    pub unit: &'static str,
+    /// Default in SI.
+    pub default: ParamDefault,
+    /// Options of an enumerated parameter.
+    pub options: &'static [&'static str],
+    /// Doc comment (first line: the manual's name of the parameter).
+    pub doc: &'static str,
+}
+
+/// Comparison of a zero-crossing relation `g op 0`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RelOp {
+    /// `<`
+    Lt,
+    /// `<=`
+    Le,
+    /// `>`
+    Gt,
+    /// `>=`
+    Ge,
+}
+
+impl RelOp {
+    /// Whether `g op 0` holds.
+    pub fn holds(self, g: f64) -> bool {
+        match self {
+            RelOp::Lt => g < 0.0,
+            RelOp::Le => g <= 0.0,
+            RelOp::Gt => g > 0.0,
+            RelOp::Ge => g >= 0.0,
+        }
+    }
+}
+
+/// Static description of a component type.
+#[derive(Debug)]
+pub struct ComponentInfo {
+    /// Rust type name.
+    pub name: &'static str,
+    /// Doc comment of the component.
+    pub doc: &'static str,
+    /// Conserving nodes.
+    pub nodes: &'static [NodeInfo],
+    /// Signal inputs.
+    pub inputs: &'static [SignalInfo],
+    /// Signal outputs.
+    pub outputs: &'static [SignalInfo],
+    /// Own variables (one residual each).
+    pub variables: &'static [VarInfo],
+    /// Branches that generate node balances.
+    pub branches: &'static [BranchInfo],
+    /// Parameters.
+    pub parameters: &'static [ParamInfo],
+    /// Zero-crossing relations.
+    pub relations: &'static [RelOp],
+    /// Whether the block reads the fluid properties of its loop.
+    pub uses_fluid: bool,
+    /// Non-zeros (equation, slot) of dF/dy.
+    pub jac_y: &'static [(u32, u32)],
+    /// Non-zeros (equation, slot) of dF/dy'.
+    pub jac_yp: &'static [(u32, u32)],
+    /// The equations and their non-zero derivatives, printed as mathematics.
+    pub equations_text: &'static str,
+}
+
+impl ComponentInfo {
+    /// Number of slots: nodes, inputs, variables.
+    pub fn slots(&self) -> usize {
+        self.nodes.len() + self.inputs.len() + self.variables.len()
+    }
+}
+
+/// Inputs of one evaluation of a block.
+#[derive(Clone, Copy, Debug)]
+pub struct Eval<'a> {
+    /// Time.
+    pub t: f64,
+    /// Slot values.
+    pub y: &'a [f64],
+    /// Slot derivatives.
+    pub yp: &'a [f64],
+    /// Modes (truth value of each relation).
+    pub modes: &'a [bool],
+    /// Fluid properties of the block's hydraulic loop.
+    pub fluid: &'a FluidProps,
+}
+
+/// A parameter value that a block refuses.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("parameter `{param}`: {message}")]
+pub struct ParamError {
+    /// The parameter.
+    pub param: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// What a block is to the network besides its equations.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Role {
+    /// A block with equations only.
+    Ordinary,
+    /// A reference: its single node's across variable is zero.
+    Reference,
+    /// Supplies the fluid of its hydraulic loop.
+    Fluid(FluidProps),
+    /// Solver settings of its network.
+    SolverConfiguration(crate::network::SolverSettings),
+}
+
+/// An object-safe block: what the network needs to assemble and evaluate it.
+pub trait Block: Send + Sync {
+    /// Static description.
+    fn info(&self) -> &'static ComponentInfo;
+    /// Validates the parameters and precomputes what they determine (tables).
+    fn prepare(&mut self) -> Result<(), Vec<ParamError>>;
+    /// Start values of the block's own variables.
+    fn start(&self, y: &mut [f64]);
+    /// Residuals, one per own variable.
+    fn residual(&self, e: &Eval, r: &mut [f64]);
+    /// Jacobian values over `info().jac_y` and `info().jac_yp`.
+    fn jacobian(&self, e: &Eval, jy: &mut [f64], jyp: &mut [f64]);
+    /// Zero-crossing functions, one per relation.
+    fn zero_crossings(&self, e: &Eval, g: &mut [f64]);
+    /// The block's network role.
+    fn role(&self) -> Role {
+        Role::Ordinary
+    }
+    /// Times at which the block's equations are discontinuous in time (source edges).
+    fn time_events(&self, _t0: f64, _t1: f64) -> Vec<f64> {
+        Vec::new()
+    }
+    /// Parameter values as (name, SI value) pairs, for the catalog and reports.
+    fn parameter_values(&self) -> Vec<(&'static str, String)> {
+        Vec::new()
+    }
+}
+
+/// A block type with typed port handles.
+pub trait Component: Block + Sized + 'static {
+    /// The handles of the block's ports, returned by `Circuit::add`.
+    type Ports;
+    /// Builds the handles for the block with id `block`.
+    fn ports(block: BlockId) -> Self::Ports;
+}

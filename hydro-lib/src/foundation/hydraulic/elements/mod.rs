@@ -1,0 +1,5 @@
+//! Hydraulic Elements.
+
+mod fixed_orifice;
+
+pub use fixed_orifice::FixedOrifice;

@@ -1,0 +1,3 @@
+//! Foundation/Hydraulic.
+
+pub mod elements;

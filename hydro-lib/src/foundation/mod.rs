@@ -1,0 +1,3 @@
+//! The Foundation library.
+
+pub mod hydraulic;

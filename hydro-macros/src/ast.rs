@@ -1,0 +1,126 @@
+//! The syntax tree of one `component!` declaration, spans kept on every name.
+
+use proc_macro2::Span;
+use syn::{Ident, LitStr, Visibility};
+
+/// One component declaration.
+pub(crate) struct ComponentDef {
+    pub docs: Vec<String>,
+    pub vis: Visibility,
+    pub name: Ident,
+    pub nodes: Vec<NodeDecl>,
+    pub inputs: Vec<SignalDecl>,
+    pub outputs: Vec<SignalDecl>,
+    pub params: Vec<ParamDecl>,
+    /// Checks with their source text.
+    pub checks: Vec<(Expr, String)>,
+    pub fluid: Vec<Ident>,
+    pub variables: Vec<VarDecl>,
+    pub branches: Vec<BranchDecl>,
+    pub intermediates: Vec<(Ident, Expr)>,
+    pub equations: Vec<Equation>,
+}
+
+/// `A: hydraulic`
+pub(crate) struct NodeDecl {
+    pub docs: Vec<String>,
+    pub name: Ident,
+    pub domain: Ident,
+}
+
+/// `S: "m"`
+pub(crate) struct SignalDecl {
+    pub docs: Vec<String>,
+    pub name: Ident,
+    pub unit: Option<LitStr>,
+}
+
+/// A parameter with its default.
+pub(crate) struct ParamDecl {
+    pub docs: Vec<String>,
+    pub name: Ident,
+    pub kind: ParamKind,
+}
+
+/// The kinds of parameter.
+pub(crate) enum ParamKind {
+    /// `1e-4 "m^2"`
+    Scalar { value: f64, unit: Option<LitStr> },
+    /// `int 10`
+    Integer { value: i64 },
+    /// `"By volume" in ["By volume", "By length and diameter"]`
+    Enum { default: LitStr, options: Vec<LitStr> },
+    /// `[0.0, 1.0] "m"`
+    Vector { values: Vec<f64>, unit: Option<LitStr> },
+    /// `[[1.0, 2.0], [3.0, 4.0]] "Pa"`
+    Matrix { rows: Vec<Vec<f64>>, unit: Option<LitStr> },
+}
+
+/// `q: 0.0 "m^3/s" high`
+pub(crate) struct VarDecl {
+    pub docs: Vec<String>,
+    pub name: Ident,
+    pub start: Expr,
+    pub unit: Option<LitStr>,
+    pub high: bool,
+}
+
+/// `q: A.q -> B.q` (either end may be `*`, the reference).
+pub(crate) struct BranchDecl {
+    pub var: Ident,
+    pub from: Option<(Ident, Ident)>,
+    pub to: Option<(Ident, Ident)>,
+}
+
+/// An equation or an equation-level `if`.
+pub(crate) enum Equation {
+    Eq { lhs: Expr, rhs: Expr, span: Span },
+    If { arms: Vec<(Expr, Vec<Equation>)>, otherwise: Vec<Equation>, span: Span },
+}
+
+/// Binary operators, with `^` as power.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Pow,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    Eq,
+    Ne,
+    And,
+    Or,
+}
+
+/// An expression of the DSL.
+#[derive(Clone)]
+pub(crate) enum Expr {
+    Num(f64, Span),
+    Str(LitStr),
+    Name(Ident),
+    /// `A.p`
+    Port(Ident, Ident),
+    Call(Ident, Vec<Expr>),
+    Neg(Box<Expr>, Span),
+    Not(Box<Expr>, Span),
+    Binary(BinOp, Box<Expr>, Box<Expr>, Span),
+    If(Box<Expr>, Box<Expr>, Box<Expr>, Span),
+    Paren(Box<Expr>),
+}
+
+impl Expr {
+    /// The span of the smallest token that stands for the expression.
+    pub fn span(&self) -> Span {
+        match self {
+            Expr::Num(_, s) | Expr::Neg(_, s) | Expr::Not(_, s) | Expr::Binary(_, _, _, s) | Expr::If(_, _, _, s) => *s,
+            Expr::Str(l) => l.span(),
+            Expr::Name(i) | Expr::Call(i, _) => i.span(),
+            Expr::Port(n, _) => n.span(),
+            Expr::Paren(e) => e.span(),
+        }
+    }
+}

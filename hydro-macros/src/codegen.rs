@@ -1,0 +1,734 @@
+//! Code generation: [`Model`] -> Rust items implementing hydro-core's contract.
+//!
+//! Emits the parameter struct (SI defaults, builder setters that take a
+//! value with a unit), the typed port handles, and `impl Block`: static
+//! metadata with the Jacobian sparsity, `prepare` (checks and tables),
+//! `start`, `residual`, `jacobian` (exact symbolic entries, shared
+//! subexpressions bound once with `let`), and `zero_crossings`.
+
+use std::collections::BTreeSet;
+use std::fmt::Write;
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+use syn::Ident;
+
+use crate::ast::{BinOp, ComponentDef, Expr, ParamKind};
+use crate::diff::{Differ, Var};
+use crate::ir::{Arena, Cond, Func, Id, Node, Rel, children, cond_operands, print, write_cond};
+use crate::lower::{Choice, Model, domain_vars};
+
+fn lit(v: f64) -> TokenStream {
+    let l = Literal::f64_suffixed(v.abs());
+    if v < 0.0 || (v == 0.0 && v.is_sign_negative()) {
+        quote!((-#l))
+    } else {
+        quote!(#l)
+    }
+}
+
+fn doc_text(docs: &[String]) -> String {
+    docs.join("\n")
+}
+
+struct Gen<'a> {
+    def: &'a ComponentDef,
+    m: &'a Model,
+}
+
+impl Gen<'_> {
+    fn param_ident(&self, scalar: u32) -> TokenStream {
+        let decl = &self.def.params[self.m.scalar_params[scalar as usize]];
+        let name = &decl.name;
+        if matches!(decl.kind, ParamKind::Integer { .. }) {
+            quote!((self.#name as f64))
+        } else {
+            quote!(self.#name)
+        }
+    }
+
+    fn leaf(&self, a: &Arena, id: Id) -> Option<TokenStream> {
+        Some(match a.get(id) {
+            Node::Num(b) => lit(f64::from_bits(*b)),
+            Node::Param(i) => self.param_ident(*i),
+            Node::Fluid(i) => {
+                let f = format_ident!("{}", crate::ir::FLUID_NAMES[*i as usize]);
+                quote!(e.fluid.#f)
+            }
+            Node::Time => quote!(e.t),
+            Node::Y(i) => {
+                let i = *i as usize;
+                quote!(e.y[#i])
+            }
+            Node::Yp(i) => {
+                let i = *i as usize;
+                quote!(e.yp[#i])
+            }
+            _ => return None,
+        })
+    }
+
+    fn operand(&self, a: &Arena, id: Id) -> TokenStream {
+        self.leaf(a, id).unwrap_or_else(|| {
+            let t = format_ident!("t{}", id.0);
+            quote!(#t)
+        })
+    }
+
+    fn cond(&self, a: &Arena, c: &Cond) -> TokenStream {
+        match c {
+            Cond::Mode(i) => {
+                let i = *i as usize;
+                quote!(e.modes[#i])
+            }
+            Cond::Static(r, x, y) => {
+                let (x, y) = (self.operand(a, *x), self.operand(a, *y));
+                match r {
+                    Rel::Lt => quote!((#x < #y)),
+                    Rel::Le => quote!((#x <= #y)),
+                    Rel::Gt => quote!((#x > #y)),
+                    Rel::Ge => quote!((#x >= #y)),
+                    Rel::Eq => quote!((#x == #y)),
+                    Rel::Ne => quote!((#x != #y)),
+                }
+            }
+            Cond::Enum(p, o) => {
+                let name = &self.def.params[self.m.enum_params[*p as usize]].name;
+                let o = *o as usize;
+                quote!((self.#name == #o))
+            }
+            Cond::Not(x) => {
+                let x = self.cond(a, x);
+                quote!((!#x))
+            }
+            Cond::And(x, y) => {
+                let (x, y) = (self.cond(a, x), self.cond(a, y));
+                quote!((#x && #y))
+            }
+            Cond::Or(x, y) => {
+                let (x, y) = (self.cond(a, x), self.cond(a, y));
+                quote!((#x || #y))
+            }
+        }
+    }
+
+    fn node(&self, a: &Arena, id: Id) -> TokenStream {
+        let o = |i: &Id| self.operand(a, *i);
+        match a.get(id) {
+            Node::Neg(x) => {
+                let x = o(x);
+                quote!(-#x)
+            }
+            Node::Add(x, y) => match a.get(*y) {
+                Node::Neg(z) => {
+                    let (x, z) = (o(x), o(z));
+                    quote!(#x - #z)
+                }
+                _ => {
+                    let (x, y) = (o(x), o(y));
+                    quote!(#x + #y)
+                }
+            },
+            Node::Mul(x, y) => {
+                let (x, y) = (o(x), o(y));
+                quote!(#x * #y)
+            }
+            Node::Div(x, y) => {
+                let (x, y) = (o(x), o(y));
+                quote!(#x / #y)
+            }
+            Node::Pow(x, y) => {
+                let xs = o(x);
+                match a.as_num(*y) {
+                    Some(n) if n == n.trunc() && n.abs() <= 16.0 => {
+                        let n = n as i32;
+                        quote!(#xs.powi(#n))
+                    }
+                    Some(0.5) => quote!(#xs.sqrt()),
+                    _ => {
+                        let ys = o(y);
+                        quote!(#xs.powf(#ys))
+                    }
+                }
+            }
+            Node::F1(f, x) => {
+                let x = o(x);
+                match f {
+                    Func::Sign => quote!(::hydro_core::math::sign(#x)),
+                    Func::Log => quote!(#x.ln()),
+                    _ => {
+                        let m = format_ident!("{}", f.name());
+                        quote!(#x.#m())
+                    }
+                }
+            }
+            Node::Atan2(y, x) => {
+                let (y, x) = (o(y), o(x));
+                quote!(#y.atan2(#x))
+            }
+            Node::Le(p, q, x, y) => {
+                let (p, q, x, y) = (o(p), o(q), o(x), o(y));
+                quote!(if #p <= #q { #x } else { #y })
+            }
+            Node::Select(c, x, y) => {
+                let c = self.cond(a, c);
+                let (x, y) = (o(x), o(y));
+                quote!(if #c { #x } else { #y })
+            }
+            Node::Table1(t, x, d) => {
+                let (t, x, d) = (*t as usize, o(x), *d as usize);
+                quote!(self.tables[#t].eval1(#x, #d))
+            }
+            Node::Table2(t, x, y, dx, dy) => {
+                let (t, x, y, dx, dy) = (*t as usize, o(x), o(y), *dx as usize, *dy as usize);
+                quote!(self.tables[#t].eval2(#x, #y, #dx, #dy))
+            }
+            _ => self.leaf(a, id).unwrap_or_default(),
+        }
+    }
+
+    /// `let` bindings for every non-leaf node that `roots` need, in topological order.
+    fn lets(&self, a: &Arena, roots: &[Id]) -> TokenStream {
+        let mut need = BTreeSet::new();
+        let mut stack: Vec<Id> = roots.to_vec();
+        while let Some(id) = stack.pop() {
+            if self.leaf(a, id).is_some() || !need.insert(id) {
+                continue;
+            }
+            let n = a.get(id);
+            stack.extend(children(n));
+            if let Node::Select(c, ..) = n {
+                stack.extend(cond_operands(c));
+            }
+        }
+        let lets = need.into_iter().map(|id| {
+            let t = format_ident!("t{}", id.0);
+            let body = self.node(a, id);
+            quote!(let #t: f64 = #body;)
+        });
+        quote!(#(#lets)*)
+    }
+}
+
+/// Translates a `checks` condition into Rust over `self`.
+fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
+    let rec = |x: &Expr| check_tokens(def, x);
+    Ok(match e {
+        Expr::Num(v, _) => lit(*v),
+        Expr::Paren(x) => {
+            let x = rec(x)?;
+            quote!((#x))
+        }
+        Expr::Name(n) => match def.params.iter().find(|p| p.name == *n).map(|p| &p.kind) {
+            Some(ParamKind::Scalar { .. }) => quote!(self.#n),
+            Some(ParamKind::Integer { .. }) => quote!((self.#n as f64)),
+            _ => return Err(syn::Error::new(n.span(), format!("`{n}` is not a scalar parameter"))),
+        },
+        Expr::Neg(x, _) => {
+            let x = rec(x)?;
+            quote!((-#x))
+        }
+        Expr::Not(x, _) => {
+            let x = rec(x)?;
+            quote!((!#x))
+        }
+        Expr::Binary(op, x, y, _) => {
+            let (x, y) = (rec(x)?, rec(y)?);
+            let op = match op {
+                BinOp::Add => quote!(+),
+                BinOp::Sub => quote!(-),
+                BinOp::Mul => quote!(*),
+                BinOp::Div => quote!(/),
+                BinOp::Pow => return Ok(quote!((#x).powf(#y))),
+                BinOp::Lt => quote!(<),
+                BinOp::Le => quote!(<=),
+                BinOp::Gt => quote!(>),
+                BinOp::Ge => quote!(>=),
+                BinOp::Eq => quote!(==),
+                BinOp::Ne => quote!(!=),
+                BinOp::And => quote!(&&),
+                BinOp::Or => quote!(||),
+            };
+            quote!((#x #op #y))
+        }
+        Expr::Call(f, args) => {
+            let vec_arg = |i: usize| -> Result<&Ident, syn::Error> {
+                match args.get(i) {
+                    Some(Expr::Name(n)) if def.params.iter().any(|p| p.name == *n) => Ok(n),
+                    _ => Err(syn::Error::new(f.span(), format!("`{f}` takes a vector or matrix parameter"))),
+                }
+            };
+            match f.to_string().as_str() {
+                "len" | "rows" => {
+                    let v = vec_arg(0)?;
+                    quote!((self.#v.len() as f64))
+                }
+                "cols" => {
+                    let v = vec_arg(0)?;
+                    quote!((self.#v.first().map_or(0, |r| r.len()) as f64))
+                }
+                "increasing" => {
+                    let v = vec_arg(0)?;
+                    quote!(::hydro_core::table::is_increasing(&self.#v))
+                }
+                "abs" | "sqrt" => {
+                    let m = format_ident!("{}", f.to_string());
+                    let x = rec(&args[0])?;
+                    quote!((#x).#m())
+                }
+                _ => {
+                    return Err(syn::Error::new(
+                        f.span(),
+                        format!("unknown check function `{f}`; expected one of: len, rows, cols, increasing, abs, sqrt"),
+                    ));
+                }
+            }
+        }
+        other => return Err(syn::Error::new(other.span(), "unsupported expression in a check")),
+    })
+}
+
+fn first_param(def: &ComponentDef, e: &Expr) -> Option<String> {
+    match e {
+        Expr::Name(n) if def.params.iter().any(|p| p.name == *n) => Some(n.to_string()),
+        Expr::Paren(x) | Expr::Neg(x, _) | Expr::Not(x, _) => first_param(def, x),
+        Expr::Binary(_, x, y, _) => first_param(def, x).or_else(|| first_param(def, y)),
+        Expr::Call(_, args) => args.iter().find_map(|a| first_param(def, a)),
+        _ => None,
+    }
+}
+
+fn choice_tokens(def: &ComponentDef, c: &Choice) -> TokenStream {
+    match c {
+        Choice::Fixed(s) => quote!(#s),
+        Choice::Param(n) => {
+            let opts = def.params.iter().find(|p| p.name == *n).and_then(|p| match &p.kind {
+                ParamKind::Enum { options, .. } => Some(options.clone()),
+                _ => None,
+            });
+            let opts = opts.unwrap_or_default();
+            quote!([#(#opts),*][self.#n])
+        }
+    }
+}
+
+/// The printout of the equations and their non-zero derivatives, for snapshots.
+fn equations_text(m: &Model, arena: &Arena, jac: &[(usize, usize, bool, Id)]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "slots: {}", m.names.slots.join(", "));
+    for (k, (g, rel)) in m.relations.iter().enumerate() {
+        let _ = writeln!(s, "mode{k}: {} {} 0", print(arena, *g, &m.names), rel.symbol());
+    }
+    for (i, r) in m.residuals.iter().enumerate() {
+        let _ = writeln!(s, "r{i} = {}", print(arena, *r, &m.names));
+        for (eq, slot, prime, d) in jac {
+            if *eq == i {
+                let v = &m.names.slots[*slot];
+                let v = if *prime { format!("der({v})") } else { v.clone() };
+                let _ = writeln!(s, "  d/d {v} = {}", print(arena, *d, &m.names));
+            }
+        }
+    }
+    let _ = &write_cond;
+    s
+}
+
+pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStream, syn::Error> {
+    // derivatives
+    let mut differ = Differ::default();
+    let mut jac = Vec::new();
+    let n_slots = model.slots.len();
+    for (i, r) in model.residuals.clone().into_iter().enumerate() {
+        for j in 0..n_slots {
+            for prime in [false, true] {
+                let v = if prime { Var::Yp(j as u32) } else { Var::Y(j as u32) };
+                let d = differ.d(&mut model.arena, r, v);
+                if !model.arena.is_zero(d) {
+                    jac.push((i, j, prime, d));
+                }
+            }
+        }
+    }
+    let text = equations_text(&model, &model.arena, &jac);
+    let m = &model;
+    let g = Gen { def, m };
+    let a = &m.arena;
+    let name = &def.name;
+    let vis = &def.vis;
+    let name_str = name.to_string();
+    let doc = doc_text(&def.docs);
+
+    // parameters
+    let mut fields = Vec::new();
+    let mut defaults = Vec::new();
+    let mut setters = Vec::new();
+    let mut infos = Vec::new();
+    let mut values = Vec::new();
+    for (k, p) in def.params.iter().enumerate() {
+        let pn = &p.name;
+        let ps = pn.to_string();
+        let unit = m.param_units[k];
+        let unit_str = match &p.kind {
+            ParamKind::Scalar { unit: Some(u), .. }
+            | ParamKind::Vector { unit: Some(u), .. }
+            | ParamKind::Matrix { unit: Some(u), .. } => u.value(),
+            _ => "1".into(),
+        };
+        let si_unit = hydro_units::default_registry().format_dim(unit.dim);
+        let pdoc = doc_text(&p.docs);
+        let (ty, default, info_default, setter, shown) = match &p.kind {
+            ParamKind::Scalar { value, .. } => {
+                let v = unit.to_si(*value);
+                let l = lit(v);
+                (
+                    quote!(f64),
+                    quote!(#l),
+                    quote!(::hydro_core::component::ParamDefault::Scalar(#l)),
+                    quote! {
+                        pub fn #pn(mut self, value: impl Into<::hydro_core::param::Quantity>) -> Self {
+                            match value.into().to_si(#unit_str) {
+                                Ok(v) => self.#pn = v,
+                                Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
+                            }
+                            self
+                        }
+                    },
+                    format!("{value} {unit_str}"),
+                )
+            }
+            ParamKind::Integer { value } => (
+                quote!(i64),
+                quote!(#value),
+                quote!(::hydro_core::component::ParamDefault::Integer(#value)),
+                quote! {
+                    pub fn #pn(mut self, value: i64) -> Self {
+                        self.#pn = value;
+                        self
+                    }
+                },
+                format!("{value}"),
+            ),
+            ParamKind::Enum { default, options } => {
+                let idx = options.iter().position(|o| o.value() == default.value()).unwrap_or(0);
+                (
+                    quote!(usize),
+                    quote!(#idx),
+                    quote!(::hydro_core::component::ParamDefault::Option(#default)),
+                    quote! {
+                        pub fn #pn(mut self, option: &str) -> Self {
+                            const OPTIONS: &[&str] = &[#(#options),*];
+                            match OPTIONS.iter().position(|o| *o == option) {
+                                Some(i) => self.#pn = i,
+                                None => self.errors.push(::hydro_core::component::ParamError {
+                                    param: #ps.into(),
+                                    message: format!("`{option}` is not an option; options are {}", OPTIONS.iter().map(|o| format!("\"{o}\"")).collect::<Vec<_>>().join(", ")),
+                                }),
+                            }
+                            self
+                        }
+                    },
+                    format!("\"{}\"", default.value()),
+                )
+            }
+            ParamKind::Vector { values, .. } => {
+                let vs: Vec<TokenStream> = values.iter().map(|v| lit(unit.to_si(*v))).collect();
+                (
+                    quote!(::std::vec::Vec<f64>),
+                    quote!(vec![#(#vs),*]),
+                    quote!(::hydro_core::component::ParamDefault::Vector(&[#(#vs),*])),
+                    quote! {
+                        pub fn #pn(mut self, value: impl Into<::hydro_core::param::Values>) -> Self {
+                            match value.into().to_si(#unit_str) {
+                                Ok(v) => self.#pn = v,
+                                Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
+                            }
+                            self
+                        }
+                    },
+                    format!("{values:?} {unit_str}"),
+                )
+            }
+            ParamKind::Matrix { rows, .. } => {
+                let rs: Vec<Vec<TokenStream>> =
+                    rows.iter().map(|r| r.iter().map(|v| lit(unit.to_si(*v))).collect()).collect();
+                let rows_vec = rs.iter().map(|r| quote!(vec![#(#r),*]));
+                let rows_ref = rs.iter().map(|r| quote!(&[#(#r),*]));
+                (
+                    quote!(::std::vec::Vec<::std::vec::Vec<f64>>),
+                    quote!(vec![#(#rows_vec),*]),
+                    quote!(::hydro_core::component::ParamDefault::Matrix(&[#(#rows_ref),*])),
+                    quote! {
+                        pub fn #pn(mut self, value: impl Into<::hydro_core::param::Rows>) -> Self {
+                            match value.into().to_si(#unit_str) {
+                                Ok(v) => self.#pn = v,
+                                Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
+                            }
+                            self
+                        }
+                    },
+                    format!("{rows:?} {unit_str}"),
+                )
+            }
+        };
+        let full_doc = format!("{pdoc}\n\nDefault: {shown}. Stored in SI ({si_unit}).");
+        let setter_doc = format!("Sets `{ps}` ({}); see the field.", pdoc.lines().next().unwrap_or(""));
+        fields.push(quote!(#[doc = #full_doc] pub #pn: #ty,));
+        defaults.push(quote!(#pn: #default,));
+        setters.push(quote!(#[doc = #setter_doc] #setter));
+        let options: Vec<String> = match &p.kind {
+            ParamKind::Enum { options, .. } => options.iter().map(|o| o.value()).collect(),
+            _ => vec![],
+        };
+        let si_str = si_unit.clone();
+        infos.push(quote! {
+            ::hydro_core::component::ParamInfo { name: #ps, unit: #si_str, default: #info_default, options: &[#(#options),*], doc: #pdoc }
+        });
+        values.push(quote!((#ps, format!("{:?}", self.#pn))));
+    }
+
+    // checks
+    let mut checks = Vec::new();
+    for (c, src) in &def.checks {
+        let t = check_tokens(def, c)?;
+        let param = first_param(def, c).unwrap_or_default();
+        let pid = format_ident!("{}", if param.is_empty() { "errors".to_string() } else { param.clone() });
+        let msg = format!("must satisfy `{src}`");
+        checks.push(quote! {
+            if !(#t) {
+                errs.push(::hydro_core::component::ParamError { param: #param.into(), message: format!("{} (value {:?})", #msg, self.#pid) });
+            }
+        });
+    }
+    let tables = m.tables.iter().map(|t| {
+        let axes = &t.axes;
+        let vals = &t.values;
+        let method = choice_tokens(def, &t.method);
+        let extrap = choice_tokens(def, &t.extrapolation);
+        let vs = vals.to_string();
+        if axes.len() == 1 {
+            let ax = &axes[0];
+            quote! {
+                match ::hydro_core::table::Table::new1(&self.#ax, &self.#vals, #method, #extrap) {
+                    Ok(t) => tables.push(t),
+                    Err(message) => errs.push(::hydro_core::component::ParamError { param: #vs.into(), message }),
+                }
+            }
+        } else {
+            let (ax, ay) = (&axes[0], &axes[1]);
+            quote! {
+                match ::hydro_core::table::Table::new2(&self.#ax, &self.#ay, &self.#vals, #method, #extrap) {
+                    Ok(t) => tables.push(t),
+                    Err(message) => errs.push(::hydro_core::component::ParamError { param: #vs.into(), message }),
+                }
+            }
+        }
+    });
+
+    // metadata
+    let nodes = def.nodes.iter().map(|n| {
+        let s = n.name.to_string();
+        let d = match n.domain.to_string().as_str() {
+            "translational" => quote!(Translational),
+            "rotational" => quote!(Rotational),
+            _ => quote!(Hydraulic),
+        };
+        let doc = doc_text(&n.docs);
+        quote!(::hydro_core::component::NodeInfo { name: #s, domain: ::hydro_core::component::Domain::#d, doc: #doc })
+    });
+    let unit_of = |u: &Option<syn::LitStr>| u.as_ref().map(|l| l.value()).unwrap_or_else(|| "1".into());
+    let inputs = def.inputs.iter().map(|s| {
+        let (n, u, d) = (s.name.to_string(), unit_of(&s.unit), doc_text(&s.docs));
+        quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: 0, doc: #d })
+    });
+    let n_vars = def.variables.len();
+    let outputs = def.outputs.iter().enumerate().map(|(k, s)| {
+        let (n, u, d) = (s.name.to_string(), unit_of(&s.unit), doc_text(&s.docs));
+        let var = n_vars + k;
+        quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: #var, doc: #d })
+    });
+    let vars = def
+        .variables
+        .iter()
+        .map(|v| (v.name.to_string(), unit_of(&v.unit), v.high, doc_text(&v.docs)))
+        .chain(def.outputs.iter().map(|s| (s.name.to_string(), unit_of(&s.unit), false, doc_text(&s.docs))))
+        .map(|(n, u, high, d)| {
+            let pr = if high { quote!(High) } else { quote!(Low) };
+            quote!(::hydro_core::component::VarInfo { name: #n, unit: #u, priority: ::hydro_core::component::Priority::#pr, doc: #d })
+        });
+    let branches = m.branches.iter().map(|(v, f, t)| {
+        let f = f.map_or(quote!(None), |x| quote!(Some(#x)));
+        let t = t.map_or(quote!(None), |x| quote!(Some(#x)));
+        quote!(::hydro_core::component::BranchInfo { var: #v, from: #f, to: #t })
+    });
+    let rels = m.relations.iter().map(|(_, r)| match r {
+        Rel::Lt => quote!(Lt),
+        Rel::Le => quote!(Le),
+        Rel::Gt => quote!(Gt),
+        _ => quote!(Ge),
+    });
+    let jy: Vec<_> = jac.iter().filter(|j| !j.2).collect();
+    let jyp: Vec<_> = jac.iter().filter(|j| j.2).collect();
+    let jy_pat = jy.iter().map(|(i, j, _, _)| {
+        let (i, j) = (*i as u32, *j as u32);
+        quote!((#i, #j))
+    });
+    let jyp_pat = jyp.iter().map(|(i, j, _, _)| {
+        let (i, j) = (*i as u32, *j as u32);
+        quote!((#i, #j))
+    });
+    let uses_fluid = m.uses_fluid;
+
+    // evaluation bodies
+    let res_lets = g.lets(a, &m.residuals);
+    let res_assign = m.residuals.iter().enumerate().map(|(i, r)| {
+        let v = g.operand(a, *r);
+        quote!(r[#i] = #v;)
+    });
+    let jac_roots: Vec<Id> = jac.iter().map(|j| j.3).collect();
+    let jac_lets = g.lets(a, &jac_roots);
+    let jy_assign = jy.iter().enumerate().map(|(k, j)| {
+        let v = g.operand(a, j.3);
+        quote!(jy[#k] = #v;)
+    });
+    let jyp_assign = jyp.iter().enumerate().map(|(k, j)| {
+        let v = g.operand(a, j.3);
+        quote!(jyp[#k] = #v;)
+    });
+    let g_roots: Vec<Id> = m.relations.iter().map(|r| r.0).collect();
+    let g_lets = g.lets(a, &g_roots);
+    let g_assign = g_roots.iter().enumerate().map(|(k, id)| {
+        let v = g.operand(a, *id);
+        quote!(g[#k] = #v;)
+    });
+    let s_lets = g.lets(a, &m.starts);
+    let s_assign = m.starts.iter().enumerate().map(|(k, id)| {
+        let v = g.operand(a, *id);
+        quote!(y[#k] = #v;)
+    });
+
+    // ports
+    let ports_name = format_ident!("{}Ports", name);
+    let mut port_fields = Vec::new();
+    let mut port_inits = Vec::new();
+    for (k, n) in def.nodes.iter().enumerate() {
+        let pn = &n.name;
+        let d = match domain_vars(&n.domain.to_string()).map(|d| d.0) {
+            Some("v") => quote!(Translational),
+            Some("w") => quote!(Rotational),
+            _ => quote!(Hydraulic),
+        };
+        let doc = format!("Conserving port `{pn}` ({}). {}", n.domain, doc_text(&n.docs));
+        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Port<::hydro_core::component::domain::#d>,));
+        port_inits.push(quote!(#pn: ::hydro_core::component::Port::new(block, #k),));
+    }
+    for (k, s) in def.inputs.iter().enumerate() {
+        let pn = &s.name;
+        let doc = format!("Physical-signal input `{pn}`. {}", doc_text(&s.docs));
+        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Input,));
+        port_inits.push(quote!(#pn: ::hydro_core::component::Input { block, index: #k },));
+    }
+    for (k, s) in def.outputs.iter().enumerate() {
+        let pn = &s.name;
+        let var = n_vars + k;
+        let doc = format!("Physical-signal output `{pn}`. {}", doc_text(&s.docs));
+        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Output,));
+        port_inits.push(quote!(#pn: ::hydro_core::component::Output { block, var: #var },));
+    }
+    let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
+    let unused_e = if m.relations.is_empty() { quote!(let _ = e;) } else { quote!() };
+    let unused_start = if m.starts.is_empty() { quote!(let _ = y;) } else { quote!() };
+
+    Ok(quote! {
+        #[doc = #doc]
+        #[derive(Clone, Debug)]
+        #vis struct #name {
+            #(#fields)*
+            errors: ::std::vec::Vec<::hydro_core::component::ParamError>,
+            tables: ::std::vec::Vec<::hydro_core::table::Table>,
+        }
+
+        impl ::std::default::Default for #name {
+            fn default() -> Self {
+                #name { #(#defaults)* errors: ::std::vec::Vec::new(), tables: ::std::vec::Vec::new() }
+            }
+        }
+
+        impl #name {
+            #(#setters)*
+        }
+
+        #[doc = #ports_doc]
+        #[allow(non_snake_case)]
+        #[derive(Clone, Copy, Debug)]
+        #vis struct #ports_name {
+            #(#port_fields)*
+        }
+
+        impl ::hydro_core::component::Component for #name {
+            type Ports = #ports_name;
+            fn ports(block: ::hydro_core::component::BlockId) -> Self::Ports {
+                #ports_name { #(#port_inits)* }
+            }
+        }
+
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::neg_multiply, clippy::double_parens, clippy::unnecessary_cast)]
+        impl ::hydro_core::component::Block for #name {
+            fn info(&self) -> &'static ::hydro_core::component::ComponentInfo {
+                static INFO: ::hydro_core::component::ComponentInfo = ::hydro_core::component::ComponentInfo {
+                    name: #name_str,
+                    doc: #doc,
+                    nodes: &[#(#nodes),*],
+                    inputs: &[#(#inputs),*],
+                    outputs: &[#(#outputs),*],
+                    variables: &[#(#vars),*],
+                    branches: &[#(#branches),*],
+                    parameters: &[#(#infos),*],
+                    relations: &[#(::hydro_core::component::RelOp::#rels),*],
+                    uses_fluid: #uses_fluid,
+                    jac_y: &[#(#jy_pat),*],
+                    jac_yp: &[#(#jyp_pat),*],
+                    equations_text: #text,
+                };
+                &INFO
+            }
+
+            fn prepare(&mut self) -> ::std::result::Result<(), ::std::vec::Vec<::hydro_core::component::ParamError>> {
+                let mut errs = self.errors.clone();
+                #(#checks)*
+                let mut tables = ::std::vec::Vec::new();
+                #(#tables)*
+                self.tables = tables;
+                if errs.is_empty() { Ok(()) } else { Err(errs) }
+            }
+
+            fn start(&self, y: &mut [f64]) {
+                #unused_start
+                #s_lets
+                #(#s_assign)*
+            }
+
+            fn residual(&self, e: &::hydro_core::component::Eval, r: &mut [f64]) {
+                #res_lets
+                #(#res_assign)*
+            }
+
+            fn jacobian(&self, e: &::hydro_core::component::Eval, jy: &mut [f64], jyp: &mut [f64]) {
+                let _ = (&e, &jy, &jyp);
+                #jac_lets
+                #(#jy_assign)*
+                #(#jyp_assign)*
+            }
+
+            fn zero_crossings(&self, e: &::hydro_core::component::Eval, g: &mut [f64]) {
+                #unused_e
+                let _ = &g;
+                #g_lets
+                #(#g_assign)*
+            }
+
+            fn parameter_values(&self) -> ::std::vec::Vec<(&'static str, ::std::string::String)> {
+                vec![#(#values),*]
+            }
+        }
+    })
+}

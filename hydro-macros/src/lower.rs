@@ -1,0 +1,846 @@
+//! Checks and lowering: [`ComponentDef`] -> [`Model`] (residuals in the IR).
+//!
+//! Resolves every name (parameters, fluid properties, nodes, inputs,
+//! variables, intermediates), checks the dimensions of every equation, sum,
+//! relation and function argument against the declared units, counts
+//! equations against variables, turns dynamic `if` conditions into
+//! zero-crossing relations, and builds one residual `lhs - rhs` per
+//! equation. Every mistake is collected with the span of the smallest
+//! offending token; lowering goes on after a mistake so that all are
+//! reported at once.
+
+use std::collections::HashMap;
+
+use hydro_units::{Dimension, Unit, default_registry};
+use proc_macro2::Span;
+use syn::{Ident, LitStr};
+
+use crate::ast::*;
+use crate::ir::{Arena, Cond, FLUID_NAMES, Func, Id, Names, Node, Rel};
+
+/// Dimension of an expression; `None` for a bare number, which fits any dimension.
+type Dim = Option<Dimension>;
+
+/// How a table's interpolation method or extrapolation is chosen.
+#[derive(Clone, PartialEq)]
+pub(crate) enum Choice {
+    /// By an enumerated parameter (its option index).
+    Param(Ident),
+    /// Fixed option name.
+    Fixed(String),
+}
+
+/// A 1D or 2D table lookup used by the equations.
+#[derive(Clone, PartialEq)]
+pub(crate) struct TableSpec {
+    pub axes: Vec<Ident>,
+    pub values: Ident,
+    pub method: Choice,
+    pub extrapolation: Choice,
+}
+
+/// A node or signal slot.
+pub(crate) struct Slot {
+    pub name: String,
+    pub dim: Dimension,
+}
+
+/// The lowered component.
+pub(crate) struct Model {
+    pub arena: Arena,
+    pub names: Names,
+    pub slots: Vec<Slot>,
+    pub residuals: Vec<Id>,
+    pub relations: Vec<(Id, Rel)>,
+    pub starts: Vec<Id>,
+    pub tables: Vec<TableSpec>,
+    /// Branches: (variable index, from node, to node).
+    pub branches: Vec<(usize, Option<usize>, Option<usize>)>,
+    /// Scalar parameters (Param index order): declaration index.
+    pub scalar_params: Vec<usize>,
+    /// Enumerated parameters (enum index order): declaration index.
+    pub enum_params: Vec<usize>,
+    /// SI unit of each declared parameter.
+    pub param_units: Vec<Unit>,
+    pub uses_fluid: bool,
+}
+
+#[derive(Clone)]
+enum Sym {
+    Scalar(u32, Dim),
+    Enum(u32),
+    Table(usize),
+    Fluid(u8),
+    Slot(u32),
+    Value(Id, Dim),
+}
+
+pub(crate) struct Lowerer<'a> {
+    def: &'a ComponentDef,
+    errors: Vec<syn::Error>,
+    arena: Arena,
+    syms: HashMap<String, Sym>,
+    slots: Vec<Slot>,
+    relations: Vec<(Id, Rel)>,
+    tables: Vec<TableSpec>,
+    names: Names,
+    fluid_used: bool,
+    param_units: Vec<Unit>,
+}
+
+fn dim_of(d: &Dim) -> String {
+    match d {
+        Some(d) => default_registry().format_dim(*d),
+        None => "any".into(),
+    }
+}
+
+pub(crate) fn domain_vars(domain: &str) -> Option<(&'static str, &'static str, &'static str, &'static str)> {
+    match domain {
+        "hydraulic" => Some(("p", "Pa", "q", "m^3/s")),
+        "translational" => Some(("v", "m/s", "f", "N")),
+        "rotational" => Some(("w", "rad/s", "t", "N*m")),
+        _ => None,
+    }
+}
+
+fn si(unit: &str) -> Dimension {
+    default_registry().parse(unit).map(|u| u.dim).unwrap_or_default()
+}
+
+impl<'a> Lowerer<'a> {
+    pub fn new(def: &'a ComponentDef) -> Self {
+        Lowerer {
+            def,
+            errors: Vec::new(),
+            arena: Arena::default(),
+            syms: HashMap::new(),
+            slots: Vec::new(),
+            relations: Vec::new(),
+            tables: Vec::new(),
+            names: Names::default(),
+            fluid_used: false,
+            param_units: Vec::new(),
+        }
+    }
+
+    fn err(&mut self, span: Span, msg: impl Into<String>) {
+        self.errors.push(syn::Error::new(span, msg.into()));
+    }
+
+    /// Parses a unit string (SI conversion) or reports it.
+    pub fn unit(&mut self, lit: &Option<LitStr>) -> Unit {
+        match lit {
+            None => Unit::ONE,
+            Some(l) => match default_registry().parse(&l.value()) {
+                Ok(u) => u,
+                Err(e) => {
+                    self.err(l.span(), e.to_string());
+                    Unit::ONE
+                }
+            },
+        }
+    }
+
+    fn declare(&mut self, name: &Ident, sym: Sym) {
+        let key = name.to_string();
+        if self.syms.contains_key(&key) || key == "time" || key == "PI" {
+            self.err(name.span(), format!("duplicate name `{key}`"));
+            return;
+        }
+        self.syms.insert(key, sym);
+    }
+
+    pub fn lower(mut self) -> Result<Model, syn::Error> {
+        let def = self.def;
+        // parameters
+        let mut scalar_params = Vec::new();
+        let mut enum_params = Vec::new();
+        for (k, p) in def.params.iter().enumerate() {
+            let unit = match &p.kind {
+                ParamKind::Scalar { unit, .. } | ParamKind::Vector { unit, .. } | ParamKind::Matrix { unit, .. } => {
+                    self.unit(unit)
+                }
+                _ => Unit::ONE,
+            };
+            self.param_units.push(unit);
+            match &p.kind {
+                ParamKind::Scalar { .. } | ParamKind::Integer { .. } => {
+                    let idx = scalar_params.len() as u32;
+                    scalar_params.push(k);
+                    self.names.params.push(p.name.to_string());
+                    self.declare(&p.name, Sym::Scalar(idx, Some(unit.dim)));
+                }
+                ParamKind::Enum { default, options } => {
+                    if !options.iter().any(|o| o.value() == default.value()) {
+                        self.err(default.span(), format!("`{}` is not among the options", default.value()));
+                    }
+                    let idx = enum_params.len() as u32;
+                    enum_params.push(k);
+                    self.names
+                        .enums
+                        .push((p.name.to_string(), options.iter().map(|o| o.value()).collect()));
+                    self.declare(&p.name, Sym::Enum(idx));
+                }
+                ParamKind::Vector { .. } | ParamKind::Matrix { .. } => self.declare(&p.name, Sym::Table(k)),
+            }
+        }
+        for f in &def.fluid {
+            match FLUID_NAMES.iter().position(|n| f == n) {
+                Some(i) => self.declare(f, Sym::Fluid(i as u8)),
+                None => self.err(
+                    f.span(),
+                    format!("unknown fluid property `{f}`; expected one of: rho, nu, beta, alpha"),
+                ),
+            }
+        }
+        // slots: nodes, inputs, variables, outputs
+        for n in &def.nodes {
+            match domain_vars(&n.domain.to_string()) {
+                Some((across, unit, _, _)) => {
+                    self.slots.push(Slot {
+                        name: format!("{}.{across}", n.name),
+                        dim: si(unit),
+                    });
+                }
+                None => {
+                    self.err(
+                        n.domain.span(),
+                        format!(
+                            "unknown domain `{}`; expected one of: hydraulic, translational, rotational",
+                            n.domain
+                        ),
+                    );
+                    self.slots.push(Slot {
+                        name: n.name.to_string(),
+                        dim: Dimension::NONE,
+                    });
+                }
+            }
+        }
+        let mut node_names: Vec<String> = Vec::new();
+        for n in &def.nodes {
+            if node_names.contains(&n.name.to_string()) || self.syms.contains_key(&n.name.to_string()) {
+                self.err(n.name.span(), format!("duplicate name `{}`", n.name));
+            }
+            node_names.push(n.name.to_string());
+        }
+        for s in &def.inputs {
+            let u = self.unit(&s.unit);
+            let slot = self.slots.len() as u32;
+            self.slots.push(Slot {
+                name: s.name.to_string(),
+                dim: u.dim,
+            });
+            self.declare(&s.name, Sym::Slot(slot));
+        }
+        let var_base = self.slots.len();
+        for v in &def.variables {
+            let u = self.unit(&v.unit);
+            let slot = self.slots.len() as u32;
+            self.slots.push(Slot {
+                name: v.name.to_string(),
+                dim: u.dim,
+            });
+            self.declare(&v.name, Sym::Slot(slot));
+        }
+        for s in &def.outputs {
+            let u = self.unit(&s.unit);
+            let slot = self.slots.len() as u32;
+            self.slots.push(Slot {
+                name: s.name.to_string(),
+                dim: u.dim,
+            });
+            self.declare(&s.name, Sym::Slot(slot));
+        }
+        self.names.slots = self.slots.iter().map(|s| s.name.clone()).collect();
+        let n_vars = self.slots.len() - var_base;
+        // start values: parameter expressions
+        let mut starts = Vec::new();
+        for v in &def.variables {
+            let (id, d) = self.expr(&v.start);
+            if self.arena.is_dynamic(id) {
+                self.err(v.start.span(), "a start value may use parameters only");
+            }
+            let want = self.slots[var_base + starts.len()].dim;
+            self.same_dim(v.start.span(), d, Some(want), "start value and variable");
+            starts.push(id);
+        }
+        for _ in &def.outputs {
+            starts.push(self.arena.num(0.0));
+        }
+        // branches
+        let mut branches = Vec::new();
+        for b in &def.branches {
+            let var = match self.syms.get(&b.var.to_string()) {
+                Some(Sym::Slot(s)) if *s as usize >= var_base => *s as usize - var_base,
+                _ => {
+                    self.err(b.var.span(), format!("`{}` is not a variable of this component", b.var));
+                    continue;
+                }
+            };
+            let mut domain = None;
+            let mut ends = [None, None];
+            for (k, end) in [&b.from, &b.to].into_iter().enumerate() {
+                let Some((node, field)) = end else { continue };
+                let Some(idx) = def.nodes.iter().position(|n| n.name == *node) else {
+                    self.err(node.span(), self.unknown_node(node));
+                    continue;
+                };
+                let dname = def.nodes[idx].domain.to_string();
+                if let Some((_, _, through, unit)) = domain_vars(&dname) {
+                    if field != through {
+                        self.err(
+                            field.span(),
+                            format!("`{node}` is {dname}: its through variable is `{through}`, not `{field}`"),
+                        );
+                    }
+                    let vdim = self.slots[var_base + var].dim;
+                    if !vdim.compatible(si(unit)) {
+                        self.err(
+                            b.var.span(),
+                            format!("`{}` has dimension {} but a {dname} flow is {unit}", b.var, dim_of(&Some(vdim))),
+                        );
+                    }
+                }
+                if let Some(d) = &domain
+                    && *d != dname
+                {
+                    self.err(
+                        node.span(),
+                        format!("a branch cannot join a {d} node and a {dname} node"),
+                    );
+                }
+                domain = Some(dname);
+                ends[k] = Some(idx);
+            }
+            if b.from.is_none() && b.to.is_none() {
+                self.err(b.var.span(), "a branch needs at least one node");
+            }
+            branches.push((var, ends[0], ends[1]));
+        }
+        // intermediates
+        for (name, e) in &def.intermediates {
+            let (id, d) = self.expr(e);
+            self.declare(name, Sym::Value(id, d));
+        }
+        // equations
+        let mut residuals = Vec::new();
+        for eq in &def.equations {
+            residuals.extend(self.equation(eq));
+        }
+        if residuals.len() != n_vars && self.errors.is_empty() {
+            let vars: Vec<String> = self.slots[var_base..].iter().map(|s| format!("`{}`", s.name)).collect();
+            self.err(
+                def.name.span(),
+                format!(
+                    "`{}` has {} equations for {} variables ({})",
+                    def.name,
+                    residuals.len(),
+                    n_vars,
+                    vars.join(", ")
+                ),
+            );
+        }
+        if let Some(e) = self.errors.into_iter().reduce(|mut a, b| {
+            a.combine(b);
+            a
+        }) {
+            return Err(e);
+        }
+        Ok(Model {
+            arena: self.arena,
+            names: self.names,
+            slots: self.slots,
+            residuals,
+            relations: self.relations,
+            starts,
+            tables: self.tables,
+            branches,
+            scalar_params,
+            enum_params,
+            param_units: self.param_units,
+            uses_fluid: self.fluid_used,
+        })
+    }
+
+    fn unknown_node(&self, node: &Ident) -> String {
+        let names: Vec<String> = self.def.nodes.iter().map(|n| format!("`{}`", n.name)).collect();
+        format!("unknown node `{node}`; `{}` declares nodes {}", self.def.name, names.join(", "))
+    }
+
+    fn equation(&mut self, eq: &Equation) -> Vec<Id> {
+        match eq {
+            Equation::Eq { lhs, rhs, span } => {
+                let (l, dl) = self.expr(lhs);
+                let (r, dr) = self.expr(rhs);
+                self.same_dim(*span, dl, dr, "the two sides of the equation");
+                vec![self.arena.sub(l, r)]
+            }
+            Equation::If { arms, otherwise, span } => {
+                let mut out: Vec<Id> = otherwise.iter().flat_map(|e| self.equation(e)).collect();
+                for (cond, eqs) in arms.iter().rev() {
+                    let c = self.cond(cond);
+                    let branch: Vec<Id> = eqs.iter().flat_map(|e| self.equation(e)).collect();
+                    if branch.len() != out.len() {
+                        self.err(
+                            *span,
+                            format!(
+                                "every branch of an `if` needs the same number of equations: found {} and {}",
+                                branch.len(),
+                                out.len()
+                            ),
+                        );
+                        return out;
+                    }
+                    out = branch
+                        .into_iter()
+                        .zip(out)
+                        .map(|(a, b)| self.arena.add(Node::Select(c.clone(), a, b)))
+                        .collect();
+                }
+                out
+            }
+        }
+    }
+
+    fn same_dim(&mut self, span: Span, a: Dim, b: Dim, what: &str) -> Dim {
+        match (a, b) {
+            (Some(x), Some(y)) if !x.compatible(y) => {
+                self.err(
+                    span,
+                    format!(
+                        "unit mismatch between {what}: {} vs {}",
+                        dim_of(&Some(x)),
+                        dim_of(&Some(y))
+                    ),
+                );
+                Some(x)
+            }
+            (Some(x), _) => Some(x),
+            (None, y) => y,
+        }
+    }
+
+    fn dimensionless(&mut self, span: Span, d: Dim, what: &str) {
+        if let Some(x) = d
+            && !x.is_dimensionless()
+        {
+            self.err(span, format!("{what} must be dimensionless, found {}", dim_of(&d)));
+        }
+    }
+
+    fn cond(&mut self, e: &Expr) -> Cond {
+        match e {
+            Expr::Paren(x) => self.cond(x),
+            Expr::Not(x, _) => Cond::Not(Box::new(self.cond(x))),
+            Expr::Binary(op @ (BinOp::And | BinOp::Or), a, b, _) => {
+                let (a, b) = (Box::new(self.cond(a)), Box::new(self.cond(b)));
+                if *op == BinOp::And { Cond::And(a, b) } else { Cond::Or(a, b) }
+            }
+            Expr::Binary(op, a, b, span) if relation(*op).is_some() => {
+                let rel = relation(*op).expect("checked");
+                if let Some(c) = self.enum_cond(rel, a, b, *span) {
+                    return c;
+                }
+                let (l, dl) = self.expr(a);
+                let (r, dr) = self.expr(b);
+                self.same_dim(*span, dl, dr, "the two sides of the comparison");
+                if self.arena.is_dynamic(l) || self.arena.is_dynamic(r) {
+                    if matches!(rel, Rel::Eq | Rel::Ne) {
+                        self.err(*span, "`==` and `!=` of time-varying quantities cannot be events; use `<`, `<=`, `>` or `>=`");
+                    }
+                    let g = self.arena.sub(l, r);
+                    let i = match self.relations.iter().position(|x| *x == (g, rel)) {
+                        Some(i) => i,
+                        None => {
+                            self.relations.push((g, rel));
+                            self.relations.len() - 1
+                        }
+                    };
+                    Cond::Mode(i as u32)
+                } else {
+                    Cond::Static(rel, l, r)
+                }
+            }
+            other => {
+                self.err(other.span(), "expected a condition (a comparison, `&&`, `||` or `!`)");
+                Cond::Static(Rel::Eq, self.arena.num(0.0), self.arena.num(0.0))
+            }
+        }
+    }
+
+    fn enum_cond(&mut self, rel: Rel, a: &Expr, b: &Expr, span: Span) -> Option<Cond> {
+        let (name, lit) = match (a, b) {
+            (Expr::Name(n), Expr::Str(s)) | (Expr::Str(s), Expr::Name(n)) => (n, s),
+            (Expr::Str(s), _) | (_, Expr::Str(s)) => {
+                self.err(s.span(), "a string can only be compared with an enumerated parameter");
+                return Some(Cond::Enum(0, 0));
+            }
+            _ => return None,
+        };
+        let Some(Sym::Enum(idx)) = self.syms.get(&name.to_string()).cloned() else {
+            self.err(name.span(), format!("`{name}` is not an enumerated parameter"));
+            return Some(Cond::Enum(0, 0));
+        };
+        let opts = &self.names.enums[idx as usize].1;
+        let Some(o) = opts.iter().position(|o| *o == lit.value()) else {
+            let list: Vec<String> = opts.iter().map(|o| format!("\"{o}\"")).collect();
+            self.err(
+                lit.span(),
+                format!("`{}` is not an option of `{name}`; options are {}", lit.value(), list.join(", ")),
+            );
+            return Some(Cond::Enum(idx, 0));
+        };
+        let c = Cond::Enum(idx, o as u32);
+        Some(match rel {
+            Rel::Eq => c,
+            Rel::Ne => Cond::Not(Box::new(c)),
+            _ => {
+                self.err(span, "options compare with `==` or `!=` only");
+                c
+            }
+        })
+    }
+
+    pub fn expr(&mut self, e: &Expr) -> (Id, Dim) {
+        match e {
+            Expr::Num(v, _) => (self.arena.num(*v), None),
+            Expr::Str(s) => {
+                self.err(s.span(), "a string is allowed only in a comparison with an enumerated parameter");
+                (self.arena.num(0.0), None)
+            }
+            Expr::Paren(x) => self.expr(x),
+            Expr::Name(n) => self.name(n),
+            Expr::Port(node, field) => self.port(node, field),
+            Expr::Neg(x, _) => {
+                let (a, d) = self.expr(x);
+                (self.arena.neg(a), d)
+            }
+            Expr::Not(_, s) | Expr::Binary(BinOp::And | BinOp::Or, _, _, s) => {
+                self.err(*s, "a logical operator is allowed only in a condition");
+                (self.arena.num(0.0), None)
+            }
+            Expr::Binary(op, a, b, span) => {
+                if relation(*op).is_some() {
+                    self.err(*span, "a comparison is allowed only in a condition");
+                    return (self.arena.num(0.0), None);
+                }
+                let (x, dx) = self.expr(a);
+                let (y, dy) = self.expr(b);
+                match op {
+                    BinOp::Add | BinOp::Sub => {
+                        let d = self.same_dim(*span, dx, dy, "the terms of the sum");
+                        let id = if *op == BinOp::Add {
+                            self.arena.sum(x, y)
+                        } else {
+                            self.arena.sub(x, y)
+                        };
+                        (id, d)
+                    }
+                    BinOp::Mul => (self.arena.mul(x, y), combine(dx, dy, false)),
+                    BinOp::Div => (self.arena.div(x, y), combine(dx, dy, true)),
+                    _ => self.power(x, dx, y, dy, *span),
+                }
+            }
+            Expr::If(c, a, b, span) => {
+                let c = self.cond(c);
+                let (x, dx) = self.expr(a);
+                let (y, dy) = self.expr(b);
+                let d = self.same_dim(*span, dx, dy, "the branches of the `if`");
+                (self.arena.add(Node::Select(c, x, y)), d)
+            }
+            Expr::Call(f, args) => self.call(f, args),
+        }
+    }
+
+    fn power(&mut self, x: Id, dx: Dim, y: Id, dy: Dim, span: Span) -> (Id, Dim) {
+        self.dimensionless(span, dy, "an exponent");
+        let id = self.arena.pow(x, y);
+        let d = match dx {
+            Some(d) if !d.is_dimensionless() => match self.arena.as_num(y) {
+                Some(n) if n == n.trunc() => Some(d.powi(n as i32)),
+                Some(n) if (2.0 * n) == (2.0 * n).trunc() => match d.sqrt() {
+                    Some(s) => Some(s.powi((2.0 * n) as i32)),
+                    None => {
+                        self.err(span, format!("cannot take a half power of {}", dim_of(&dx)));
+                        None
+                    }
+                },
+                _ => {
+                    self.err(
+                        span,
+                        format!("a base of dimension {} needs a constant integer exponent", dim_of(&dx)),
+                    );
+                    None
+                }
+            },
+            other => other.map(|_| Dimension::NONE),
+        };
+        (id, d)
+    }
+
+    fn name(&mut self, n: &Ident) -> (Id, Dim) {
+        let key = n.to_string();
+        if key == "time" {
+            return (self.arena.intern(Node::Time), Some(si("s")));
+        }
+        if key == "PI" {
+            return (self.arena.num(std::f64::consts::PI), None);
+        }
+        match self.syms.get(&key).cloned() {
+            Some(Sym::Scalar(i, d)) => (self.arena.intern(Node::Param(i)), d),
+            Some(Sym::Fluid(i)) => {
+                self.fluid_used = true;
+                let unit = ["kg/m^3", "m^2/s", "Pa", "1"][i as usize];
+                (self.arena.intern(Node::Fluid(i)), Some(si(unit)))
+            }
+            Some(Sym::Slot(s)) => (self.arena.intern(Node::Y(s)), Some(self.slots[s as usize].dim)),
+            Some(Sym::Value(id, d)) => (id, d),
+            Some(Sym::Enum(_)) => {
+                self.err(n.span(), format!("`{n}` is an enumerated parameter: compare it with one of its options"));
+                (self.arena.num(0.0), None)
+            }
+            Some(Sym::Table(_)) => {
+                self.err(n.span(), format!("`{n}` is a vector or matrix: use it in a table lookup"));
+                (self.arena.num(0.0), None)
+            }
+            None => {
+                let is_node = self.def.nodes.iter().any(|x| x.name == *n);
+                let msg = if is_node {
+                    format!("`{n}` is a node: use its across variable, e.g. `{n}.p`")
+                } else {
+                    format!("unknown name `{n}`")
+                };
+                self.err(n.span(), msg);
+                (self.arena.num(0.0), None)
+            }
+        }
+    }
+
+    fn port(&mut self, node: &Ident, field: &Ident) -> (Id, Dim) {
+        let Some(idx) = self.def.nodes.iter().position(|n| n.name == *node) else {
+            let m = self.unknown_node(node);
+            self.err(node.span(), m);
+            return (self.arena.num(0.0), None);
+        };
+        let dname = self.def.nodes[idx].domain.to_string();
+        let Some((across, unit, through, _)) = domain_vars(&dname) else {
+            return (self.arena.num(0.0), None);
+        };
+        if field != across {
+            let hint = if field == through {
+                format!("; a through variable `{through}` is reached through a branch")
+            } else {
+                String::new()
+            };
+            self.err(
+                field.span(),
+                format!("`{node}` is {dname}: its across variable is `{across}`, not `{field}`{hint}"),
+            );
+        }
+        (self.arena.intern(Node::Y(idx as u32)), Some(si(unit)))
+    }
+
+    fn arity(&mut self, f: &Ident, args: &[Expr], n: usize) -> bool {
+        if args.len() != n {
+            self.err(
+                f.span(),
+                format!("`{f}` takes {n} argument{}, found {}", if n == 1 { "" } else { "s" }, args.len()),
+            );
+            return false;
+        }
+        true
+    }
+
+    fn call(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
+        let name = f.to_string();
+        let zero = (self.arena.num(0.0), None);
+        if let Some(func) = Func::from_name(&name) {
+            if !self.arity(f, args, 1) {
+                return zero;
+            }
+            let (x, d) = self.expr(&args[0]);
+            let dim = match func {
+                Func::Sqrt => match d {
+                    Some(d) => match d.sqrt() {
+                        Some(s) => Some(s),
+                        None => {
+                            self.err(args[0].span(), format!("cannot take the square root of {}", dim_of(&Some(d))));
+                            None
+                        }
+                    },
+                    None => None,
+                },
+                Func::Abs => d,
+                Func::Sign => Some(Dimension::NONE),
+                _ => {
+                    self.dimensionless(args[0].span(), d, &format!("the argument of `{name}`"));
+                    Some(Dimension::NONE)
+                }
+            };
+            return (self.arena.f1(func, x), dim);
+        }
+        match name.as_str() {
+            "der" => {
+                if !self.arity(f, args, 1) {
+                    return zero;
+                }
+                let slot = match &args[0] {
+                    Expr::Name(n) => match self.syms.get(&n.to_string()) {
+                        Some(Sym::Slot(s)) => Some(*s),
+                        _ => None,
+                    },
+                    Expr::Port(node, _) => {
+                        let (id, _) = self.expr(&args[0]);
+                        let _ = node;
+                        match self.arena.get(id) {
+                            Node::Y(s) => Some(*s),
+                            _ => None,
+                        }
+                    }
+                    _ => None,
+                };
+                match slot {
+                    Some(s) => {
+                        let d = self.slots[s as usize].dim.div(si("s"));
+                        (self.arena.intern(Node::Yp(s)), Some(d))
+                    }
+                    None => {
+                        self.err(args[0].span(), "`der` applies to a variable or a node's across variable only");
+                        zero
+                    }
+                }
+            }
+            "pow" => {
+                if !self.arity(f, args, 2) {
+                    return zero;
+                }
+                let (x, dx) = self.expr(&args[0]);
+                let (y, dy) = self.expr(&args[1]);
+                self.power(x, dx, y, dy, f.span())
+            }
+            "min" | "max" => {
+                if !self.arity(f, args, 2) {
+                    return zero;
+                }
+                let (x, dx) = self.expr(&args[0]);
+                let (y, dy) = self.expr(&args[1]);
+                let d = self.same_dim(f.span(), dx, dy, &format!("the arguments of `{name}`"));
+                let id = if name == "min" {
+                    self.arena.add(Node::Le(x, y, x, y))
+                } else {
+                    self.arena.add(Node::Le(x, y, y, x))
+                };
+                (id, d)
+            }
+            "atan2" => {
+                if !self.arity(f, args, 2) {
+                    return zero;
+                }
+                let (y, dy) = self.expr(&args[0]);
+                let (x, dx) = self.expr(&args[1]);
+                self.same_dim(f.span(), dy, dx, "the arguments of `atan2`");
+                (self.arena.add(Node::Atan2(y, x)), Some(Dimension::NONE))
+            }
+            "interp1" | "interp2" => self.table(f, args),
+            _ => {
+                self.err(
+                    f.span(),
+                    format!(
+                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2"
+                    ),
+                );
+                zero
+            }
+        }
+    }
+
+    /// `interp1(xs, ys, x, method, extrapolation)`, `interp2(xs, ys, zs, x, y, method, extrapolation)`.
+    fn table(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
+        let two = f == "interp2";
+        let n_axes = if two { 2 } else { 1 };
+        let zero = (self.arena.num(0.0), None);
+        if !self.arity(f, args, 2 * n_axes + 3) {
+            return zero;
+        }
+        let mut tables = Vec::new();
+        for a in &args[..=n_axes] {
+            match a {
+                Expr::Name(n) if matches!(self.syms.get(&n.to_string()), Some(Sym::Table(_))) => tables.push(n.clone()),
+                other => {
+                    self.err(other.span(), "expected a vector or matrix parameter");
+                    return zero;
+                }
+            }
+        }
+        let choice = |this: &mut Self, e: &Expr| match e {
+            Expr::Str(s) => Choice::Fixed(s.value()),
+            Expr::Name(n) if matches!(this.syms.get(&n.to_string()), Some(Sym::Enum(_))) => Choice::Param(n.clone()),
+            other => {
+                this.err(other.span(), "expected an option string or an enumerated parameter");
+                Choice::Fixed(String::new())
+            }
+        };
+        let method = choice(self, &args[2 * n_axes + 1]);
+        let extrapolation = choice(self, &args[2 * n_axes + 2]);
+        let spec = TableSpec {
+            axes: tables[..n_axes].to_vec(),
+            values: tables[n_axes].clone(),
+            method,
+            extrapolation,
+        };
+        let t = match self.tables.iter().position(|s| *s == spec) {
+            Some(t) => t,
+            None => {
+                self.tables.push(spec);
+                self.names.tables.push(tables[n_axes].to_string());
+                self.tables.len() - 1
+            }
+        } as u32;
+        let mut ids = Vec::new();
+        for (k, axis) in tables[..n_axes].iter().enumerate() {
+            let (x, dx) = self.expr(&args[n_axes + 1 + k]);
+            let axis_dim = self.table_dim(axis);
+            self.same_dim(args[n_axes + 1 + k].span(), dx, axis_dim, "the lookup argument and the breakpoints");
+            ids.push(x);
+        }
+        let node = if two {
+            Node::Table2(t, ids[0], ids[1], 0, 0)
+        } else {
+            Node::Table1(t, ids[0], 0)
+        };
+        let d = self.table_dim(&tables[n_axes]);
+        (self.arena.add(node), d)
+    }
+
+    fn table_dim(&self, name: &Ident) -> Dim {
+        match self.syms.get(&name.to_string()) {
+            Some(Sym::Table(k)) => Some(self.param_units[*k].dim),
+            _ => None,
+        }
+    }
+}
+
+fn relation(op: BinOp) -> Option<Rel> {
+    Some(match op {
+        BinOp::Lt => Rel::Lt,
+        BinOp::Le => Rel::Le,
+        BinOp::Gt => Rel::Gt,
+        BinOp::Ge => Rel::Ge,
+        BinOp::Eq => Rel::Eq,
+        BinOp::Ne => Rel::Ne,
+        _ => return None,
+    })
+}
+
+fn combine(a: Dim, b: Dim, div: bool) -> Dim {
+    match (a, b) {
+        (None, None) => None,
+        (a, b) => {
+            let a = a.unwrap_or(Dimension::NONE);
+            let b = b.unwrap_or(Dimension::NONE);
+            Some(if div { a.div(b) } else { a.mul(b) })
+        }
+    }
+}

@@ -1,0 +1,490 @@
+//! Parsing: token stream -> [`ComponentDef`].
+//!
+//! The sections are parsed with syn; expressions are parsed as Rust
+//! expressions and converted, with `^` re-associated to bind tighter than
+//! `*`, `/` and unary minus (Rust gives it the precedence of bit-xor).
+//! Parsing never stops at the first mistake inside a section: unsupported
+//! expressions are collected as errors with their spans.
+
+use syn::parse::{Parse, ParseStream};
+use syn::spanned::Spanned;
+use syn::{Attribute, Ident, LitStr, Token, braced, bracketed};
+
+use crate::ast::*;
+
+fn docs(attrs: &[Attribute]) -> syn::Result<Vec<String>> {
+    let mut out = Vec::new();
+    for a in attrs {
+        if a.path().is_ident("doc") {
+            if let syn::Meta::NameValue(nv) = &a.meta
+                && let syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Str(s), ..
+                }) = &nv.value
+            {
+                out.push(s.value().trim().to_string());
+                continue;
+            }
+        } else {
+            return Err(syn::Error::new_spanned(a, "only `///` doc comments are allowed here"));
+        }
+    }
+    Ok(out)
+}
+
+fn number(input: ParseStream) -> syn::Result<f64> {
+    let neg = input.peek(Token![-]);
+    if neg {
+        input.parse::<Token![-]>()?;
+    }
+    let la = input.lookahead1();
+    let v = if la.peek(syn::LitFloat) {
+        input.parse::<syn::LitFloat>()?.base10_parse::<f64>()?
+    } else if la.peek(syn::LitInt) {
+        input.parse::<syn::LitInt>()?.base10_parse::<f64>()?
+    } else {
+        return Err(la.error());
+    };
+    Ok(if neg { -v } else { v })
+}
+
+fn numbers(input: ParseStream) -> syn::Result<Vec<f64>> {
+    let content;
+    bracketed!(content in input);
+    let list = content.parse_terminated(number, Token![,])?;
+    Ok(list.into_iter().collect())
+}
+
+fn opt_unit(input: ParseStream) -> syn::Result<Option<LitStr>> {
+    if input.peek(LitStr) { Ok(Some(input.parse()?)) } else { Ok(None) }
+}
+
+impl Parse for ParamDecl {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let docs = docs(&input.call(Attribute::parse_outer)?)?;
+        let name: Ident = input.parse()?;
+        input.parse::<Token![:]>()?;
+        let kind = if input.peek(LitStr) {
+            let default: LitStr = input.parse()?;
+            input.parse::<Token![in]>()?;
+            let content;
+            bracketed!(content in input);
+            let options = content.parse_terminated(|p: ParseStream| p.parse::<LitStr>(), Token![,])?;
+            ParamKind::Enum {
+                default,
+                options: options.into_iter().collect(),
+            }
+        } else if input.peek(syn::token::Bracket) {
+            let fork = input.fork();
+            let inner;
+            bracketed!(inner in fork);
+            if inner.peek(syn::token::Bracket) {
+                let content;
+                bracketed!(content in input);
+                let rows = content.parse_terminated(numbers, Token![,])?;
+                ParamKind::Matrix {
+                    rows: rows.into_iter().collect(),
+                    unit: opt_unit(input)?,
+                }
+            } else {
+                ParamKind::Vector {
+                    values: numbers(input)?,
+                    unit: opt_unit(input)?,
+                }
+            }
+        } else if input.peek(Ident) && input.fork().parse::<Ident>()? == "int" {
+            input.parse::<Ident>()?;
+            let neg = input.peek(Token![-]);
+            if neg {
+                input.parse::<Token![-]>()?;
+            }
+            let v: i64 = input.parse::<syn::LitInt>()?.base10_parse()?;
+            ParamKind::Integer {
+                value: if neg { -v } else { v },
+            }
+        } else {
+            ParamKind::Scalar {
+                value: number(input)?,
+                unit: opt_unit(input)?,
+            }
+        };
+        Ok(ParamDecl { docs, name, kind })
+    }
+}
+
+impl Parse for NodeDecl {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let docs = docs(&input.call(Attribute::parse_outer)?)?;
+        let name = input.parse()?;
+        input.parse::<Token![:]>()?;
+        Ok(NodeDecl {
+            docs,
+            name,
+            domain: input.parse()?,
+        })
+    }
+}
+
+impl Parse for SignalDecl {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let docs = docs(&input.call(Attribute::parse_outer)?)?;
+        let name = input.parse()?;
+        let unit = if input.peek(Token![:]) {
+            input.parse::<Token![:]>()?;
+            Some(input.parse()?)
+        } else {
+            None
+        };
+        Ok(SignalDecl { docs, name, unit })
+    }
+}
+
+/// A start value: an expression of parameters, up to the unit string.
+fn start_expr(input: ParseStream) -> syn::Result<syn::Expr> {
+    let mut tokens = proc_macro2::TokenStream::new();
+    while !input.is_empty() && !input.peek(LitStr) && !input.peek(Token![,]) && !peek_priority(input) {
+        let tt: proc_macro2::TokenTree = input.parse()?;
+        tokens.extend([tt]);
+    }
+    syn::parse2(tokens)
+}
+
+fn peek_priority(input: ParseStream) -> bool {
+    input.peek(Ident)
+        && input
+            .fork()
+            .parse::<Ident>()
+            .is_ok_and(|i| i == "high" || i == "low")
+        && (input.peek2(Token![,]) || {
+            let f = input.fork();
+            let _ = f.parse::<Ident>();
+            f.is_empty()
+        })
+}
+
+impl Parse for VarDecl {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let docs = docs(&input.call(Attribute::parse_outer)?)?;
+        let name = input.parse()?;
+        input.parse::<Token![:]>()?;
+        let start = convert(&start_expr(input)?)?;
+        let unit = opt_unit(input)?;
+        let mut high = false;
+        if peek_priority(input) {
+            high = input.parse::<Ident>()? == "high";
+        }
+        Ok(VarDecl {
+            docs,
+            name,
+            start,
+            unit,
+            high,
+        })
+    }
+}
+
+fn branch_end(input: ParseStream) -> syn::Result<Option<(Ident, Ident)>> {
+    if input.peek(Token![*]) {
+        input.parse::<Token![*]>()?;
+        return Ok(None);
+    }
+    let node: Ident = input.parse()?;
+    input.parse::<Token![.]>()?;
+    Ok(Some((node, input.parse()?)))
+}
+
+impl Parse for BranchDecl {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let var = input.parse()?;
+        input.parse::<Token![:]>()?;
+        let from = branch_end(input)?;
+        input.parse::<Token![->]>()?;
+        let to = branch_end(input)?;
+        Ok(BranchDecl { var, from, to })
+    }
+}
+
+fn stmts(input: ParseStream) -> syn::Result<Vec<syn::Stmt>> {
+    let content;
+    braced!(content in input);
+    syn::Block::parse_within(&content)
+}
+
+fn equations(stmts: &[syn::Stmt], errors: &mut Vec<syn::Error>) -> Vec<Equation> {
+    let mut out = Vec::new();
+    for s in stmts {
+        match s {
+            syn::Stmt::Expr(syn::Expr::Binary(b), _) if matches!(b.op, syn::BinOp::Eq(_)) => {
+                match (convert(&b.left), convert(&b.right)) {
+                    (Ok(lhs), Ok(rhs)) => out.push(Equation::Eq {
+                        lhs,
+                        rhs,
+                        span: b.op.span(),
+                    }),
+                    (l, r) => errors.extend(l.err().into_iter().chain(r.err())),
+                }
+            }
+            syn::Stmt::Expr(syn::Expr::If(i), _) => match equation_if(i, errors) {
+                Ok(e) => out.push(e),
+                Err(e) => errors.push(e),
+            },
+            other => errors.push(syn::Error::new_spanned(
+                other,
+                "expected an equation `lhs == rhs;` or an `if` of equations",
+            )),
+        }
+    }
+    out
+}
+
+fn equation_if(i: &syn::ExprIf, errors: &mut Vec<syn::Error>) -> syn::Result<Equation> {
+    let mut arms = vec![(convert(&i.cond)?, equations(&i.then_branch.stmts, errors))];
+    let mut otherwise = Vec::new();
+    let mut tail = i.else_branch.as_ref();
+    while let Some((_, e)) = tail {
+        match &**e {
+            syn::Expr::If(next) => {
+                arms.push((convert(&next.cond)?, equations(&next.then_branch.stmts, errors)));
+                tail = next.else_branch.as_ref();
+            }
+            syn::Expr::Block(b) => {
+                otherwise = equations(&b.block.stmts, errors);
+                tail = None;
+            }
+            other => return Err(syn::Error::new_spanned(other, "expected `else { ... }`")),
+        }
+    }
+    if i.else_branch.is_none() {
+        return Err(syn::Error::new(
+            i.if_token.span,
+            "an `if` of equations needs an `else` branch with as many equations",
+        ));
+    }
+    Ok(Equation::If {
+        arms,
+        otherwise,
+        span: i.if_token.span,
+    })
+}
+
+fn section<T: Parse>(input: ParseStream) -> syn::Result<Vec<T>> {
+    let content;
+    braced!(content in input);
+    Ok(content.parse_terminated(T::parse, Token![,])?.into_iter().collect())
+}
+
+fn section_semi<T: Parse>(input: ParseStream) -> syn::Result<Vec<T>> {
+    let content;
+    braced!(content in input);
+    let mut out = Vec::new();
+    while !content.is_empty() {
+        out.push(content.parse()?);
+        if !content.is_empty() {
+            content.parse::<Token![;]>()?;
+        }
+    }
+    Ok(out)
+}
+
+const SECTIONS: &str = "nodes, inputs, outputs, parameters, checks, fluid, variables, branches, intermediates, equations";
+
+impl Parse for ComponentDef {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let docs = docs(&input.call(Attribute::parse_outer)?)?;
+        let vis = input.parse()?;
+        let name: Ident = input.parse()?;
+        let body;
+        braced!(body in input);
+        let mut def = ComponentDef {
+            docs,
+            vis,
+            name,
+            nodes: Vec::new(),
+            inputs: Vec::new(),
+            outputs: Vec::new(),
+            params: Vec::new(),
+            checks: Vec::new(),
+            fluid: Vec::new(),
+            variables: Vec::new(),
+            branches: Vec::new(),
+            intermediates: Vec::new(),
+            equations: Vec::new(),
+        };
+        let mut errors: Vec<syn::Error> = Vec::new();
+        let mut seen: Vec<String> = Vec::new();
+        while !body.is_empty() {
+            let kw: Ident = body.parse()?;
+            let k = kw.to_string();
+            if seen.contains(&k) {
+                errors.push(syn::Error::new(kw.span(), format!("duplicate section `{k}`")));
+            }
+            seen.push(k.clone());
+            match k.as_str() {
+                "nodes" => def.nodes = section(&body)?,
+                "inputs" => def.inputs = section(&body)?,
+                "outputs" => def.outputs = section(&body)?,
+                "parameters" => def.params = section(&body)?,
+                "variables" => def.variables = section(&body)?,
+                "fluid" => def.fluid = section(&body)?,
+                "branches" => def.branches = section_semi(&body)?,
+                "checks" => {
+                    for s in stmts(&body)? {
+                        match &s {
+                            syn::Stmt::Expr(e, _) => match convert(e) {
+                                Ok(c) => def.checks.push((c, quote::quote!(#e).to_string())),
+                                Err(e) => errors.push(e),
+                            },
+                            other => errors.push(syn::Error::new_spanned(other, "expected a condition")),
+                        }
+                    }
+                }
+                "intermediates" => {
+                    for s in stmts(&body)? {
+                        match &s {
+                            syn::Stmt::Expr(syn::Expr::Assign(a), _) => match (&*a.left, convert(&a.right)) {
+                                (syn::Expr::Path(p), Ok(e)) if p.path.get_ident().is_some() => {
+                                    def.intermediates.push((p.path.get_ident().cloned().expect("checked"), e))
+                                }
+                                (_, Err(e)) => errors.push(e),
+                                (l, _) => errors.push(syn::Error::new_spanned(l, "expected a name")),
+                            },
+                            other => errors.push(syn::Error::new_spanned(other, "expected `name = expression;`")),
+                        }
+                    }
+                }
+                "equations" => {
+                    let s = stmts(&body)?;
+                    def.equations = equations(&s, &mut errors);
+                }
+                _ => {
+                    return Err(syn::Error::new(
+                        kw.span(),
+                        format!("unknown section `{k}`; expected one of: {SECTIONS}"),
+                    ));
+                }
+            }
+        }
+        match errors.into_iter().reduce(|mut a, b| {
+            a.combine(b);
+            a
+        }) {
+            Some(e) => Err(e),
+            None => Ok(def),
+        }
+    }
+}
+
+/// syn expression -> DSL expression.
+pub(crate) fn convert(e: &syn::Expr) -> syn::Result<Expr> {
+    Ok(fix_pow(raw(e)?))
+}
+
+fn raw(e: &syn::Expr) -> syn::Result<Expr> {
+    use syn::Expr as E;
+    Ok(match e {
+        E::Lit(l) => match &l.lit {
+            syn::Lit::Float(f) => Expr::Num(f.base10_parse()?, f.span()),
+            syn::Lit::Int(i) => Expr::Num(i.base10_parse()?, i.span()),
+            syn::Lit::Str(s) => Expr::Str(s.clone()),
+            syn::Lit::Bool(b) => Expr::Num(if b.value { 1.0 } else { 0.0 }, b.span),
+            other => return Err(syn::Error::new_spanned(other, "unsupported literal")),
+        },
+        E::Path(p) => match p.path.get_ident() {
+            Some(i) => Expr::Name(i.clone()),
+            None => return Err(syn::Error::new_spanned(p, "expected a name")),
+        },
+        E::Field(f) => match (&*f.base, &f.member) {
+            (E::Path(p), syn::Member::Named(m)) if p.path.get_ident().is_some() => {
+                Expr::Port(p.path.get_ident().cloned().expect("checked"), m.clone())
+            }
+            _ => return Err(syn::Error::new_spanned(f, "expected `node.variable`")),
+        },
+        E::Call(c) => {
+            let name = match &*c.func {
+                E::Path(p) if p.path.get_ident().is_some() => p.path.get_ident().cloned().expect("checked"),
+                other => return Err(syn::Error::new_spanned(other, "expected a function name")),
+            };
+            Expr::Call(name, c.args.iter().map(raw).collect::<syn::Result<_>>()?)
+        }
+        E::Paren(p) => Expr::Paren(Box::new(raw(&p.expr)?)),
+        E::Group(g) => raw(&g.expr)?,
+        E::Unary(u) => match u.op {
+            syn::UnOp::Neg(t) => Expr::Neg(Box::new(raw(&u.expr)?), t.span),
+            syn::UnOp::Not(t) => Expr::Not(Box::new(raw(&u.expr)?), t.span),
+            _ => return Err(syn::Error::new_spanned(u, "unsupported operator")),
+        },
+        E::Binary(b) => {
+            use syn::BinOp as B;
+            let op = match b.op {
+                B::Add(_) => BinOp::Add,
+                B::Sub(_) => BinOp::Sub,
+                B::Mul(_) => BinOp::Mul,
+                B::Div(_) => BinOp::Div,
+                B::BitXor(_) => BinOp::Pow,
+                B::Lt(_) => BinOp::Lt,
+                B::Le(_) => BinOp::Le,
+                B::Gt(_) => BinOp::Gt,
+                B::Ge(_) => BinOp::Ge,
+                B::Eq(_) => BinOp::Eq,
+                B::Ne(_) => BinOp::Ne,
+                B::And(_) => BinOp::And,
+                B::Or(_) => BinOp::Or,
+                _ => return Err(syn::Error::new_spanned(b.op, "unsupported operator")),
+            };
+            Expr::Binary(op, Box::new(raw(&b.left)?), Box::new(raw(&b.right)?), b.op.span())
+        }
+        E::If(i) => {
+            let then = block_expr(&i.then_branch)?;
+            let Some((_, els)) = &i.else_branch else {
+                return Err(syn::Error::new(i.if_token.span, "an `if` expression needs an `else`"));
+            };
+            let els = match &**els {
+                E::Block(b) => block_expr(&b.block)?,
+                other => raw(other)?,
+            };
+            Expr::If(Box::new(raw(&i.cond)?), Box::new(then), Box::new(els), i.if_token.span)
+        }
+        E::Block(b) => block_expr(&b.block)?,
+        other => return Err(syn::Error::new_spanned(other, "unsupported expression")),
+    })
+}
+
+fn block_expr(b: &syn::Block) -> syn::Result<Expr> {
+    match b.stmts.as_slice() {
+        [syn::Stmt::Expr(e, None)] => raw(e),
+        _ => Err(syn::Error::new(
+            b.brace_token.span.join(),
+            "expected a single expression in this branch",
+        )),
+    }
+}
+
+fn arith(op: BinOp) -> bool {
+    matches!(op, BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div)
+}
+
+/// Re-associates `^` (parsed with bit-xor precedence) to bind tighter than `* / + -` and unary minus.
+fn fix_pow(e: Expr) -> Expr {
+    match e {
+        Expr::Binary(BinOp::Pow, l, r, s) => {
+            let l = fix_pow(*l);
+            let r = fix_pow(*r);
+            match (l, r) {
+                (Expr::Binary(op, ll, lr, s2), r) if arith(op) => {
+                    Expr::Binary(op, ll, Box::new(fix_pow(Expr::Binary(BinOp::Pow, lr, Box::new(r), s))), s2)
+                }
+                (Expr::Neg(x, s2), r) => Expr::Neg(Box::new(fix_pow(Expr::Binary(BinOp::Pow, x, Box::new(r), s))), s2),
+                (l, Expr::Binary(op, rl, rr, s2)) if arith(op) => {
+                    Expr::Binary(op, Box::new(fix_pow(Expr::Binary(BinOp::Pow, Box::new(l), rl, s))), rr, s2)
+                }
+                (l, r) => Expr::Binary(BinOp::Pow, Box::new(l), Box::new(r), s),
+            }
+        }
+        Expr::Binary(op, l, r, s) => Expr::Binary(op, Box::new(fix_pow(*l)), Box::new(fix_pow(*r)), s),
+        Expr::Neg(x, s) => Expr::Neg(Box::new(fix_pow(*x)), s),
+        Expr::Not(x, s) => Expr::Not(Box::new(fix_pow(*x)), s),
+        Expr::Call(f, args) => Expr::Call(f, args.into_iter().map(fix_pow).collect()),
+        Expr::If(c, a, b, s) => Expr::If(Box::new(fix_pow(*c)), Box::new(fix_pow(*a)), Box::new(fix_pow(*b)), s),
+        Expr::Paren(x) => Expr::Paren(Box::new(fix_pow(*x))),
+        other => other,
+    }
+}
