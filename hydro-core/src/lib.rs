@@ -13,3 +13,5 @@ pub mod network;
 pub mod math;
 pub mod param;
 pub mod table;
+pub mod results;
+pub mod signal;

@@ -144,7 +144,7 @@ impl<'a> Lowerer<'a> {
 
     fn declare(&mut self, name: &Ident, sym: Sym) {
         let key = name.to_string();
-        if self.syms.contains_key(&key) || key == "time" || key == "PI" {
+        if self.syms.contains_key(&key) || ["time", "PI", "P_ATM"].contains(&key.as_str()) {
             self.err(name.span(), format!("duplicate name `{key}`"));
             return;
         }
@@ -587,6 +587,9 @@ impl<'a> Lowerer<'a> {
         }
         if key == "PI" {
             return (self.arena.num(std::f64::consts::PI), None);
+        }
+        if key == "P_ATM" {
+            return (self.arena.num(101_325.0), Some(si("Pa")));
         }
         match self.syms.get(&key).cloned() {
             Some(Sym::Scalar(i, d)) => (self.arena.intern(Node::Param(i)), d),

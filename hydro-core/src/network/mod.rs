@@ -1,4 +1,18 @@
 //! Circuits: blocks connected at typed ports, assembled into one DAE.
+//!
+//! [`Circuit`] collects named blocks and connections; [`Circuit::build`]
+//! runs the structural checks and returns a [`Network`], the flattened
+//! F(t, y, y') = 0 with one across variable per connected node set (zero for
+//! a set tied to a reference), one balance equation per free node set, and
+//! every block's own variables and equations.
+
+mod assemble;
+mod circuit;
+mod simulate;
+
+pub use assemble::Network;
+pub use circuit::{BuildError, Circuit};
+pub use simulate::{SimError, SimOptions, simulate};
 
 /// Settings of the Solver Configuration block of a network.
 #[derive(Clone, Debug, PartialEq)]

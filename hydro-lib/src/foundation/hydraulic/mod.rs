@@ -1,3 +1,6 @@
 //! Foundation/Hydraulic.
 
 pub mod elements;
+pub mod sensors;
+pub mod sources;
+pub mod utilities;

@@ -1,0 +1,307 @@
+//! The circuit builder and its structural checks.
+
+use crate::component::{Block, BlockId, Component, Input, Output, ParamError, Port, Role, domain::DomainType};
+
+use super::assemble::{Network, Slot};
+
+/// A structural or parameter error found before any numerics.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum BuildError {
+    /// Two blocks with one name.
+    #[error("two blocks are named `{0}`")]
+    DuplicateName(String),
+    /// Parameter values refused by a block.
+    #[error("block `{block}`: {}", errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; "))]
+    Parameters {
+        /// Block name.
+        block: String,
+        /// What the block refused.
+        errors: Vec<ParamError>,
+    },
+    /// A conserving port connected to nothing.
+    #[error("port `{0}` is not connected")]
+    UnconnectedPort(String),
+    /// A signal input with no source.
+    #[error("signal input `{0}` has no source")]
+    UnconnectedInput(String),
+    /// A signal input with two sources.
+    #[error("signal input `{input}` is driven by both `{first}` and `{second}`")]
+    TwoSources {
+        /// The input.
+        input: String,
+        /// First source.
+        first: String,
+        /// Second source.
+        second: String,
+    },
+    /// A hydraulic loop without a fluid block.
+    #[error("hydraulic loop of {} has no Hydraulic Fluid or Custom Hydraulic Fluid block", .0.join(", "))]
+    NoFluid(Vec<String>),
+    /// A hydraulic loop with more than one fluid block.
+    #[error("hydraulic loop has {} fluid blocks ({}); exactly one is allowed", .0.len(), .0.join(", "))]
+    TwoFluids(Vec<String>),
+    /// Two Solver Configuration blocks.
+    #[error("more than one Solver Configuration block: {}", .0.join(", "))]
+    TwoSolverConfigurations(Vec<String>),
+    /// Equations and unknowns cannot be matched one to one.
+    #[error("structurally singular system: no equation determines {}; {} equations are left over ({})", .unknowns.join(", "), .equations.len(), .equations.join(", "))]
+    StructurallySingular {
+        /// Unknowns no equation can be matched to.
+        unknowns: Vec<String>,
+        /// Equations left without an unknown.
+        equations: Vec<String>,
+    },
+}
+
+/// A circuit under construction.
+#[derive(Default)]
+pub struct Circuit {
+    pub(crate) blocks: Vec<(String, Box<dyn Block>)>,
+    pub(crate) links: Vec<((BlockId, usize), (BlockId, usize))>,
+    pub(crate) signals: Vec<(Output, Input)>,
+}
+
+impl Circuit {
+    /// An empty circuit.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds a block under `name`; returns its typed port handles.
+    pub fn add<C: Component>(&mut self, name: &str, block: C) -> C::Ports {
+        let id = BlockId(self.blocks.len());
+        self.blocks.push((name.to_string(), Box::new(block)));
+        C::ports(id)
+    }
+
+    /// Connects two conserving ports of one domain.
+    pub fn connect<D: DomainType>(&mut self, a: Port<D>, b: Port<D>) {
+        self.links.push(((a.block, a.index), (b.block, b.index)));
+    }
+
+    /// Connects a signal output to a signal input.
+    pub fn connect_signal(&mut self, from: Output, to: Input) {
+        self.signals.push((from, to));
+    }
+
+    fn port_name(&self, b: BlockId, node: usize) -> String {
+        let (name, blk) = &self.blocks[b.0];
+        format!("{name}.{}", blk.info().nodes[node].name)
+    }
+
+    /// Checks the circuit and assembles the network.
+    pub fn build(mut self) -> Result<Network, BuildError> {
+        // names and parameters
+        for i in 0..self.blocks.len() {
+            if self.blocks[..i].iter().any(|(n, _)| *n == self.blocks[i].0) {
+                return Err(BuildError::DuplicateName(self.blocks[i].0.clone()));
+            }
+            let (name, blk) = &mut self.blocks[i];
+            if let Err(errors) = blk.prepare() {
+                return Err(BuildError::Parameters {
+                    block: name.clone(),
+                    errors,
+                });
+            }
+        }
+        // node sets by union-find over (block, node)
+        let mut offsets = Vec::new();
+        let mut total = 0;
+        for (_, b) in &self.blocks {
+            offsets.push(total);
+            total += b.info().nodes.len();
+        }
+        let mut uf = UnionFind::new(total);
+        for ((a, i), (b, j)) in &self.links {
+            uf.union(offsets[a.0] + i, offsets[b.0] + j);
+        }
+        let mut members = vec![0usize; total];
+        for k in 0..total {
+            members[uf.find(k)] += 1;
+        }
+        for (bi, (_, b)) in self.blocks.iter().enumerate() {
+            for n in 0..b.info().nodes.len() {
+                if members[uf.find(offsets[bi] + n)] < 2 {
+                    return Err(BuildError::UnconnectedPort(self.port_name(BlockId(bi), n)));
+                }
+            }
+        }
+        // grounded sets
+        let mut grounded = vec![false; total];
+        for (bi, (_, b)) in self.blocks.iter().enumerate() {
+            if b.role() == Role::Reference {
+                grounded[uf.find(offsets[bi])] = true;
+            }
+        }
+        // signals
+        let mut sources: Vec<Vec<Option<Output>>> =
+            self.blocks.iter().map(|(_, b)| vec![None; b.info().inputs.len()]).collect();
+        for (from, to) in &self.signals {
+            let slot = &mut sources[to.block.0][to.index];
+            if let Some(first) = slot {
+                let name = |o: &Output| {
+                    let (n, b) = &self.blocks[o.block.0];
+                    let var = b.info().variables[o.var].name;
+                    format!("{n}.{var}")
+                };
+                let input = format!("{}.{}", self.blocks[to.block.0].0, self.blocks[to.block.0].1.info().inputs[to.index].name);
+                return Err(BuildError::TwoSources {
+                    input,
+                    first: name(first),
+                    second: name(from),
+                });
+            }
+            *slot = Some(*from);
+        }
+        for (bi, (name, b)) in self.blocks.iter().enumerate() {
+            for (k, s) in sources[bi].iter().enumerate() {
+                if s.is_none() {
+                    return Err(BuildError::UnconnectedInput(format!("{name}.{}", b.info().inputs[k].name)));
+                }
+            }
+        }
+        // fluids: loops of hydraulic node sets joined through blocks
+        let mut loops = UnionFind::new(total);
+        for (bi, (_, b)) in self.blocks.iter().enumerate() {
+            let hyd: Vec<usize> = (0..b.info().nodes.len())
+                .filter(|n| b.info().nodes[*n].domain == crate::component::Domain::Hydraulic)
+                .map(|n| uf.find(offsets[bi] + n))
+                .collect();
+            for w in hyd.windows(2) {
+                loops.union(w[0], w[1]);
+            }
+        }
+        let mut loop_fluid: std::collections::HashMap<usize, Vec<(usize, crate::fluid::FluidProps)>> = Default::default();
+        let mut loop_blocks: std::collections::HashMap<usize, Vec<usize>> = Default::default();
+        for (bi, (_, b)) in self.blocks.iter().enumerate() {
+            let info = b.info();
+            if let Some(n) = (0..info.nodes.len()).find(|n| info.nodes[*n].domain == crate::component::Domain::Hydraulic) {
+                let l = loops.find(uf.find(offsets[bi] + n));
+                loop_blocks.entry(l).or_default().push(bi);
+                if let Role::Fluid(f) = b.role() {
+                    loop_fluid.entry(l).or_default().push((bi, f));
+                }
+            }
+        }
+        let mut fluids = vec![crate::fluid::FluidProps::default(); self.blocks.len()];
+        let mut keys: Vec<&usize> = loop_blocks.keys().collect();
+        keys.sort();
+        for l in keys {
+            let blocks = &loop_blocks[l];
+            match loop_fluid.get(l).map(|v| v.as_slice()).unwrap_or(&[]) {
+                [] => return Err(BuildError::NoFluid(blocks.iter().map(|b| format!("`{}`", self.blocks[*b].0)).collect())),
+                [(_, f)] => blocks.iter().for_each(|b| fluids[*b] = *f),
+                many => {
+                    return Err(BuildError::TwoFluids(
+                        many.iter().map(|(b, _)| format!("`{}`", self.blocks[*b].0)).collect(),
+                    ));
+                }
+            }
+        }
+        // solver configuration
+        let configs: Vec<usize> = (0..self.blocks.len())
+            .filter(|b| matches!(self.blocks[*b].1.role(), Role::SolverConfiguration(_)))
+            .collect();
+        if configs.len() > 1 {
+            return Err(BuildError::TwoSolverConfigurations(
+                configs.iter().map(|b| format!("`{}`", self.blocks[*b].0)).collect(),
+            ));
+        }
+        let settings = configs
+            .first()
+            .and_then(|b| match self.blocks[*b].1.role() {
+                Role::SolverConfiguration(s) => Some(s),
+                _ => None,
+            })
+            .unwrap_or_default();
+        // unknowns: free node sets, then block variables
+        let mut names = Vec::new();
+        let mut units = Vec::new();
+        let mut set_unknown = vec![usize::MAX; total];
+        for (bi, (name, b)) in self.blocks.iter().enumerate() {
+            for (n, node) in b.info().nodes.iter().enumerate() {
+                let r = uf.find(offsets[bi] + n);
+                if !grounded[r] && set_unknown[r] == usize::MAX {
+                    set_unknown[r] = names.len();
+                    let (across, unit, _, _) = node.domain.variables();
+                    names.push(format!("{name}.{}.{across}", node.name));
+                    units.push(unit);
+                }
+            }
+        }
+        let mut var_base = Vec::new();
+        for (name, b) in &self.blocks {
+            var_base.push(names.len());
+            for v in b.info().variables {
+                names.push(format!("{name}.{}", v.name));
+                units.push(v.unit);
+            }
+        }
+        let mut slots = Vec::new();
+        let mut aliases = Vec::new();
+        for (bi, (name, b)) in self.blocks.iter().enumerate() {
+            let info = b.info();
+            let mut s = Vec::new();
+            for (n, node) in info.nodes.iter().enumerate() {
+                let r = uf.find(offsets[bi] + n);
+                let slot = if grounded[r] { Slot::Zero } else { Slot::Unknown(set_unknown[r]) };
+                let (across, _, _, _) = node.domain.variables();
+                aliases.push((format!("{name}.{}.{across}", node.name), slot));
+                s.push(slot);
+            }
+            for src in &sources[bi] {
+                let o = src.expect("checked above");
+                s.push(Slot::Unknown(var_base[o.block.0] + o.var));
+            }
+            for v in 0..info.variables.len() {
+                s.push(Slot::Unknown(var_base[bi] + v));
+            }
+            slots.push(s);
+        }
+        // node balances: one per free node set, in unknown order
+        let mut sets: Vec<(usize, usize)> = (0..total)
+            .filter(|r| set_unknown[*r] != usize::MAX)
+            .map(|r| (set_unknown[r], r))
+            .collect();
+        sets.sort();
+        let balance_of: std::collections::HashMap<usize, usize> =
+            sets.iter().enumerate().map(|(k, (_, r))| (*r, k)).collect();
+        let balance_names: Vec<String> =
+            sets.iter().map(|(u, _)| format!("flow balance at `{}`", names[*u])).collect();
+        let mut balances: Vec<Vec<(usize, f64)>> = vec![Vec::new(); sets.len()];
+        for (bi, (_, b)) in self.blocks.iter().enumerate() {
+            for br in b.info().branches {
+                for (node, sign) in [(br.from, 1.0), (br.to, -1.0)] {
+                    let Some(n) = node else { continue };
+                    let r = uf.find(offsets[bi] + n);
+                    if let Some(k) = balance_of.get(&r) {
+                        balances[*k].push((var_base[bi] + br.var, sign));
+                    }
+                }
+            }
+        }
+        let blocks: Vec<(String, Box<dyn Block>)> = std::mem::take(&mut self.blocks);
+        Network::new(blocks, slots, var_base, balances, balance_names, names, units, fluids, settings, aliases)
+    }
+}
+
+struct UnionFind(Vec<usize>);
+
+impl UnionFind {
+    fn new(n: usize) -> Self {
+        UnionFind((0..n).collect())
+    }
+    fn find(&mut self, mut x: usize) -> usize {
+        while self.0[x] != x {
+            self.0[x] = self.0[self.0[x]];
+            x = self.0[x];
+        }
+        x
+    }
+    fn union(&mut self, a: usize, b: usize) {
+        let (a, b) = (self.find(a), self.find(b));
+        if a != b {
+            self.0[a.max(b)] = a.min(b);
+        }
+    }
+}

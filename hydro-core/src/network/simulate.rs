@@ -1,0 +1,186 @@
+//! Running a network: consistent start, integration, events, output.
+//!
+//! The driver: set the modes from the start values, find consistent initial
+//! conditions (or the steady state, per the Solver Configuration block),
+//! iterate modes until they agree with the state (event iteration), then
+//! step. Source discontinuities are hit exactly as stop times and followed
+//! by a restart; a located zero crossing switches the mode of its relation,
+//! re-initialises consistently and restarts the BDF at order 1.
+
+use crate::dae::{DaeSystem, Ida, InitMode, Options, SolveError, StepOutcome};
+use crate::results::Results;
+
+use super::Network;
+
+/// Options of a simulation run.
+#[derive(Clone, Debug)]
+pub struct SimOptions {
+    /// Start time [s].
+    pub t0: f64,
+    /// Stop time [s].
+    pub t1: f64,
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance.
+    pub atol: f64,
+    /// Largest step [s].
+    pub max_step: f64,
+    /// Output interval [s]; `None` records every step.
+    pub output_step: Option<f64>,
+    /// Most events allowed within one `chatter_window` before the run is stopped as chattering.
+    pub chatter_events: usize,
+    /// Window for chattering detection [s].
+    pub chatter_window: f64,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        SimOptions {
+            t0: 0.0,
+            t1: 1.0,
+            rtol: 1e-4,
+            atol: 1e-6,
+            max_step: f64::INFINITY,
+            output_step: None,
+            chatter_events: 100,
+            chatter_window: 1e-9,
+        }
+    }
+}
+
+/// A run that stopped before its end: what was computed, and why.
+#[derive(Debug, thiserror::Error)]
+#[error("simulation stopped at t = {t:e} s: {reason}")]
+pub struct SimError {
+    /// Time reached.
+    pub t: f64,
+    /// The reason.
+    pub reason: String,
+    /// The results up to the failure.
+    pub partial: Box<Results>,
+}
+
+/// Simulates `net` over `[t0, t1]`.
+pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
+    let mut results = Results::new(&net);
+    let steady = net.settings().steady_state;
+    let y0 = net.start();
+    let n = y0.len();
+    let yp0 = vec![0.0; n];
+    let solver_opts = Options {
+        rtol: opts.rtol,
+        atol: vec![opts.atol],
+        hmax: opts.max_step,
+        ..Options::default()
+    };
+    let fail = |results: Results, t: f64, reason: String| SimError {
+        t,
+        reason,
+        partial: Box::new(results),
+    };
+    let mut net = net;
+    net.set_modes(opts.t0, &y0, &yp0);
+    let mut ida = match Ida::new(net, opts.t0, &y0, &yp0, solver_opts) {
+        Ok(i) => i,
+        Err(e) => return Err(fail(results, opts.t0, e.to_string())),
+    };
+    let first_out = opts.output_step.unwrap_or((opts.t1 - opts.t0) * 1e-3).min(opts.t1 - opts.t0);
+    let mode = if steady { InitMode::SteadyState } else { InitMode::Derivatives };
+    if let Err(e) = initialize(&mut ida, mode, opts.t0 + first_out) {
+        return Err(fail(results, opts.t0, e.to_string()));
+    }
+    let mut y = vec![0.0; n];
+    let mut yp = vec![0.0; n];
+    ida.solution_at(opts.t0, &mut y, &mut yp);
+    results.push(opts.t0, &y);
+    let mut stops = ida.system().time_events(opts.t0, opts.t1);
+    stops.push(opts.t1);
+    let mut next_out = opts.output_step.map(|dt| opts.t0 + dt);
+    let mut recent_events: Vec<f64> = Vec::new();
+    for stop in stops {
+        while ida.time() < stop * (1.0 - 1e-14) - 1e-300 {
+            let outcome = match ida.step(opts.t1, Some(stop)) {
+                Ok(o) => o,
+                Err(e) => return Err(fail(results, ida.time(), describe(&ida, e))),
+            };
+            let t_now = match &outcome {
+                StepOutcome::Step(t) => *t,
+                StepOutcome::Root(t, _) => *t,
+            };
+            // outputs up to t_now
+            match &mut next_out {
+                Some(to) => {
+                    let dt = opts.output_step.unwrap_or(1.0);
+                    while *to <= t_now * (1.0 + 1e-12) && *to <= opts.t1 * (1.0 + 1e-12) {
+                        ida.solution_at(*to, &mut y, &mut yp);
+                        results.push(*to, &y);
+                        *to += dt;
+                    }
+                }
+                None => {
+                    ida.solution_at(t_now, &mut y, &mut yp);
+                    results.push(t_now, &y);
+                }
+            }
+            if let StepOutcome::Root(t, _) = outcome {
+                recent_events.retain(|e| t - e <= opts.chatter_window);
+                recent_events.push(t);
+                if recent_events.len() > opts.chatter_events {
+                    return Err(fail(
+                        results,
+                        t,
+                        format!(
+                            "chattering: {} events within {:e} s",
+                            recent_events.len(),
+                            opts.chatter_window
+                        ),
+                    ));
+                }
+                ida.solution_at(t, &mut y, &mut yp);
+                let (yy, yyp) = (y.clone(), yp.clone());
+                ida.system_mut().set_modes(t, &yy, &yyp);
+                if let Err(e) = ida.reinit(t, &yy, &yyp).and_then(|_| initialize(&mut ida, InitMode::Derivatives, t + first_out)) {
+                    return Err(fail(results, t, describe(&ida, e)));
+                }
+                ida.solution_at(t, &mut y, &mut yp);
+                results.push(t, &y);
+            }
+        }
+        // restart after a source discontinuity
+        if stop < opts.t1 {
+            ida.solution_at(stop, &mut y, &mut yp);
+            let (yy, yyp) = (y.clone(), yp.clone());
+            let restarted = ida
+                .reinit(stop, &yy, &yyp)
+                .and_then(|_| initialize(&mut ida, InitMode::Derivatives, stop + first_out));
+            if let Err(e) = restarted {
+                return Err(fail(results, stop, describe(&ida, e)));
+            }
+            ida.solution_at(stop, &mut y, &mut yp);
+            results.push(stop, &y);
+        }
+    }
+    results.stats = ida.stats;
+    Ok(results)
+}
+
+/// Consistent initialisation with event iteration on the modes.
+fn initialize(ida: &mut Ida<Network>, mode: InitMode, tout1: f64) -> Result<(), SolveError> {
+    let n = ida.system().len();
+    let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
+    for _ in 0..20 {
+        ida.calc_ic(mode, tout1)?;
+        let t = ida.time();
+        ida.solution_at(t, &mut y, &mut yp);
+        if !ida.system_mut().set_modes(t, &y, &yp) {
+            return Ok(());
+        }
+    }
+    Err(SolveError::Initialization("modes do not settle: the event iteration did not converge".into()))
+}
+
+
+fn describe(ida: &Ida<Network>, e: SolveError) -> String {
+    let _ = ida;
+    e.to_string()
+}

@@ -1,0 +1,215 @@
+//! Signal sources: what Simulink supplies in the manual's demos.
+//!
+//! A [`Source`] is a block with one physical-signal output `Y` = f(t). Its
+//! discontinuity times (step, pulse edges) are published so that the solver
+//! stops exactly on them and restarts.
+
+use std::sync::Arc;
+
+use crate::component::{
+    Block, BlockId, Component, ComponentInfo, Eval, Output, ParamError, Priority, SignalInfo, VarInfo,
+};
+
+/// A time function.
+#[derive(Clone)]
+pub enum Signal {
+    /// Constant value.
+    Constant(f64),
+    /// `before` until `time`, then `after`.
+    Step {
+        /// Step time [s].
+        time: f64,
+        /// Initial value.
+        before: f64,
+        /// Final value.
+        after: f64,
+    },
+    /// `slope·(t − start)` after `start`, plus `offset`.
+    Ramp {
+        /// Slope.
+        slope: f64,
+        /// Start time [s].
+        start: f64,
+        /// Initial output.
+        offset: f64,
+    },
+    /// `amplitude·sin(2π·frequency·t + phase) + bias`.
+    Sine {
+        /// Amplitude.
+        amplitude: f64,
+        /// Frequency [Hz].
+        frequency: f64,
+        /// Phase [rad].
+        phase: f64,
+        /// Bias.
+        bias: f64,
+    },
+    /// Pulse generator: `amplitude` for `width` percent of each `period`, after `delay`.
+    Pulse {
+        /// Amplitude.
+        amplitude: f64,
+        /// Period [s].
+        period: f64,
+        /// Pulse width [% of period].
+        width: f64,
+        /// Phase delay [s].
+        delay: f64,
+    },
+    /// Any function of time, with its discontinuity times.
+    Function(Arc<dyn Fn(f64) -> f64 + Send + Sync>, Vec<f64>),
+}
+
+impl std::fmt::Debug for Signal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Signal::Function(_, e) => write!(f, "Function(<closure>, {e:?})"),
+            Signal::Constant(c) => write!(f, "Constant({c})"),
+            Signal::Step { time, before, after } => write!(f, "Step({time}, {before}, {after})"),
+            Signal::Ramp { slope, start, offset } => write!(f, "Ramp({slope}, {start}, {offset})"),
+            Signal::Sine { amplitude, frequency, phase, bias } => {
+                write!(f, "Sine({amplitude}, {frequency}, {phase}, {bias})")
+            }
+            Signal::Pulse { amplitude, period, width, delay } => write!(f, "Pulse({amplitude}, {period}, {width}, {delay})"),
+        }
+    }
+}
+
+impl Signal {
+    /// The value at `t`.
+    pub fn value(&self, t: f64) -> f64 {
+        match self {
+            Signal::Constant(c) => *c,
+            Signal::Step { time, before, after } => {
+                if t < *time {
+                    *before
+                } else {
+                    *after
+                }
+            }
+            Signal::Ramp { slope, start, offset } => offset + if t > *start { slope * (t - start) } else { 0.0 },
+            Signal::Sine { amplitude, frequency, phase, bias } => {
+                amplitude * (2.0 * std::f64::consts::PI * frequency * t + phase).sin() + bias
+            }
+            Signal::Pulse { amplitude, period, width, delay } => {
+                if t < *delay {
+                    return 0.0;
+                }
+                let tau = (t - delay).rem_euclid(*period);
+                if tau < period * width / 100.0 { *amplitude } else { 0.0 }
+            }
+            Signal::Function(f, _) => f(t),
+        }
+    }
+
+    /// Discontinuity times within (t0, t1].
+    pub fn discontinuities(&self, t0: f64, t1: f64) -> Vec<f64> {
+        let mut v = match self {
+            Signal::Step { time, .. } => vec![*time],
+            Signal::Ramp { start, .. } => vec![*start],
+            Signal::Pulse { period, width, delay, .. } if *period > 0.0 => {
+                let mut v = Vec::new();
+                let mut k = ((t0 - delay) / period).floor().max(0.0);
+                loop {
+                    let on = delay + k * period;
+                    if on > t1 {
+                        break;
+                    }
+                    v.push(on);
+                    v.push(on + period * width / 100.0);
+                    k += 1.0;
+                }
+                v
+            }
+            Signal::Function(_, e) => e.clone(),
+            _ => vec![],
+        };
+        v.retain(|t| *t > t0 && *t <= t1);
+        v
+    }
+}
+
+/// A source block: output `Y` = signal(t).
+#[derive(Clone, Debug)]
+pub struct Source {
+    signal: Signal,
+}
+
+impl Source {
+    /// A source of `signal`.
+    pub fn new(signal: Signal) -> Self {
+        Source { signal }
+    }
+}
+
+/// Port handles of a [`Source`].
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug)]
+pub struct SourcePorts {
+    /// The output.
+    pub Y: Output,
+}
+
+static SOURCE_INFO: ComponentInfo = ComponentInfo {
+    name: "Source",
+    doc: "Signal source: Y = f(t).",
+    nodes: &[],
+    inputs: &[],
+    outputs: &[SignalInfo {
+        name: "Y",
+        unit: "1",
+        var: 0,
+        doc: "Output signal.",
+    }],
+    variables: &[VarInfo {
+        name: "Y",
+        unit: "1",
+        priority: Priority::Low,
+        doc: "Output signal.",
+    }],
+    branches: &[],
+    parameters: &[],
+    relations: &[],
+    uses_fluid: false,
+    jac_y: &[(0, 0)],
+    jac_yp: &[],
+    equations_text: "r0 = Y - f(time)\n  d/d Y = 1.0\n",
+};
+
+impl Block for Source {
+    fn info(&self) -> &'static ComponentInfo {
+        &SOURCE_INFO
+    }
+    fn prepare(&mut self) -> Result<(), Vec<ParamError>> {
+        match &self.signal {
+            Signal::Pulse { period, width, .. } if !(*period > 0.0) || !(0.0..=100.0).contains(width) => {
+                Err(vec![ParamError {
+                    param: "period".into(),
+                    message: "a pulse needs period > 0 and width within 0..100 %".into(),
+                }])
+            }
+            _ => Ok(()),
+        }
+    }
+    fn start(&self, y: &mut [f64]) {
+        y[0] = self.signal.value(0.0);
+    }
+    fn residual(&self, e: &Eval, r: &mut [f64]) {
+        r[0] = e.y[0] - self.signal.value(e.t);
+    }
+    fn jacobian(&self, _e: &Eval, jy: &mut [f64], _jyp: &mut [f64]) {
+        jy[0] = 1.0;
+    }
+    fn zero_crossings(&self, _e: &Eval, _g: &mut [f64]) {}
+    fn time_events(&self, t0: f64, t1: f64) -> Vec<f64> {
+        self.signal.discontinuities(t0, t1)
+    }
+}
+
+impl Component for Source {
+    type Ports = SourcePorts;
+    fn ports(block: BlockId) -> SourcePorts {
+        SourcePorts {
+            Y: Output { block, var: 0 },
+        }
+    }
+}

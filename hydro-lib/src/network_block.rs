@@ -1,0 +1,63 @@
+//! Blocks that carry no equations but tell the network something: references,
+//! fluids, solver settings. They implement hydro-core's `Block` by hand
+//! (the DSL describes equations; these blocks have none), through one
+//! helper so that each states only its port and its role.
+
+/// Implements `Block` and `Component` for a one-port, equation-free block.
+macro_rules! network_block {
+    ($ty:ident, $ports:ident, $name:literal, $doc:literal, $domain:ident, $port:ident, $params:expr) => {
+        /// Port handles of the block.
+        #[allow(non_snake_case)]
+        #[derive(Clone, Copy, Debug)]
+        pub struct $ports {
+            /// The block's conserving port.
+            pub $port: hydro_core::component::Port<hydro_core::component::domain::$domain>,
+        }
+
+        impl hydro_core::component::Component for $ty {
+            type Ports = $ports;
+            fn ports(block: hydro_core::component::BlockId) -> $ports {
+                $ports {
+                    $port: hydro_core::component::Port::new(block, 0),
+                }
+            }
+        }
+
+        impl hydro_core::component::Block for $ty {
+            fn info(&self) -> &'static hydro_core::component::ComponentInfo {
+                static INFO: hydro_core::component::ComponentInfo = hydro_core::component::ComponentInfo {
+                    name: $name,
+                    doc: $doc,
+                    nodes: &[hydro_core::component::NodeInfo {
+                        name: stringify!($port),
+                        domain: hydro_core::component::Domain::$domain,
+                        doc: "",
+                    }],
+                    inputs: &[],
+                    outputs: &[],
+                    variables: &[],
+                    branches: &[],
+                    parameters: $params,
+                    relations: &[],
+                    uses_fluid: false,
+                    jac_y: &[],
+                    jac_yp: &[],
+                    equations_text: "",
+                };
+                &INFO
+            }
+            fn prepare(&mut self) -> Result<(), Vec<hydro_core::component::ParamError>> {
+                self.validate()
+            }
+            fn start(&self, _y: &mut [f64]) {}
+            fn residual(&self, _e: &hydro_core::component::Eval, _r: &mut [f64]) {}
+            fn jacobian(&self, _e: &hydro_core::component::Eval, _jy: &mut [f64], _jyp: &mut [f64]) {}
+            fn zero_crossings(&self, _e: &hydro_core::component::Eval, _g: &mut [f64]) {}
+            fn role(&self) -> hydro_core::component::Role {
+                self.network_role()
+            }
+        }
+    };
+}
+
+pub(crate) use network_block;

@@ -1,0 +1,5 @@
+//! Utilities.
+
+mod solver_configuration;
+
+pub use solver_configuration::{SolverConfiguration, SolverConfigurationPorts};
