@@ -1,1 +1,22 @@
-//! x
+//! hydro: acausal simulation of hydraulic, mechanical and control circuits
+//! (the SimHydraulics 1 block library, rebuilt as a compiler and a solver).
+//!
+//! This facade re-exports the crates: [`units`] (unit registry), [`core`]
+//! (runtime: circuits, solver, results), [`lib`] (the blocks) and the
+//! `component!` macro. `use hydro::prelude::*;` brings what a circuit needs.
+
+pub use hydro_core as core;
+pub use hydro_lib as lib;
+pub use hydro_macros::component;
+pub use hydro_units as units;
+
+/// What a circuit program needs.
+pub mod prelude {
+    pub use hydro_core::network::{Circuit, SimOptions, simulate};
+    pub use hydro_core::signal::{Signal, Source};
+    pub use hydro_lib::foundation::hydraulic::elements::*;
+    pub use hydro_lib::foundation::hydraulic::sensors::*;
+    pub use hydro_lib::foundation::hydraulic::sources::*;
+    pub use hydro_lib::foundation::hydraulic::utilities::*;
+    pub use hydro_lib::utilities::*;
+}

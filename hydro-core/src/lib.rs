@@ -15,3 +15,4 @@ pub mod param;
 pub mod table;
 pub mod results;
 pub mod signal;
+pub mod plot;

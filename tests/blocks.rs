@@ -1,0 +1,192 @@
+//! Block behaviour against the manual's equations evaluated by hand, bad
+//! parameters, structural errors, and every block's Jacobian against finite
+//! differences of its residual, in every mode.
+
+use hydro::core::component::{Block, Eval};
+use hydro::core::fluid::FluidProps;
+use hydro::core::network::BuildError;
+use hydro::prelude::*;
+
+fn blocks() -> Vec<Box<dyn Block>> {
+    vec![
+        Box::new(FixedOrifice::default()),
+        Box::new(LinearHydraulicResistance::default()),
+        Box::new(ConstantVolumeChamber::default()),
+        Box::new(ConstantVolumeChamber::default().spec("By length and diameter").wall("Compliant")),
+        Box::new(IdealHydraulicPressureSource::default()),
+        Box::new(IdealHydraulicPressureSensor::default()),
+    ]
+}
+
+/// A small deterministic generator (no dependency).
+fn rand(seed: &mut u64) -> f64 {
+    *seed ^= *seed << 13;
+    *seed ^= *seed >> 7;
+    *seed ^= *seed << 17;
+    (*seed % 1_000_000) as f64 / 1_000_000.0
+}
+
+#[test]
+fn every_block_jacobian_matches_finite_differences() {
+    let fluid = FluidProps::default();
+    let mut seed = 0x9e3779b97f4a7c15;
+    for mut b in blocks() {
+        b.prepare().unwrap();
+        let info = b.info();
+        let n = info.slots();
+        let nv = info.variables.len();
+        let nrel = info.relations.len();
+        for mask in 0..(1u32 << nrel) {
+            let modes: Vec<bool> = (0..nrel).map(|k| mask & (1 << k) != 0).collect();
+            for _ in 0..3 {
+                // scale: pressures ~1e6, flows ~1e-4, lengths ~1e-3
+                let y: Vec<f64> = (0..n).map(|_| 1e-3 + rand(&mut seed)).collect();
+                let yp: Vec<f64> = (0..n).map(|_| rand(&mut seed) - 0.5).collect();
+                let e = Eval { t: 0.3, y: &y, yp: &yp, modes: &modes, fluid: &fluid };
+                let mut jy = vec![0.0; info.jac_y.len()];
+                let mut jyp = vec![0.0; info.jac_yp.len()];
+                b.jacobian(&e, &mut jy, &mut jyp);
+                // scale of each row: its largest exact entry (relative check per equation)
+                let mut row_max = vec![0.0f64; nv];
+                for (pat, vals) in [(info.jac_y, &jy), (info.jac_yp, &jyp)] {
+                    for ((i, _), v) in pat.iter().zip(vals.iter()) {
+                        row_max[*i as usize] = row_max[*i as usize].max(v.abs());
+                    }
+                }
+                for (prime, pattern, vals) in [(false, info.jac_y, &jy), (true, info.jac_yp, &jyp)] {
+                    for j in 0..n {
+                        let h = 1e-6 * (1.0 + y[j].abs());
+                        let eval = |delta: f64| {
+                            let mut y2 = y.clone();
+                            let mut yp2 = yp.clone();
+                            if prime { yp2[j] += delta } else { y2[j] += delta }
+                            let e2 = Eval { t: 0.3, y: &y2, yp: &yp2, modes: &modes, fluid: &fluid };
+                            let mut r = vec![0.0; nv];
+                            b.residual(&e2, &mut r);
+                            r
+                        };
+                        let (rp, rm) = (eval(h), eval(-h));
+                        for i in 0..nv {
+                            let fd = (rp[i] - rm[i]) / (2.0 * h);
+                            let exact: f64 = pattern
+                                .iter()
+                                .zip(vals.iter())
+                                .filter(|((pi, pj), _)| *pi as usize == i && *pj as usize == j)
+                                .map(|(_, v)| *v)
+                                .sum();
+                            let tol = 1e-6 * (1.0 + row_max[i]);
+                            assert!(
+                                (fd - exact).abs() <= tol,
+                                "{}: d r{i}/d {}{} = {exact}, finite difference {fd}",
+                                info.name,
+                                if prime { "der " } else { "" },
+                                j
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn orifice_flow(p: f64) -> f64 {
+    // the manual's equations by hand, default parameters and fluid
+    let (area, cd, re_cr, rho, nu) = (1e-4, 0.7, 12.0, 850.0, 1.8e-5);
+    let dh = (4.0 * area / std::f64::consts::PI).sqrt();
+    let turbulent = cd * area * (2.0 / rho * p.abs()).sqrt() * p.signum();
+    if (turbulent * dh / (area * nu)).abs() >= re_cr {
+        turbulent
+    } else {
+        2.0 * (cd / re_cr.sqrt()).powi(2) * area * dh / (nu * rho) * p
+    }
+}
+
+fn orifice_circuit(dp: f64) -> f64 {
+    let mut c = Circuit::new();
+    let s = c.add("s", Source::new(Signal::Constant(dp)));
+    let src = c.add("src", IdealHydraulicPressureSource::default());
+    let o = c.add("orifice", FixedOrifice::default());
+    let f = c.add("fluid", CustomHydraulicFluid::default());
+    let g = c.add("g", HydraulicReference);
+    c.connect_signal(s.Y, src.S);
+    c.connect(src.P, o.A);
+    c.connect(o.B, g.A);
+    c.connect(src.T, g.A);
+    c.connect(f.A, o.A);
+    let r = simulate(c.build().unwrap(), &SimOptions { t1: 1e-3, ..SimOptions::default() }).unwrap();
+    *r.get("orifice.q").unwrap().last().unwrap()
+}
+
+#[test]
+fn fixed_orifice_flow_matches_manual_in_both_regimes() {
+    for dp in [1e5, 5e6, -2e6] {
+        let q = orifice_circuit(dp);
+        assert!((q / orifice_flow(dp) - 1.0).abs() < 1e-6, "turbulent dp {dp}: {q}");
+    }
+    // laminar: Re < 12 needs a tiny pressure drop
+    let dp = 1e-3;
+    let q = orifice_circuit(dp);
+    assert!((q / orifice_flow(dp) - 1.0).abs() < 1e-6, "laminar: {q} vs {}", orifice_flow(dp));
+}
+
+#[test]
+fn bad_parameters_are_refused_naming_block_and_parameter() {
+    let mut c = Circuit::new();
+    c.add("orifice", FixedOrifice::default().area(-1.0));
+    match c.build() {
+        Err(BuildError::Parameters { block, errors }) => {
+            assert_eq!(block, "orifice");
+            assert_eq!(errors[0].param, "area");
+        }
+        other => panic!("expected a parameter error, got {:?}", other.err()),
+    }
+    let mut c = Circuit::new();
+    c.add("orifice", FixedOrifice::default().area((1.0, "bar")));
+    let e = c.build().err().unwrap().to_string();
+    assert!(e.contains("cannot convert `bar` to `m^2`"), "{e}");
+    let mut c = Circuit::new();
+    c.add("chamber", ConstantVolumeChamber::default().spec("By weight"));
+    let e = c.build().err().unwrap().to_string();
+    assert!(e.contains("`By weight` is not an option"), "{e}");
+}
+
+#[test]
+fn structural_errors_name_the_blocks() {
+    let mut c = Circuit::new();
+    let o = c.add("orifice", FixedOrifice::default());
+    let g = c.add("g", HydraulicReference);
+    c.connect(o.A, g.A);
+    assert_eq!(c.build().err(), Some(BuildError::UnconnectedPort("orifice.B".into())));
+
+    let mut c = Circuit::new();
+    let o = c.add("orifice", FixedOrifice::default());
+    let g = c.add("g", HydraulicReference);
+    c.connect(o.A, g.A);
+    c.connect(o.B, g.A);
+    assert!(matches!(c.build(), Err(BuildError::NoFluid(_))));
+
+    let mut c = Circuit::new();
+    let src = c.add("src", IdealHydraulicPressureSource::default());
+    let g = c.add("g", HydraulicReference);
+    let f = c.add("fluid", CustomHydraulicFluid::default());
+    c.connect(src.P, g.A);
+    c.connect(src.T, g.A);
+    c.connect(f.A, g.A);
+    assert_eq!(c.build().err(), Some(BuildError::UnconnectedInput("src.S".into())));
+
+    // two pressure sources in parallel: q of each is undetermined structurally? no: p is over-determined
+    let mut c = Circuit::new();
+    let s = c.add("s", Source::new(Signal::Constant(1.0)));
+    let a = c.add("a", IdealHydraulicPressureSource::default());
+    let b = c.add("b", IdealHydraulicPressureSource::default());
+    let g = c.add("g", HydraulicReference);
+    let f = c.add("fluid", CustomHydraulicFluid::default());
+    c.connect_signal(s.Y, a.S);
+    c.connect_signal(s.Y, b.S);
+    c.connect(a.P, b.P);
+    c.connect(a.T, g.A);
+    c.connect(b.T, g.A);
+    c.connect(f.A, a.P);
+    assert!(matches!(c.build(), Err(BuildError::StructurallySingular { .. })));
+}
