@@ -58,7 +58,12 @@ pub fn run(compliant: bool, air: f64) -> Result<Results, Box<dyn Error>> {
             .kp(8.35e-13)
             .tau(0.01),
     );
-    let fluid = c.add("fluid", CustomHydraulicFluid::default().bulk_modulus(E).trapped_air(air));
+    let fluid = c.add(
+        "fluid",
+        CustomHydraulicFluid::default()
+            .bulk_modulus(E)
+            .trapped_air(air),
+    );
     let g1 = c.add("ground1", HydraulicReference);
     let g2 = c.add("ground2", HydraulicReference);
     c.connect_signal(step.Y, src.S);
@@ -82,7 +87,11 @@ pub fn run(compliant: bool, air: f64) -> Result<Results, Box<dyn Error>> {
 /// The analytic rigid, air-free chamber pressure [Pa].
 pub fn analytic(t: f64) -> f64 {
     let c = std::f64::consts::PI * D * D / 4.0 * L / E;
-    if t < T_STEP { 0.0 } else { P_S / 2.0 * (1.0 - (-2.0 * (t - T_STEP) / (R * c)).exp()) }
+    if t < T_STEP {
+        0.0
+    } else {
+        P_S / 2.0 * (1.0 - (-2.0 * (t - T_STEP) / (R * c)).exp())
+    }
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
@@ -122,7 +131,11 @@ fn main() -> Result<(), Box<dyn Error>> {
         y: &exact,
     }];
     for ((label, _), s) in runs.iter().zip(&series) {
-        curves.push(Series { label, x: &time, y: s });
+        curves.push(Series {
+            label,
+            x: &time,
+            y: s,
+        });
     }
     plot(
         Path::new("out/constant_chamber_test_rig.png"),
@@ -135,9 +148,15 @@ fn main() -> Result<(), Box<dyn Error>> {
     )?;
     let last = time.len() - 1;
     println!("Constant Volume Chamber Test Rig: 0 -> 5 MPa step at t = {T_STEP} s");
-    println!("  analytic (rigid, no air): p(0.5 s) = {:.4} MPa", exact[last]);
+    println!(
+        "  analytic (rigid, no air): p(0.5 s) = {:.4} MPa",
+        exact[last]
+    );
     for ((label, r), s) in runs.iter().zip(&series) {
-        println!("  {label:<22} p(0.5 s) = {:.4} MPa  ({} steps)", s[last], r.stats.steps);
+        println!(
+            "  {label:<22} p(0.5 s) = {:.4} MPa  ({} steps)",
+            s[last], r.stats.steps
+        );
     }
     println!("wrote out/constant_chamber_test_rig.csv and out/constant_chamber_test_rig.png");
     Ok(())

@@ -12,7 +12,11 @@ fn blocks() -> Vec<Box<dyn Block>> {
         Box::new(FixedOrifice::default()),
         Box::new(LinearHydraulicResistance::default()),
         Box::new(ConstantVolumeChamber::default()),
-        Box::new(ConstantVolumeChamber::default().spec("By length and diameter").wall("Compliant")),
+        Box::new(
+            ConstantVolumeChamber::default()
+                .spec("By length and diameter")
+                .wall("Compliant"),
+        ),
         Box::new(IdealHydraulicPressureSource::default()),
         Box::new(IdealHydraulicPressureSensor::default()),
     ]
@@ -42,7 +46,13 @@ fn every_block_jacobian_matches_finite_differences() {
                 // scale: pressures ~1e6, flows ~1e-4, lengths ~1e-3
                 let y: Vec<f64> = (0..n).map(|_| 1e-3 + rand(&mut seed)).collect();
                 let yp: Vec<f64> = (0..n).map(|_| rand(&mut seed) - 0.5).collect();
-                let e = Eval { t: 0.3, y: &y, yp: &yp, modes: &modes, fluid: &fluid };
+                let e = Eval {
+                    t: 0.3,
+                    y: &y,
+                    yp: &yp,
+                    modes: &modes,
+                    fluid: &fluid,
+                };
                 let mut jy = vec![0.0; info.jac_y.len()];
                 let mut jyp = vec![0.0; info.jac_yp.len()];
                 b.jacobian(&e, &mut jy, &mut jyp);
@@ -53,14 +63,25 @@ fn every_block_jacobian_matches_finite_differences() {
                         row_max[*i as usize] = row_max[*i as usize].max(v.abs());
                     }
                 }
-                for (prime, pattern, vals) in [(false, info.jac_y, &jy), (true, info.jac_yp, &jyp)] {
+                for (prime, pattern, vals) in [(false, info.jac_y, &jy), (true, info.jac_yp, &jyp)]
+                {
                     for j in 0..n {
                         let h = 1e-6 * (1.0 + y[j].abs());
                         let eval = |delta: f64| {
                             let mut y2 = y.clone();
                             let mut yp2 = yp.clone();
-                            if prime { yp2[j] += delta } else { y2[j] += delta }
-                            let e2 = Eval { t: 0.3, y: &y2, yp: &yp2, modes: &modes, fluid: &fluid };
+                            if prime {
+                                yp2[j] += delta
+                            } else {
+                                y2[j] += delta
+                            }
+                            let e2 = Eval {
+                                t: 0.3,
+                                y: &y2,
+                                yp: &yp2,
+                                modes: &modes,
+                                fluid: &fluid,
+                            };
                             let mut r = vec![0.0; nv];
                             b.residual(&e2, &mut r);
                             r
@@ -114,7 +135,14 @@ fn orifice_circuit(dp: f64) -> f64 {
     c.connect(o.B, g.A);
     c.connect(src.T, g.A);
     c.connect(f.A, o.A);
-    let r = simulate(c.build().unwrap(), &SimOptions { t1: 1e-3, ..SimOptions::default() }).unwrap();
+    let r = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 1e-3,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
     *r.get("orifice.q").unwrap().last().unwrap()
 }
 
@@ -122,12 +150,19 @@ fn orifice_circuit(dp: f64) -> f64 {
 fn fixed_orifice_flow_matches_manual_in_both_regimes() {
     for dp in [1e5, 5e6, -2e6] {
         let q = orifice_circuit(dp);
-        assert!((q / orifice_flow(dp) - 1.0).abs() < 1e-6, "turbulent dp {dp}: {q}");
+        assert!(
+            (q / orifice_flow(dp) - 1.0).abs() < 1e-6,
+            "turbulent dp {dp}: {q}"
+        );
     }
     // laminar: Re < 12 needs a tiny pressure drop
     let dp = 1e-3;
     let q = orifice_circuit(dp);
-    assert!((q / orifice_flow(dp) - 1.0).abs() < 1e-6, "laminar: {q} vs {}", orifice_flow(dp));
+    assert!(
+        (q / orifice_flow(dp) - 1.0).abs() < 1e-6,
+        "laminar: {q} vs {}",
+        orifice_flow(dp)
+    );
 }
 
 #[test]
@@ -146,7 +181,10 @@ fn bad_parameters_are_refused_naming_block_and_parameter() {
     let e = c.build().err().unwrap().to_string();
     assert!(e.contains("cannot convert `bar` to `m^2`"), "{e}");
     let mut c = Circuit::new();
-    c.add("chamber", ConstantVolumeChamber::default().spec("By weight"));
+    c.add(
+        "chamber",
+        ConstantVolumeChamber::default().spec("By weight"),
+    );
     let e = c.build().err().unwrap().to_string();
     assert!(e.contains("`By weight` is not an option"), "{e}");
 }
@@ -157,7 +195,10 @@ fn structural_errors_name_the_blocks() {
     let o = c.add("orifice", FixedOrifice::default());
     let g = c.add("g", HydraulicReference);
     c.connect(o.A, g.A);
-    assert_eq!(c.build().err(), Some(BuildError::UnconnectedPort("orifice.B".into())));
+    assert_eq!(
+        c.build().err(),
+        Some(BuildError::UnconnectedPort("orifice.B".into()))
+    );
 
     let mut c = Circuit::new();
     let o = c.add("orifice", FixedOrifice::default());
@@ -173,7 +214,10 @@ fn structural_errors_name_the_blocks() {
     c.connect(src.P, g.A);
     c.connect(src.T, g.A);
     c.connect(f.A, g.A);
-    assert_eq!(c.build().err(), Some(BuildError::UnconnectedInput("src.S".into())));
+    assert_eq!(
+        c.build().err(),
+        Some(BuildError::UnconnectedInput("src.S".into()))
+    );
 
     // two pressure sources in parallel: q of each is undetermined structurally? no: p is over-determined
     let mut c = Circuit::new();
@@ -188,5 +232,8 @@ fn structural_errors_name_the_blocks() {
     c.connect(a.T, g.A);
     c.connect(b.T, g.A);
     c.connect(f.A, a.P);
-    assert!(matches!(c.build(), Err(BuildError::StructurallySingular { .. })));
+    assert!(matches!(
+        c.build(),
+        Err(BuildError::StructurallySingular { .. })
+    ));
 }

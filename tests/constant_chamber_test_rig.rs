@@ -21,7 +21,10 @@ fn entrained_air_slows_the_pressure_rise() {
     let stiff = rig::run(false, 0.0).unwrap();
     let soft = rig::run(false, 0.005).unwrap();
     let k = stiff.time.iter().position(|t| *t >= 0.05).unwrap();
-    let (a, b) = (stiff.get("chamber.p").unwrap()[k], soft.get("chamber.p").unwrap()[k]);
+    let (a, b) = (
+        stiff.get("chamber.p").unwrap()[k],
+        soft.get("chamber.p").unwrap()[k],
+    );
     assert!(b < 0.5 * a, "air {b} vs rigid {a}");
     // both reach the divider value p_s/2 in the end
     let last = stiff.time.len() - 1;

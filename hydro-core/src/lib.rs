@@ -5,14 +5,14 @@
 //! macro crate: the `component!` compiler emits code against the contract in
 //! [`component`], and everything here runs that code.
 
-pub mod dae;
-pub mod test_models;
 pub mod component;
+pub mod dae;
 pub mod fluid;
-pub mod network;
 pub mod math;
+pub mod network;
 pub mod param;
-pub mod table;
+pub mod plot;
 pub mod results;
 pub mod signal;
-pub mod plot;
+pub mod table;
+pub mod test_models;

@@ -33,7 +33,11 @@ impl Quantity {
     pub fn to_si(&self, param_unit: &str) -> Result<f64, String> {
         let (f, o) = factor(self.unit.as_deref(), param_unit)?;
         let v = self.value * f + o;
-        if v.is_finite() { Ok(v) } else { Err(format!("value {v} is not finite")) }
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(format!("value {v} is not finite"))
+        }
     }
 }
 
@@ -115,7 +119,11 @@ impl Rows {
     /// The rows in SI.
     pub fn to_si(&self, param_unit: &str) -> Result<Vec<Vec<f64>>, String> {
         let (f, o) = factor(self.unit.as_deref(), param_unit)?;
-        Ok(self.rows.iter().map(|r| r.iter().map(|v| v * f + o).collect()).collect())
+        Ok(self
+            .rows
+            .iter()
+            .map(|r| r.iter().map(|v| v * f + o).collect())
+            .collect())
     }
 }
 

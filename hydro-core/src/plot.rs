@@ -39,7 +39,11 @@ pub struct Panel<'a> {
 }
 
 fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = v.filter(|x| x.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+    let (lo, hi) = v
+        .filter(|x| x.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
     if !lo.is_finite() {
         return (0.0, 1.0);
     }
@@ -50,7 +54,10 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, panels: &[Panel]) -> Result<(), String>
+fn draw<DB: DrawingBackend>(
+    root: DrawingArea<DB, plotters::coord::Shift>,
+    panels: &[Panel],
+) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
@@ -77,10 +84,15 @@ where
         for (k, s) in p.series.iter().enumerate() {
             let c = colors[k % colors.len()];
             chart
-                .draw_series(LineSeries::new(s.x.iter().copied().zip(s.y.iter().copied()), c.stroke_width(2)))
+                .draw_series(LineSeries::new(
+                    s.x.iter().copied().zip(s.y.iter().copied()),
+                    c.stroke_width(2),
+                ))
                 .map_err(|e| e.to_string())?
                 .label(s.label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                });
         }
         chart
             .configure_series_labels()
@@ -100,6 +112,9 @@ pub fn plot(path: &Path, panels: &[Panel]) -> Result<(), String> {
     if path.extension().is_some_and(|e| e == "svg") {
         draw(SVGBackend::new(path, (900, h)).into_drawing_area(), panels)
     } else {
-        draw(BitMapBackend::new(path, (900, h)).into_drawing_area(), panels)
+        draw(
+            BitMapBackend::new(path, (900, h)).into_drawing_area(),
+            panels,
+        )
     }
 }

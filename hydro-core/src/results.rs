@@ -47,15 +47,20 @@ impl Results {
         if let Some(i) = self.names.iter().position(|n| n == name) {
             return Some(self.data[i].clone());
         }
-        self.aliases.iter().find(|(n, _)| n == name).map(|(_, u)| match u {
-            Some(i) => self.data[*i].clone(),
-            None => vec![0.0; self.time.len()],
-        })
+        self.aliases
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, u)| match u {
+                Some(i) => self.data[*i].clone(),
+                None => vec![0.0; self.time.len()],
+            })
     }
 
     /// The series of `name` converted to `unit`.
     pub fn get_in(&self, name: &str, unit: &str) -> Result<Vec<f64>, String> {
-        let v = self.get(name).ok_or_else(|| format!("no signal `{name}`"))?;
+        let v = self
+            .get(name)
+            .ok_or_else(|| format!("no signal `{name}`"))?;
         let si = self.unit_of(name).unwrap_or("1");
         let reg = hydro_units::default_registry();
         let from = reg.parse(si).map_err(|e| e.to_string())?;

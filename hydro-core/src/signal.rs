@@ -7,7 +7,8 @@
 use std::sync::Arc;
 
 use crate::component::{
-    Block, BlockId, Component, ComponentInfo, Eval, Output, ParamError, Priority, SignalInfo, VarInfo,
+    Block, BlockId, Component, ComponentInfo, Eval, Output, ParamError, Priority, SignalInfo,
+    VarInfo,
 };
 
 /// A time function.
@@ -64,12 +65,30 @@ impl std::fmt::Debug for Signal {
         match self {
             Signal::Function(_, e) => write!(f, "Function(<closure>, {e:?})"),
             Signal::Constant(c) => write!(f, "Constant({c})"),
-            Signal::Step { time, before, after } => write!(f, "Step({time}, {before}, {after})"),
-            Signal::Ramp { slope, start, offset } => write!(f, "Ramp({slope}, {start}, {offset})"),
-            Signal::Sine { amplitude, frequency, phase, bias } => {
+            Signal::Step {
+                time,
+                before,
+                after,
+            } => write!(f, "Step({time}, {before}, {after})"),
+            Signal::Ramp {
+                slope,
+                start,
+                offset,
+            } => write!(f, "Ramp({slope}, {start}, {offset})"),
+            Signal::Sine {
+                amplitude,
+                frequency,
+                phase,
+                bias,
+            } => {
                 write!(f, "Sine({amplitude}, {frequency}, {phase}, {bias})")
             }
-            Signal::Pulse { amplitude, period, width, delay } => write!(f, "Pulse({amplitude}, {period}, {width}, {delay})"),
+            Signal::Pulse {
+                amplitude,
+                period,
+                width,
+                delay,
+            } => write!(f, "Pulse({amplitude}, {period}, {width}, {delay})"),
         }
     }
 }
@@ -79,23 +98,43 @@ impl Signal {
     pub fn value(&self, t: f64) -> f64 {
         match self {
             Signal::Constant(c) => *c,
-            Signal::Step { time, before, after } => {
+            Signal::Step {
+                time,
+                before,
+                after,
+            } => {
                 if t < *time {
                     *before
                 } else {
                     *after
                 }
             }
-            Signal::Ramp { slope, start, offset } => offset + if t > *start { slope * (t - start) } else { 0.0 },
-            Signal::Sine { amplitude, frequency, phase, bias } => {
-                amplitude * (2.0 * std::f64::consts::PI * frequency * t + phase).sin() + bias
-            }
-            Signal::Pulse { amplitude, period, width, delay } => {
+            Signal::Ramp {
+                slope,
+                start,
+                offset,
+            } => offset + if t > *start { slope * (t - start) } else { 0.0 },
+            Signal::Sine {
+                amplitude,
+                frequency,
+                phase,
+                bias,
+            } => amplitude * (2.0 * std::f64::consts::PI * frequency * t + phase).sin() + bias,
+            Signal::Pulse {
+                amplitude,
+                period,
+                width,
+                delay,
+            } => {
                 if t < *delay {
                     return 0.0;
                 }
                 let tau = (t - delay).rem_euclid(*period);
-                if tau < period * width / 100.0 { *amplitude } else { 0.0 }
+                if tau < period * width / 100.0 {
+                    *amplitude
+                } else {
+                    0.0
+                }
             }
             Signal::Function(f, _) => f(t),
         }
@@ -106,7 +145,12 @@ impl Signal {
         let mut v = match self {
             Signal::Step { time, .. } => vec![*time],
             Signal::Ramp { start, .. } => vec![*start],
-            Signal::Pulse { period, width, delay, .. } if *period > 0.0 => {
+            Signal::Pulse {
+                period,
+                width,
+                delay,
+                ..
+            } if *period > 0.0 => {
                 let mut v = Vec::new();
                 let mut k = ((t0 - delay) / period).floor().max(0.0);
                 loop {
@@ -181,7 +225,9 @@ impl Block for Source {
     }
     fn prepare(&mut self) -> Result<(), Vec<ParamError>> {
         match &self.signal {
-            Signal::Pulse { period, width, .. } if !(*period > 0.0) || !(0.0..=100.0).contains(width) => {
+            Signal::Pulse { period, width, .. }
+                if period.is_nan() || *period <= 0.0 || !(0.0..=100.0).contains(width) =>
+            {
                 Err(vec![ParamError {
                     param: "period".into(),
                     message: "a pulse needs period > 0 and width within 0..100 %".into(),

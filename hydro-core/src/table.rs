@@ -41,7 +41,9 @@ impl Method {
             "Linear" => Ok(Method::Linear),
             "Cubic" => Ok(Method::Cubic),
             "Spline" => Ok(Method::Spline),
-            _ => Err(format!("unknown interpolation method `{s}`; options are \"Linear\", \"Cubic\", \"Spline\"")),
+            _ => Err(format!(
+                "unknown interpolation method `{s}`; options are \"Linear\", \"Cubic\", \"Spline\""
+            )),
         }
     }
 }
@@ -76,11 +78,18 @@ pub struct Curve {
 
 fn validate(x: &[f64], y: &[f64], method: Method) -> Result<(), String> {
     if x.len() != y.len() {
-        return Err(format!("{} breakpoints but {} table values", x.len(), y.len()));
+        return Err(format!(
+            "{} breakpoints but {} table values",
+            x.len(),
+            y.len()
+        ));
     }
     let need = if method == Method::Spline { 3 } else { 2 };
     if x.len() < need {
-        return Err(format!("at least {need} points are needed, found {}", x.len()));
+        return Err(format!(
+            "at least {need} points are needed, found {}",
+            x.len()
+        ));
     }
     if x.iter().chain(y).any(|v| !v.is_finite()) {
         return Err("table values must be finite".into());
@@ -150,7 +159,12 @@ fn spline_slopes(h: &[f64], d: &[f64]) -> Vec<f64> {
 
 impl Curve {
     /// Builds the interpolant of (x, y).
-    pub fn new(x: &[f64], y: &[f64], method: Method, extrapolation: Extrapolation) -> Result<Curve, String> {
+    pub fn new(
+        x: &[f64],
+        y: &[f64],
+        method: Method,
+        extrapolation: Extrapolation,
+    ) -> Result<Curve, String> {
         validate(x, y, method)?;
         let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
         let d: Vec<f64> = (0..h.len()).map(|k| (y[k + 1] - y[k]) / h[k]).collect();
@@ -176,7 +190,9 @@ impl Curve {
             let (k, xe) = if x < x0 { (0, x0) } else { (n - 2, xn) };
             let ye = if x < x0 { self.y[0] } else { self.y[n - 1] };
             let slope = match self.extrapolation {
-                Extrapolation::FromLastTwoPoints => (self.y[k + 1] - self.y[k]) / (self.x[k + 1] - self.x[k]),
+                Extrapolation::FromLastTwoPoints => {
+                    (self.y[k + 1] - self.y[k]) / (self.x[k + 1] - self.x[k])
+                }
                 Extrapolation::FromLastPoint => 0.0,
             };
             return match order {
@@ -185,7 +201,11 @@ impl Curve {
                 _ => 0.0,
             };
         }
-        let k = self.x.partition_point(|v| *v <= x).saturating_sub(1).min(n - 2);
+        let k = self
+            .x
+            .partition_point(|v| *v <= x)
+            .saturating_sub(1)
+            .min(n - 2);
         let h = self.x[k + 1] - self.x[k];
         let t = x - self.x[k];
         let d = (self.y[k + 1] - self.y[k]) / h;
@@ -197,7 +217,12 @@ impl Curve {
             };
         }
         let (m0, m1) = (self.m[k], self.m[k + 1]);
-        let c = [self.y[k], m0, (3.0 * d - 2.0 * m0 - m1) / h, (m0 + m1 - 2.0 * d) / (h * h)];
+        let c = [
+            self.y[k],
+            m0,
+            (3.0 * d - 2.0 * m0 - m1) / h,
+            (m0 + m1 - 2.0 * d) / (h * h),
+        ];
         match order {
             0 => c[0] + t * (c[1] + t * (c[2] + t * c[3])),
             1 => c[1] + t * (2.0 * c[2] + 3.0 * t * c[3]),
@@ -238,7 +263,13 @@ impl Table {
     }
 
     /// A 2D table: `z[i][j]` is the value at (x[i], y[j]).
-    pub fn new2(x: &[f64], y: &[f64], z: &[Vec<f64>], method: &str, extrapolation: &str) -> Result<Table, String> {
+    pub fn new2(
+        x: &[f64],
+        y: &[f64],
+        z: &[Vec<f64>],
+        method: &str,
+        extrapolation: &str,
+    ) -> Result<Table, String> {
         let method = Method::from_name(method)?;
         let extrapolation = Extrapolation::from_name(extrapolation)?;
         if z.len() != x.len() || z.iter().any(|r| r.len() != y.len()) {

@@ -1,4 +1,5 @@
 //! The solver against SUNDIALS IDA's published anchors (project notes, §3).
+#![allow(clippy::excessive_precision)] // published reference values, kept as printed
 
 use hydro_core::dae::{Ida, InitMode, Options, StepOutcome, linalg::Choice};
 use hydro_core::test_models::{Heat2d, Roberts};

@@ -25,25 +25,26 @@ macro_rules! network_block {
 
         impl hydro_core::component::Block for $ty {
             fn info(&self) -> &'static hydro_core::component::ComponentInfo {
-                static INFO: hydro_core::component::ComponentInfo = hydro_core::component::ComponentInfo {
-                    name: $name,
-                    doc: $doc,
-                    nodes: &[hydro_core::component::NodeInfo {
-                        name: stringify!($port),
-                        domain: hydro_core::component::Domain::$domain,
-                        doc: "",
-                    }],
-                    inputs: &[],
-                    outputs: &[],
-                    variables: &[],
-                    branches: &[],
-                    parameters: $params,
-                    relations: &[],
-                    uses_fluid: false,
-                    jac_y: &[],
-                    jac_yp: &[],
-                    equations_text: "",
-                };
+                static INFO: hydro_core::component::ComponentInfo =
+                    hydro_core::component::ComponentInfo {
+                        name: $name,
+                        doc: $doc,
+                        nodes: &[hydro_core::component::NodeInfo {
+                            name: stringify!($port),
+                            domain: hydro_core::component::Domain::$domain,
+                            doc: "",
+                        }],
+                        inputs: &[],
+                        outputs: &[],
+                        variables: &[],
+                        branches: &[],
+                        parameters: $params,
+                        relations: &[],
+                        uses_fluid: false,
+                        jac_y: &[],
+                        jac_yp: &[],
+                        equations_text: "",
+                    };
                 &INFO
             }
             fn prepare(&mut self) -> Result<(), Vec<hydro_core::component::ParamError>> {
@@ -51,7 +52,13 @@ macro_rules! network_block {
             }
             fn start(&self, _y: &mut [f64]) {}
             fn residual(&self, _e: &hydro_core::component::Eval, _r: &mut [f64]) {}
-            fn jacobian(&self, _e: &hydro_core::component::Eval, _jy: &mut [f64], _jyp: &mut [f64]) {}
+            fn jacobian(
+                &self,
+                _e: &hydro_core::component::Eval,
+                _jy: &mut [f64],
+                _jyp: &mut [f64],
+            ) {
+            }
             fn zero_crossings(&self, _e: &hydro_core::component::Eval, _g: &mut [f64]) {}
             fn role(&self) -> hydro_core::component::Role {
                 self.network_role()

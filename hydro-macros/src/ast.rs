@@ -49,11 +49,20 @@ pub(crate) enum ParamKind {
     /// `int 10`
     Integer { value: i64 },
     /// `"By volume" in ["By volume", "By length and diameter"]`
-    Enum { default: LitStr, options: Vec<LitStr> },
+    Enum {
+        default: LitStr,
+        options: Vec<LitStr>,
+    },
     /// `[0.0, 1.0] "m"`
-    Vector { values: Vec<f64>, unit: Option<LitStr> },
+    Vector {
+        values: Vec<f64>,
+        unit: Option<LitStr>,
+    },
     /// `[[1.0, 2.0], [3.0, 4.0]] "Pa"`
-    Matrix { rows: Vec<Vec<f64>>, unit: Option<LitStr> },
+    Matrix {
+        rows: Vec<Vec<f64>>,
+        unit: Option<LitStr>,
+    },
 }
 
 /// `q: 0.0 "m^3/s" high`
@@ -74,8 +83,16 @@ pub(crate) struct BranchDecl {
 
 /// An equation or an equation-level `if`.
 pub(crate) enum Equation {
-    Eq { lhs: Expr, rhs: Expr, span: Span },
-    If { arms: Vec<(Expr, Vec<Equation>)>, otherwise: Vec<Equation>, span: Span },
+    Eq {
+        lhs: Expr,
+        rhs: Expr,
+        span: Span,
+    },
+    If {
+        arms: Vec<(Expr, Vec<Equation>)>,
+        otherwise: Vec<Equation>,
+        span: Span,
+    },
 }
 
 /// Binary operators, with `^` as power.
@@ -116,7 +133,11 @@ impl Expr {
     /// The span of the smallest token that stands for the expression.
     pub fn span(&self) -> Span {
         match self {
-            Expr::Num(_, s) | Expr::Neg(_, s) | Expr::Not(_, s) | Expr::Binary(_, _, _, s) | Expr::If(_, _, _, s) => *s,
+            Expr::Num(_, s)
+            | Expr::Neg(_, s)
+            | Expr::Not(_, s)
+            | Expr::Binary(_, _, _, s)
+            | Expr::If(_, _, _, s) => *s,
             Expr::Str(l) => l.span(),
             Expr::Name(i) | Expr::Call(i, _) => i.span(),
             Expr::Port(n, _) => n.span(),

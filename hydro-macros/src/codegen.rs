@@ -222,7 +222,12 @@ fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error>
         Expr::Name(n) => match def.params.iter().find(|p| p.name == *n).map(|p| &p.kind) {
             Some(ParamKind::Scalar { .. }) => quote!(self.#n),
             Some(ParamKind::Integer { .. }) => quote!((self.#n as f64)),
-            _ => return Err(syn::Error::new(n.span(), format!("`{n}` is not a scalar parameter"))),
+            _ => {
+                return Err(syn::Error::new(
+                    n.span(),
+                    format!("`{n}` is not a scalar parameter"),
+                ));
+            }
         },
         Expr::Neg(x, _) => {
             let x = rec(x)?;
@@ -255,7 +260,10 @@ fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error>
             let vec_arg = |i: usize| -> Result<&Ident, syn::Error> {
                 match args.get(i) {
                     Some(Expr::Name(n)) if def.params.iter().any(|p| p.name == *n) => Ok(n),
-                    _ => Err(syn::Error::new(f.span(), format!("`{f}` takes a vector or matrix parameter"))),
+                    _ => Err(syn::Error::new(
+                        f.span(),
+                        format!("`{f}` takes a vector or matrix parameter"),
+                    )),
                 }
             };
             match f.to_string().as_str() {
@@ -279,12 +287,19 @@ fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error>
                 _ => {
                     return Err(syn::Error::new(
                         f.span(),
-                        format!("unknown check function `{f}`; expected one of: len, rows, cols, increasing, abs, sqrt"),
+                        format!(
+                            "unknown check function `{f}`; expected one of: len, rows, cols, increasing, abs, sqrt"
+                        ),
                     ));
                 }
             }
         }
-        other => return Err(syn::Error::new(other.span(), "unsupported expression in a check")),
+        other => {
+            return Err(syn::Error::new(
+                other.span(),
+                "unsupported expression in a check",
+            ));
+        }
     })
 }
 
@@ -302,10 +317,14 @@ fn choice_tokens(def: &ComponentDef, c: &Choice) -> TokenStream {
     match c {
         Choice::Fixed(s) => quote!(#s),
         Choice::Param(n) => {
-            let opts = def.params.iter().find(|p| p.name == *n).and_then(|p| match &p.kind {
-                ParamKind::Enum { options, .. } => Some(options.clone()),
-                _ => None,
-            });
+            let opts = def
+                .params
+                .iter()
+                .find(|p| p.name == *n)
+                .and_then(|p| match &p.kind {
+                    ParamKind::Enum { options, .. } => Some(options.clone()),
+                    _ => None,
+                });
             let opts = opts.unwrap_or_default();
             quote!([#(#opts),*][self.#n])
         }
@@ -317,14 +336,23 @@ fn equations_text(m: &Model, arena: &Arena, jac: &[(usize, usize, bool, Id)]) ->
     let mut s = String::new();
     let _ = writeln!(s, "slots: {}", m.names.slots.join(", "));
     for (k, (g, rel)) in m.relations.iter().enumerate() {
-        let _ = writeln!(s, "mode{k}: {} {} 0", print(arena, *g, &m.names), rel.symbol());
+        let _ = writeln!(
+            s,
+            "mode{k}: {} {} 0",
+            print(arena, *g, &m.names),
+            rel.symbol()
+        );
     }
     for (i, r) in m.residuals.iter().enumerate() {
         let _ = writeln!(s, "r{i} = {}", print(arena, *r, &m.names));
         for (eq, slot, prime, d) in jac {
             if *eq == i {
                 let v = &m.names.slots[*slot];
-                let v = if *prime { format!("der({v})") } else { v.clone() };
+                let v = if *prime {
+                    format!("der({v})")
+                } else {
+                    v.clone()
+                };
                 let _ = writeln!(s, "  d/d {v} = {}", print(arena, *d, &m.names));
             }
         }
@@ -341,7 +369,11 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
     for (i, r) in model.residuals.clone().into_iter().enumerate() {
         for j in 0..n_slots {
             for prime in [false, true] {
-                let v = if prime { Var::Yp(j as u32) } else { Var::Y(j as u32) };
+                let v = if prime {
+                    Var::Yp(j as u32)
+                } else {
+                    Var::Y(j as u32)
+                };
                 let d = differ.d(&mut model.arena, r, v);
                 if !model.arena.is_zero(d) {
                     jac.push((i, j, prime, d));
@@ -409,7 +441,10 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                 format!("{value}"),
             ),
             ParamKind::Enum { default, options } => {
-                let idx = options.iter().position(|o| o.value() == default.value()).unwrap_or(0);
+                let idx = options
+                    .iter()
+                    .position(|o| o.value() == default.value())
+                    .unwrap_or(0);
                 (
                     quote!(usize),
                     quote!(#idx),
@@ -449,8 +484,10 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                 )
             }
             ParamKind::Matrix { rows, .. } => {
-                let rs: Vec<Vec<TokenStream>> =
-                    rows.iter().map(|r| r.iter().map(|v| lit(unit.to_si(*v))).collect()).collect();
+                let rs: Vec<Vec<TokenStream>> = rows
+                    .iter()
+                    .map(|r| r.iter().map(|v| lit(unit.to_si(*v))).collect())
+                    .collect();
                 let rows_vec = rs.iter().map(|r| quote!(vec![#(#r),*]));
                 let rows_ref = rs.iter().map(|r| quote!(&[#(#r),*]));
                 (
@@ -471,7 +508,10 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
             }
         };
         let full_doc = format!("{pdoc}\n\nDefault: {shown}. Stored in SI ({si_unit}).");
-        let setter_doc = format!("Sets `{ps}` ({}); see the field.", pdoc.lines().next().unwrap_or(""));
+        let setter_doc = format!(
+            "Sets `{ps}` ({}); see the field.",
+            pdoc.lines().next().unwrap_or("")
+        );
         fields.push(quote!(#[doc = #full_doc] pub #pn: #ty,));
         defaults.push(quote!(#pn: #default,));
         setters.push(quote!(#[doc = #setter_doc] #setter));
@@ -491,7 +531,14 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
     for (c, src) in &def.checks {
         let t = check_tokens(def, c)?;
         let param = first_param(def, c).unwrap_or_default();
-        let pid = format_ident!("{}", if param.is_empty() { "errors".to_string() } else { param.clone() });
+        let pid = format_ident!(
+            "{}",
+            if param.is_empty() {
+                "errors".to_string()
+            } else {
+                param.clone()
+            }
+        );
         let msg = format!("must satisfy `{src}`");
         checks.push(quote! {
             if !(#t) {
@@ -535,7 +582,8 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         let doc = doc_text(&n.docs);
         quote!(::hydro_core::component::NodeInfo { name: #s, domain: ::hydro_core::component::Domain::#d, doc: #doc })
     });
-    let unit_of = |u: &Option<syn::LitStr>| u.as_ref().map(|l| l.value()).unwrap_or_else(|| "1".into());
+    let unit_of =
+        |u: &Option<syn::LitStr>| u.as_ref().map(|l| l.value()).unwrap_or_else(|| "1".into());
     let inputs = def.inputs.iter().map(|s| {
         let (n, u, d) = (s.name.to_string(), unit_of(&s.unit), doc_text(&s.docs));
         quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: 0, doc: #d })
@@ -617,7 +665,11 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
             Some("w") => quote!(Rotational),
             _ => quote!(Hydraulic),
         };
-        let doc = format!("Conserving port `{pn}` ({}). {}", n.domain, doc_text(&n.docs));
+        let doc = format!(
+            "Conserving port `{pn}` ({}). {}",
+            n.domain,
+            doc_text(&n.docs)
+        );
         port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Port<::hydro_core::component::domain::#d>,));
         port_inits.push(quote!(#pn: ::hydro_core::component::Port::new(block, #k),));
     }
@@ -635,8 +687,16 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         port_inits.push(quote!(#pn: ::hydro_core::component::Output { block, var: #var },));
     }
     let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
-    let unused_e = if m.relations.is_empty() { quote!(let _ = e;) } else { quote!() };
-    let unused_start = if m.starts.is_empty() { quote!(let _ = y;) } else { quote!() };
+    let unused_e = if m.relations.is_empty() {
+        quote!(let _ = e;)
+    } else {
+        quote!()
+    };
+    let unused_start = if m.starts.is_empty() {
+        quote!(let _ = y;)
+    } else {
+        quote!()
+    };
 
     Ok(quote! {
         #[doc = #doc]

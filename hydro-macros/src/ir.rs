@@ -57,9 +57,11 @@ impl Func {
 
     pub fn from_name(s: &str) -> Option<Func> {
         use Func::*;
-        [Sqrt, Exp, Log, Log10, Sin, Cos, Tan, Asin, Acos, Atan, Sinh, Cosh, Tanh, Abs, Sign]
-            .into_iter()
-            .find(|f| f.name() == s)
+        [
+            Sqrt, Exp, Log, Log10, Sin, Cos, Tan, Asin, Acos, Atan, Sinh, Cosh, Tanh, Abs, Sign,
+        ]
+        .into_iter()
+        .find(|f| f.name() == s)
     }
 
     pub fn apply(self, x: f64) -> f64 {
@@ -264,9 +266,15 @@ impl Arena {
 /// Children of a node (condition operands included).
 pub(crate) fn children(n: &Node) -> Vec<Id> {
     match n {
-        Node::Num(_) | Node::Param(_) | Node::Fluid(_) | Node::Time | Node::Y(_) | Node::Yp(_) => vec![],
+        Node::Num(_) | Node::Param(_) | Node::Fluid(_) | Node::Time | Node::Y(_) | Node::Yp(_) => {
+            vec![]
+        }
         Node::Neg(a) | Node::F1(_, a) | Node::Table1(_, a, _) => vec![*a],
-        Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) | Node::Pow(a, b) | Node::Atan2(a, b) => vec![*a, *b],
+        Node::Add(a, b)
+        | Node::Mul(a, b)
+        | Node::Div(a, b)
+        | Node::Pow(a, b)
+        | Node::Atan2(a, b) => vec![*a, *b],
         Node::Table2(_, a, b, _, _) => vec![*a, *b],
         Node::Le(a, b, x, y) => vec![*a, *b, *x, *y],
         Node::Select(c, a, b) => {
@@ -459,7 +467,12 @@ fn write_node(a: &Arena, id: Id, names: &Names, outer: u8, s: &mut String) {
             s.push(')');
         }
         Node::Table1(t, x, d) => {
-            let _ = write!(s, "{}{}(", names.tables[*t as usize], "'".repeat(*d as usize));
+            let _ = write!(
+                s,
+                "{}{}(",
+                names.tables[*t as usize],
+                "'".repeat(*d as usize)
+            );
             w(*x, 0, s);
             s.push(')');
         }
@@ -502,7 +515,11 @@ pub(crate) fn write_cond(a: &Arena, c: &Cond, names: &Names, s: &mut String) {
         Cond::And(x, y) | Cond::Or(x, y) => {
             s.push('(');
             write_cond(a, x, names, s);
-            s.push_str(if matches!(c, Cond::And(..)) { " && " } else { " || " });
+            s.push_str(if matches!(c, Cond::And(..)) {
+                " && "
+            } else {
+                " || "
+            });
             write_cond(a, y, names, s);
             s.push(')');
         }

@@ -95,7 +95,9 @@ fn dim_of(d: &Dim) -> String {
     }
 }
 
-pub(crate) fn domain_vars(domain: &str) -> Option<(&'static str, &'static str, &'static str, &'static str)> {
+pub(crate) fn domain_vars(
+    domain: &str,
+) -> Option<(&'static str, &'static str, &'static str, &'static str)> {
     match domain {
         "hydraulic" => Some(("p", "Pa", "q", "m^3/s")),
         "translational" => Some(("v", "m/s", "f", "N")),
@@ -105,7 +107,10 @@ pub(crate) fn domain_vars(domain: &str) -> Option<(&'static str, &'static str, &
 }
 
 fn si(unit: &str) -> Dimension {
-    default_registry().parse(unit).map(|u| u.dim).unwrap_or_default()
+    default_registry()
+        .parse(unit)
+        .map(|u| u.dim)
+        .unwrap_or_default()
 }
 
 impl<'a> Lowerer<'a> {
@@ -158,9 +163,9 @@ impl<'a> Lowerer<'a> {
         let mut enum_params = Vec::new();
         for (k, p) in def.params.iter().enumerate() {
             let unit = match &p.kind {
-                ParamKind::Scalar { unit, .. } | ParamKind::Vector { unit, .. } | ParamKind::Matrix { unit, .. } => {
-                    self.unit(unit)
-                }
+                ParamKind::Scalar { unit, .. }
+                | ParamKind::Vector { unit, .. }
+                | ParamKind::Matrix { unit, .. } => self.unit(unit),
                 _ => Unit::ONE,
             };
             self.param_units.push(unit);
@@ -173,16 +178,22 @@ impl<'a> Lowerer<'a> {
                 }
                 ParamKind::Enum { default, options } => {
                     if !options.iter().any(|o| o.value() == default.value()) {
-                        self.err(default.span(), format!("`{}` is not among the options", default.value()));
+                        self.err(
+                            default.span(),
+                            format!("`{}` is not among the options", default.value()),
+                        );
                     }
                     let idx = enum_params.len() as u32;
                     enum_params.push(k);
-                    self.names
-                        .enums
-                        .push((p.name.to_string(), options.iter().map(|o| o.value()).collect()));
+                    self.names.enums.push((
+                        p.name.to_string(),
+                        options.iter().map(|o| o.value()).collect(),
+                    ));
                     self.declare(&p.name, Sym::Enum(idx));
                 }
-                ParamKind::Vector { .. } | ParamKind::Matrix { .. } => self.declare(&p.name, Sym::Table(k)),
+                ParamKind::Vector { .. } | ParamKind::Matrix { .. } => {
+                    self.declare(&p.name, Sym::Table(k))
+                }
             }
         }
         for f in &def.fluid {
@@ -220,7 +231,9 @@ impl<'a> Lowerer<'a> {
         }
         let mut node_names: Vec<String> = Vec::new();
         for n in &def.nodes {
-            if node_names.contains(&n.name.to_string()) || self.syms.contains_key(&n.name.to_string()) {
+            if node_names.contains(&n.name.to_string())
+                || self.syms.contains_key(&n.name.to_string())
+            {
                 self.err(n.name.span(), format!("duplicate name `{}`", n.name));
             }
             node_names.push(n.name.to_string());
@@ -275,7 +288,10 @@ impl<'a> Lowerer<'a> {
             let var = match self.syms.get(&b.var.to_string()) {
                 Some(Sym::Slot(s)) if *s as usize >= var_base => *s as usize - var_base,
                 _ => {
-                    self.err(b.var.span(), format!("`{}` is not a variable of this component", b.var));
+                    self.err(
+                        b.var.span(),
+                        format!("`{}` is not a variable of this component", b.var),
+                    );
                     continue;
                 }
             };
@@ -299,7 +315,11 @@ impl<'a> Lowerer<'a> {
                     if !vdim.compatible(si(unit)) {
                         self.err(
                             b.var.span(),
-                            format!("`{}` has dimension {} but a {dname} flow is {unit}", b.var, dim_of(&Some(vdim))),
+                            format!(
+                                "`{}` has dimension {} but a {dname} flow is {unit}",
+                                b.var,
+                                dim_of(&Some(vdim))
+                            ),
                         );
                     }
                 }
@@ -330,7 +350,10 @@ impl<'a> Lowerer<'a> {
             residuals.extend(self.equation(eq));
         }
         if residuals.len() != n_vars && self.errors.is_empty() {
-            let vars: Vec<String> = self.slots[var_base..].iter().map(|s| format!("`{}`", s.name)).collect();
+            let vars: Vec<String> = self.slots[var_base..]
+                .iter()
+                .map(|s| format!("`{}`", s.name))
+                .collect();
             self.err(
                 def.name.span(),
                 format!(
@@ -365,8 +388,17 @@ impl<'a> Lowerer<'a> {
     }
 
     fn unknown_node(&self, node: &Ident) -> String {
-        let names: Vec<String> = self.def.nodes.iter().map(|n| format!("`{}`", n.name)).collect();
-        format!("unknown node `{node}`; `{}` declares nodes {}", self.def.name, names.join(", "))
+        let names: Vec<String> = self
+            .def
+            .nodes
+            .iter()
+            .map(|n| format!("`{}`", n.name))
+            .collect();
+        format!(
+            "unknown node `{node}`; `{}` declares nodes {}",
+            self.def.name,
+            names.join(", ")
+        )
     }
 
     fn equation(&mut self, eq: &Equation) -> Vec<Id> {
@@ -377,7 +409,11 @@ impl<'a> Lowerer<'a> {
                 self.same_dim(*span, dl, dr, "the two sides of the equation");
                 vec![self.arena.sub(l, r)]
             }
-            Equation::If { arms, otherwise, span } => {
+            Equation::If {
+                arms,
+                otherwise,
+                span,
+            } => {
                 let mut out: Vec<Id> = otherwise.iter().flat_map(|e| self.equation(e)).collect();
                 for (cond, eqs) in arms.iter().rev() {
                     let c = self.cond(cond);
@@ -426,7 +462,10 @@ impl<'a> Lowerer<'a> {
         if let Some(x) = d
             && !x.is_dimensionless()
         {
-            self.err(span, format!("{what} must be dimensionless, found {}", dim_of(&d)));
+            self.err(
+                span,
+                format!("{what} must be dimensionless, found {}", dim_of(&d)),
+            );
         }
     }
 
@@ -436,7 +475,11 @@ impl<'a> Lowerer<'a> {
             Expr::Not(x, _) => Cond::Not(Box::new(self.cond(x))),
             Expr::Binary(op @ (BinOp::And | BinOp::Or), a, b, _) => {
                 let (a, b) = (Box::new(self.cond(a)), Box::new(self.cond(b)));
-                if *op == BinOp::And { Cond::And(a, b) } else { Cond::Or(a, b) }
+                if *op == BinOp::And {
+                    Cond::And(a, b)
+                } else {
+                    Cond::Or(a, b)
+                }
             }
             Expr::Binary(op, a, b, span) if relation(*op).is_some() => {
                 let rel = relation(*op).expect("checked");
@@ -464,7 +507,10 @@ impl<'a> Lowerer<'a> {
                 }
             }
             other => {
-                self.err(other.span(), "expected a condition (a comparison, `&&`, `||` or `!`)");
+                self.err(
+                    other.span(),
+                    "expected a condition (a comparison, `&&`, `||` or `!`)",
+                );
                 Cond::Static(Rel::Eq, self.arena.num(0.0), self.arena.num(0.0))
             }
         }
@@ -474,13 +520,19 @@ impl<'a> Lowerer<'a> {
         let (name, lit) = match (a, b) {
             (Expr::Name(n), Expr::Str(s)) | (Expr::Str(s), Expr::Name(n)) => (n, s),
             (Expr::Str(s), _) | (_, Expr::Str(s)) => {
-                self.err(s.span(), "a string can only be compared with an enumerated parameter");
+                self.err(
+                    s.span(),
+                    "a string can only be compared with an enumerated parameter",
+                );
                 return Some(Cond::Enum(0, 0));
             }
             _ => return None,
         };
         let Some(Sym::Enum(idx)) = self.syms.get(&name.to_string()).cloned() else {
-            self.err(name.span(), format!("`{name}` is not an enumerated parameter"));
+            self.err(
+                name.span(),
+                format!("`{name}` is not an enumerated parameter"),
+            );
             return Some(Cond::Enum(0, 0));
         };
         let opts = &self.names.enums[idx as usize].1;
@@ -488,7 +540,11 @@ impl<'a> Lowerer<'a> {
             let list: Vec<String> = opts.iter().map(|o| format!("\"{o}\"")).collect();
             self.err(
                 lit.span(),
-                format!("`{}` is not an option of `{name}`; options are {}", lit.value(), list.join(", ")),
+                format!(
+                    "`{}` is not an option of `{name}`; options are {}",
+                    lit.value(),
+                    list.join(", ")
+                ),
             );
             return Some(Cond::Enum(idx, 0));
         };
@@ -507,7 +563,10 @@ impl<'a> Lowerer<'a> {
         match e {
             Expr::Num(v, _) => (self.arena.num(*v), None),
             Expr::Str(s) => {
-                self.err(s.span(), "a string is allowed only in a comparison with an enumerated parameter");
+                self.err(
+                    s.span(),
+                    "a string is allowed only in a comparison with an enumerated parameter",
+                );
                 (self.arena.num(0.0), None)
             }
             Expr::Paren(x) => self.expr(x),
@@ -570,7 +629,10 @@ impl<'a> Lowerer<'a> {
                 _ => {
                     self.err(
                         span,
-                        format!("a base of dimension {} needs a constant integer exponent", dim_of(&dx)),
+                        format!(
+                            "a base of dimension {} needs a constant integer exponent",
+                            dim_of(&dx)
+                        ),
                     );
                     None
                 }
@@ -598,14 +660,23 @@ impl<'a> Lowerer<'a> {
                 let unit = ["kg/m^3", "m^2/s", "Pa", "1"][i as usize];
                 (self.arena.intern(Node::Fluid(i)), Some(si(unit)))
             }
-            Some(Sym::Slot(s)) => (self.arena.intern(Node::Y(s)), Some(self.slots[s as usize].dim)),
+            Some(Sym::Slot(s)) => (
+                self.arena.intern(Node::Y(s)),
+                Some(self.slots[s as usize].dim),
+            ),
             Some(Sym::Value(id, d)) => (id, d),
             Some(Sym::Enum(_)) => {
-                self.err(n.span(), format!("`{n}` is an enumerated parameter: compare it with one of its options"));
+                self.err(
+                    n.span(),
+                    format!("`{n}` is an enumerated parameter: compare it with one of its options"),
+                );
                 (self.arena.num(0.0), None)
             }
             Some(Sym::Table(_)) => {
-                self.err(n.span(), format!("`{n}` is a vector or matrix: use it in a table lookup"));
+                self.err(
+                    n.span(),
+                    format!("`{n}` is a vector or matrix: use it in a table lookup"),
+                );
                 (self.arena.num(0.0), None)
             }
             None => {
@@ -639,7 +710,9 @@ impl<'a> Lowerer<'a> {
             };
             self.err(
                 field.span(),
-                format!("`{node}` is {dname}: its across variable is `{across}`, not `{field}`{hint}"),
+                format!(
+                    "`{node}` is {dname}: its across variable is `{across}`, not `{field}`{hint}"
+                ),
             );
         }
         (self.arena.intern(Node::Y(idx as u32)), Some(si(unit)))
@@ -649,7 +722,11 @@ impl<'a> Lowerer<'a> {
         if args.len() != n {
             self.err(
                 f.span(),
-                format!("`{f}` takes {n} argument{}, found {}", if n == 1 { "" } else { "s" }, args.len()),
+                format!(
+                    "`{f}` takes {n} argument{}, found {}",
+                    if n == 1 { "" } else { "s" },
+                    args.len()
+                ),
             );
             return false;
         }
@@ -669,7 +746,10 @@ impl<'a> Lowerer<'a> {
                     Some(d) => match d.sqrt() {
                         Some(s) => Some(s),
                         None => {
-                            self.err(args[0].span(), format!("cannot take the square root of {}", dim_of(&Some(d))));
+                            self.err(
+                                args[0].span(),
+                                format!("cannot take the square root of {}", dim_of(&Some(d))),
+                            );
                             None
                         }
                     },
@@ -706,11 +786,14 @@ impl<'a> Lowerer<'a> {
                 };
                 match slot {
                     Some(s) => {
-                        let d = self.slots[s as usize].dim.div(si("s"));
+                        let d = self.slots[s as usize].dim.per(si("s"));
                         (self.arena.intern(Node::Yp(s)), Some(d))
                     }
                     None => {
-                        self.err(args[0].span(), "`der` applies to a variable or a node's across variable only");
+                        self.err(
+                            args[0].span(),
+                            "`der` applies to a variable or a node's across variable only",
+                        );
                         zero
                     }
                 }
@@ -770,7 +853,9 @@ impl<'a> Lowerer<'a> {
         let mut tables = Vec::new();
         for a in &args[..=n_axes] {
             match a {
-                Expr::Name(n) if matches!(self.syms.get(&n.to_string()), Some(Sym::Table(_))) => tables.push(n.clone()),
+                Expr::Name(n) if matches!(self.syms.get(&n.to_string()), Some(Sym::Table(_))) => {
+                    tables.push(n.clone())
+                }
                 other => {
                     self.err(other.span(), "expected a vector or matrix parameter");
                     return zero;
@@ -779,9 +864,14 @@ impl<'a> Lowerer<'a> {
         }
         let choice = |this: &mut Self, e: &Expr| match e {
             Expr::Str(s) => Choice::Fixed(s.value()),
-            Expr::Name(n) if matches!(this.syms.get(&n.to_string()), Some(Sym::Enum(_))) => Choice::Param(n.clone()),
+            Expr::Name(n) if matches!(this.syms.get(&n.to_string()), Some(Sym::Enum(_))) => {
+                Choice::Param(n.clone())
+            }
             other => {
-                this.err(other.span(), "expected an option string or an enumerated parameter");
+                this.err(
+                    other.span(),
+                    "expected an option string or an enumerated parameter",
+                );
                 Choice::Fixed(String::new())
             }
         };
@@ -805,7 +895,12 @@ impl<'a> Lowerer<'a> {
         for (k, axis) in tables[..n_axes].iter().enumerate() {
             let (x, dx) = self.expr(&args[n_axes + 1 + k]);
             let axis_dim = self.table_dim(axis);
-            self.same_dim(args[n_axes + 1 + k].span(), dx, axis_dim, "the lookup argument and the breakpoints");
+            self.same_dim(
+                args[n_axes + 1 + k].span(),
+                dx,
+                axis_dim,
+                "the lookup argument and the breakpoints",
+            );
             ids.push(x);
         }
         let node = if two {
@@ -843,7 +938,7 @@ fn combine(a: Dim, b: Dim, div: bool) -> Dim {
         (a, b) => {
             let a = a.unwrap_or(Dimension::NONE);
             let b = b.unwrap_or(Dimension::NONE);
-            Some(if div { a.div(b) } else { a.mul(b) })
+            Some(if div { a.per(b) } else { a.times(b) })
         }
     }
 }

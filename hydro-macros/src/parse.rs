@@ -18,14 +18,18 @@ fn docs(attrs: &[Attribute]) -> syn::Result<Vec<String>> {
         if a.path().is_ident("doc") {
             if let syn::Meta::NameValue(nv) = &a.meta
                 && let syn::Expr::Lit(syn::ExprLit {
-                    lit: syn::Lit::Str(s), ..
+                    lit: syn::Lit::Str(s),
+                    ..
                 }) = &nv.value
             {
                 out.push(s.value().trim().to_string());
                 continue;
             }
         } else {
-            return Err(syn::Error::new_spanned(a, "only `///` doc comments are allowed here"));
+            return Err(syn::Error::new_spanned(
+                a,
+                "only `///` doc comments are allowed here",
+            ));
         }
     }
     Ok(out)
@@ -55,7 +59,11 @@ fn numbers(input: ParseStream) -> syn::Result<Vec<f64>> {
 }
 
 fn opt_unit(input: ParseStream) -> syn::Result<Option<LitStr>> {
-    if input.peek(LitStr) { Ok(Some(input.parse()?)) } else { Ok(None) }
+    if input.peek(LitStr) {
+        Ok(Some(input.parse()?))
+    } else {
+        Ok(None)
+    }
 }
 
 impl Parse for ParamDecl {
@@ -68,7 +76,8 @@ impl Parse for ParamDecl {
             input.parse::<Token![in]>()?;
             let content;
             bracketed!(content in input);
-            let options = content.parse_terminated(|p: ParseStream| p.parse::<LitStr>(), Token![,])?;
+            let options =
+                content.parse_terminated(|p: ParseStream| p.parse::<LitStr>(), Token![,])?;
             ParamKind::Enum {
                 default,
                 options: options.into_iter().collect(),
@@ -141,7 +150,11 @@ impl Parse for SignalDecl {
 /// A start value: an expression of parameters, up to the unit string.
 fn start_expr(input: ParseStream) -> syn::Result<syn::Expr> {
     let mut tokens = proc_macro2::TokenStream::new();
-    while !input.is_empty() && !input.peek(LitStr) && !input.peek(Token![,]) && !peek_priority(input) {
+    while !input.is_empty()
+        && !input.peek(LitStr)
+        && !input.peek(Token![,])
+        && !peek_priority(input)
+    {
         let tt: proc_macro2::TokenTree = input.parse()?;
         tokens.extend([tt]);
     }
@@ -243,7 +256,10 @@ fn equation_if(i: &syn::ExprIf, errors: &mut Vec<syn::Error>) -> syn::Result<Equ
     while let Some((_, e)) = tail {
         match &**e {
             syn::Expr::If(next) => {
-                arms.push((convert(&next.cond)?, equations(&next.then_branch.stmts, errors)));
+                arms.push((
+                    convert(&next.cond)?,
+                    equations(&next.then_branch.stmts, errors),
+                ));
                 tail = next.else_branch.as_ref();
             }
             syn::Expr::Block(b) => {
@@ -269,7 +285,10 @@ fn equation_if(i: &syn::ExprIf, errors: &mut Vec<syn::Error>) -> syn::Result<Equ
 fn section<T: Parse>(input: ParseStream) -> syn::Result<Vec<T>> {
     let content;
     braced!(content in input);
-    Ok(content.parse_terminated(T::parse, Token![,])?.into_iter().collect())
+    Ok(content
+        .parse_terminated(T::parse, Token![,])?
+        .into_iter()
+        .collect())
 }
 
 fn section_semi<T: Parse>(input: ParseStream) -> syn::Result<Vec<T>> {
@@ -315,7 +334,10 @@ impl Parse for ComponentDef {
             let kw: Ident = body.parse()?;
             let k = kw.to_string();
             if seen.contains(&k) {
-                errors.push(syn::Error::new(kw.span(), format!("duplicate section `{k}`")));
+                errors.push(syn::Error::new(
+                    kw.span(),
+                    format!("duplicate section `{k}`"),
+                ));
             }
             seen.push(k.clone());
             match k.as_str() {
@@ -333,21 +355,33 @@ impl Parse for ComponentDef {
                                 Ok(c) => def.checks.push((c, quote::quote!(#e).to_string())),
                                 Err(e) => errors.push(e),
                             },
-                            other => errors.push(syn::Error::new_spanned(other, "expected a condition")),
+                            other => {
+                                errors.push(syn::Error::new_spanned(other, "expected a condition"))
+                            }
                         }
                     }
                 }
                 "intermediates" => {
                     for s in stmts(&body)? {
                         match &s {
-                            syn::Stmt::Expr(syn::Expr::Assign(a), _) => match (&*a.left, convert(&a.right)) {
-                                (syn::Expr::Path(p), Ok(e)) if p.path.get_ident().is_some() => {
-                                    def.intermediates.push((p.path.get_ident().cloned().expect("checked"), e))
+                            syn::Stmt::Expr(syn::Expr::Assign(a), _) => {
+                                match (&*a.left, convert(&a.right)) {
+                                    (syn::Expr::Path(p), Ok(e)) if p.path.get_ident().is_some() => {
+                                        def.intermediates.push((
+                                            p.path.get_ident().cloned().expect("checked"),
+                                            e,
+                                        ))
+                                    }
+                                    (_, Err(e)) => errors.push(e),
+                                    (l, _) => {
+                                        errors.push(syn::Error::new_spanned(l, "expected a name"))
+                                    }
                                 }
-                                (_, Err(e)) => errors.push(e),
-                                (l, _) => errors.push(syn::Error::new_spanned(l, "expected a name")),
-                            },
-                            other => errors.push(syn::Error::new_spanned(other, "expected `name = expression;`")),
+                            }
+                            other => errors.push(syn::Error::new_spanned(
+                                other,
+                                "expected `name = expression;`",
+                            )),
                         }
                     }
                 }
@@ -400,7 +434,9 @@ fn raw(e: &syn::Expr) -> syn::Result<Expr> {
         },
         E::Call(c) => {
             let name = match &*c.func {
-                E::Path(p) if p.path.get_ident().is_some() => p.path.get_ident().cloned().expect("checked"),
+                E::Path(p) if p.path.get_ident().is_some() => {
+                    p.path.get_ident().cloned().expect("checked")
+                }
                 other => return Err(syn::Error::new_spanned(other, "expected a function name")),
             };
             Expr::Call(name, c.args.iter().map(raw).collect::<syn::Result<_>>()?)
@@ -430,18 +466,31 @@ fn raw(e: &syn::Expr) -> syn::Result<Expr> {
                 B::Or(_) => BinOp::Or,
                 _ => return Err(syn::Error::new_spanned(b.op, "unsupported operator")),
             };
-            Expr::Binary(op, Box::new(raw(&b.left)?), Box::new(raw(&b.right)?), b.op.span())
+            Expr::Binary(
+                op,
+                Box::new(raw(&b.left)?),
+                Box::new(raw(&b.right)?),
+                b.op.span(),
+            )
         }
         E::If(i) => {
             let then = block_expr(&i.then_branch)?;
             let Some((_, els)) = &i.else_branch else {
-                return Err(syn::Error::new(i.if_token.span, "an `if` expression needs an `else`"));
+                return Err(syn::Error::new(
+                    i.if_token.span,
+                    "an `if` expression needs an `else`",
+                ));
             };
             let els = match &**els {
                 E::Block(b) => block_expr(&b.block)?,
                 other => raw(other)?,
             };
-            Expr::If(Box::new(raw(&i.cond)?), Box::new(then), Box::new(els), i.if_token.span)
+            Expr::If(
+                Box::new(raw(&i.cond)?),
+                Box::new(then),
+                Box::new(els),
+                i.if_token.span,
+            )
         }
         E::Block(b) => block_expr(&b.block)?,
         other => return Err(syn::Error::new_spanned(other, "unsupported expression")),
@@ -469,21 +518,37 @@ fn fix_pow(e: Expr) -> Expr {
             let l = fix_pow(*l);
             let r = fix_pow(*r);
             match (l, r) {
-                (Expr::Binary(op, ll, lr, s2), r) if arith(op) => {
-                    Expr::Binary(op, ll, Box::new(fix_pow(Expr::Binary(BinOp::Pow, lr, Box::new(r), s))), s2)
-                }
-                (Expr::Neg(x, s2), r) => Expr::Neg(Box::new(fix_pow(Expr::Binary(BinOp::Pow, x, Box::new(r), s))), s2),
-                (l, Expr::Binary(op, rl, rr, s2)) if arith(op) => {
-                    Expr::Binary(op, Box::new(fix_pow(Expr::Binary(BinOp::Pow, Box::new(l), rl, s))), rr, s2)
-                }
+                (Expr::Binary(op, ll, lr, s2), r) if arith(op) => Expr::Binary(
+                    op,
+                    ll,
+                    Box::new(fix_pow(Expr::Binary(BinOp::Pow, lr, Box::new(r), s))),
+                    s2,
+                ),
+                (Expr::Neg(x, s2), r) => Expr::Neg(
+                    Box::new(fix_pow(Expr::Binary(BinOp::Pow, x, Box::new(r), s))),
+                    s2,
+                ),
+                (l, Expr::Binary(op, rl, rr, s2)) if arith(op) => Expr::Binary(
+                    op,
+                    Box::new(fix_pow(Expr::Binary(BinOp::Pow, Box::new(l), rl, s))),
+                    rr,
+                    s2,
+                ),
                 (l, r) => Expr::Binary(BinOp::Pow, Box::new(l), Box::new(r), s),
             }
         }
-        Expr::Binary(op, l, r, s) => Expr::Binary(op, Box::new(fix_pow(*l)), Box::new(fix_pow(*r)), s),
+        Expr::Binary(op, l, r, s) => {
+            Expr::Binary(op, Box::new(fix_pow(*l)), Box::new(fix_pow(*r)), s)
+        }
         Expr::Neg(x, s) => Expr::Neg(Box::new(fix_pow(*x)), s),
         Expr::Not(x, s) => Expr::Not(Box::new(fix_pow(*x)), s),
         Expr::Call(f, args) => Expr::Call(f, args.into_iter().map(fix_pow).collect()),
-        Expr::If(c, a, b, s) => Expr::If(Box::new(fix_pow(*c)), Box::new(fix_pow(*a)), Box::new(fix_pow(*b)), s),
+        Expr::If(c, a, b, s) => Expr::If(
+            Box::new(fix_pow(*c)),
+            Box::new(fix_pow(*a)),
+            Box::new(fix_pow(*b)),
+            s,
+        ),
         Expr::Paren(x) => Expr::Paren(Box::new(fix_pow(*x))),
         other => other,
     }

@@ -33,12 +33,12 @@ impl Dimension {
     }
 
     /// Product of two dimensions.
-    pub fn mul(self, other: Dimension) -> Dimension {
+    pub fn times(self, other: Dimension) -> Dimension {
         self.combine(other, 1)
     }
 
     /// Quotient of two dimensions.
-    pub fn div(self, other: Dimension) -> Dimension {
+    pub fn per(self, other: Dimension) -> Dimension {
         self.combine(other, -1)
     }
 
@@ -548,13 +548,13 @@ impl Parser<'_> {
                 Unit {
                     factor: u.factor * v.factor,
                     offset: 0.0,
-                    dim: u.dim.mul(v.dim),
+                    dim: u.dim.times(v.dim),
                 }
             } else {
                 Unit {
                     factor: u.factor / v.factor,
                     offset: 0.0,
-                    dim: u.dim.div(v.dim),
+                    dim: u.dim.per(v.dim),
                 }
             };
         }

@@ -81,7 +81,8 @@ impl<S: DaeSystem> Ida<S> {
                 yp0.len()
             )));
         }
-        if !(opts.rtol >= 0.0) || opts.atol.iter().any(|a| !(*a >= 0.0)) {
+        if opts.rtol.is_nan() || opts.rtol < 0.0 || opts.atol.iter().any(|a| a.is_nan() || *a < 0.0)
+        {
             return Err(SolveError::Input("tolerances must be non-negative".into()));
         }
         if opts.atol.len() != 1 && opts.atol.len() != n {
@@ -220,9 +221,9 @@ impl<S: DaeSystem> Ida<S> {
         y.copy_from_slice(&self.phi[0]);
         yp.iter_mut().for_each(|v| *v = 0.0);
         if !self.first_step_done {
-            for i in 0..self.n {
-                y[i] += (t - self.tn) * self.phi[1][i];
-                yp[i] = self.phi[1][i];
+            yp.copy_from_slice(&self.phi[1]);
+            for (yi, p) in y.iter_mut().zip(&self.phi[1]) {
+                *yi += (t - self.tn) * p;
             }
             return;
         }

@@ -51,8 +51,8 @@ impl<S: DaeSystem> Ida<S> {
 
     fn ic_derivatives(
         &mut self,
-        y: &mut Vec<f64>,
-        yp: &mut Vec<f64>,
+        y: &mut [f64],
+        yp: &mut [f64],
         tout1: f64,
     ) -> Result<(), SolveError> {
         let mut hic = 0.001 * (tout1 - self.tn).abs();
@@ -64,7 +64,7 @@ impl<S: DaeSystem> Ida<S> {
             hic = 1e-6;
         }
         let alg: Vec<bool> = self.differential.iter().map(|d| !d).collect();
-        let (y0, yp0) = (y.clone(), yp.clone());
+        let (y0, yp0) = (y.to_vec(), yp.to_vec());
         let mut last = None;
         for _ in 0..5 {
             match self.ic_newton(y, yp, 1.0 / hic, &alg, 10) {

@@ -75,7 +75,11 @@ impl Network {
             rel += b.info().relations.len();
         }
         let n_eq = eq + balances.len();
-        let max_slots = blocks.iter().map(|(_, b)| b.info().slots()).max().unwrap_or(0);
+        let max_slots = blocks
+            .iter()
+            .map(|(_, b)| b.info().slots())
+            .max()
+            .unwrap_or(0);
         let net = Network {
             blocks,
             slots,
@@ -169,7 +173,11 @@ impl Network {
 
     /// Discontinuity times of the blocks within [t0, t1], sorted.
     pub fn time_events(&self, t0: f64, t1: f64) -> Vec<f64> {
-        let mut v: Vec<f64> = self.blocks.iter().flat_map(|(_, b)| b.time_events(t0, t1)).collect();
+        let mut v: Vec<f64> = self
+            .blocks
+            .iter()
+            .flat_map(|(_, b)| b.time_events(t0, t1))
+            .collect();
         v.retain(|t| *t > t0 && *t <= t1);
         v.sort_by(f64::total_cmp);
         v.dedup();
@@ -287,9 +295,19 @@ impl DaeSystem for Network {
         self.names.len()
     }
 
-    fn residual(&mut self, t: f64, y: &[f64], yp: &[f64], r: &mut [f64]) -> Result<(), ResidualError> {
+    fn residual(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        r: &mut [f64],
+    ) -> Result<(), ResidualError> {
         for k in 0..self.entries.len() {
-            let (bi, off, roff) = (self.entries[k].block, self.entries[k].eq_offset, self.entries[k].relation_offset);
+            let (bi, off, roff) = (
+                self.entries[k].block,
+                self.entries[k].eq_offset,
+                self.entries[k].relation_offset,
+            );
             self.gather(bi, y, yp);
             let (_, b) = &self.blocks[bi];
             let info = b.info();
@@ -312,7 +330,10 @@ impl DaeSystem for Network {
     }
 
     fn pattern(&self) -> Vec<(usize, usize)> {
-        self.full_pattern().into_iter().map(|(r, c, _)| (r, c)).collect()
+        self.full_pattern()
+            .into_iter()
+            .map(|(r, c, _)| (r, c))
+            .collect()
     }
 
     fn jacobian(&mut self, t: f64, y: &[f64], yp: &[f64], cj: f64, values: &mut [f64]) {

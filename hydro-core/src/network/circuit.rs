@@ -1,6 +1,8 @@
 //! The circuit builder and its structural checks.
 
-use crate::component::{Block, BlockId, Component, Input, Output, ParamError, Port, Role, domain::DomainType};
+use crate::component::{
+    Block, BlockId, Component, Input, Output, ParamError, Port, Role, domain::DomainType,
+};
 
 use super::assemble::{Network, Slot};
 
@@ -134,8 +136,11 @@ impl Circuit {
             }
         }
         // signals
-        let mut sources: Vec<Vec<Option<Output>>> =
-            self.blocks.iter().map(|(_, b)| vec![None; b.info().inputs.len()]).collect();
+        let mut sources: Vec<Vec<Option<Output>>> = self
+            .blocks
+            .iter()
+            .map(|(_, b)| vec![None; b.info().inputs.len()])
+            .collect();
         for (from, to) in &self.signals {
             let slot = &mut sources[to.block.0][to.index];
             if let Some(first) = slot {
@@ -144,7 +149,11 @@ impl Circuit {
                     let var = b.info().variables[o.var].name;
                     format!("{n}.{var}")
                 };
-                let input = format!("{}.{}", self.blocks[to.block.0].0, self.blocks[to.block.0].1.info().inputs[to.index].name);
+                let input = format!(
+                    "{}.{}",
+                    self.blocks[to.block.0].0,
+                    self.blocks[to.block.0].1.info().inputs[to.index].name
+                );
                 return Err(BuildError::TwoSources {
                     input,
                     first: name(first),
@@ -156,7 +165,10 @@ impl Circuit {
         for (bi, (name, b)) in self.blocks.iter().enumerate() {
             for (k, s) in sources[bi].iter().enumerate() {
                 if s.is_none() {
-                    return Err(BuildError::UnconnectedInput(format!("{name}.{}", b.info().inputs[k].name)));
+                    return Err(BuildError::UnconnectedInput(format!(
+                        "{name}.{}",
+                        b.info().inputs[k].name
+                    )));
                 }
             }
         }
@@ -171,11 +183,16 @@ impl Circuit {
                 loops.union(w[0], w[1]);
             }
         }
-        let mut loop_fluid: std::collections::HashMap<usize, Vec<(usize, crate::fluid::FluidProps)>> = Default::default();
+        let mut loop_fluid: std::collections::HashMap<
+            usize,
+            Vec<(usize, crate::fluid::FluidProps)>,
+        > = Default::default();
         let mut loop_blocks: std::collections::HashMap<usize, Vec<usize>> = Default::default();
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
             let info = b.info();
-            if let Some(n) = (0..info.nodes.len()).find(|n| info.nodes[*n].domain == crate::component::Domain::Hydraulic) {
+            if let Some(n) = (0..info.nodes.len())
+                .find(|n| info.nodes[*n].domain == crate::component::Domain::Hydraulic)
+            {
                 let l = loops.find(uf.find(offsets[bi] + n));
                 loop_blocks.entry(l).or_default().push(bi);
                 if let Role::Fluid(f) = b.role() {
@@ -189,11 +206,20 @@ impl Circuit {
         for l in keys {
             let blocks = &loop_blocks[l];
             match loop_fluid.get(l).map(|v| v.as_slice()).unwrap_or(&[]) {
-                [] => return Err(BuildError::NoFluid(blocks.iter().map(|b| format!("`{}`", self.blocks[*b].0)).collect())),
+                [] => {
+                    return Err(BuildError::NoFluid(
+                        blocks
+                            .iter()
+                            .map(|b| format!("`{}`", self.blocks[*b].0))
+                            .collect(),
+                    ));
+                }
                 [(_, f)] => blocks.iter().for_each(|b| fluids[*b] = *f),
                 many => {
                     return Err(BuildError::TwoFluids(
-                        many.iter().map(|(b, _)| format!("`{}`", self.blocks[*b].0)).collect(),
+                        many.iter()
+                            .map(|(b, _)| format!("`{}`", self.blocks[*b].0))
+                            .collect(),
                     ));
                 }
             }
@@ -204,7 +230,10 @@ impl Circuit {
             .collect();
         if configs.len() > 1 {
             return Err(BuildError::TwoSolverConfigurations(
-                configs.iter().map(|b| format!("`{}`", self.blocks[*b].0)).collect(),
+                configs
+                    .iter()
+                    .map(|b| format!("`{}`", self.blocks[*b].0))
+                    .collect(),
             ));
         }
         let settings = configs
@@ -244,7 +273,11 @@ impl Circuit {
             let mut s = Vec::new();
             for (n, node) in info.nodes.iter().enumerate() {
                 let r = uf.find(offsets[bi] + n);
-                let slot = if grounded[r] { Slot::Zero } else { Slot::Unknown(set_unknown[r]) };
+                let slot = if grounded[r] {
+                    Slot::Zero
+                } else {
+                    Slot::Unknown(set_unknown[r])
+                };
                 let (across, _, _, _) = node.domain.variables();
                 aliases.push((format!("{name}.{}.{across}", node.name), slot));
                 s.push(slot);
@@ -266,8 +299,10 @@ impl Circuit {
         sets.sort();
         let balance_of: std::collections::HashMap<usize, usize> =
             sets.iter().enumerate().map(|(k, (_, r))| (*r, k)).collect();
-        let balance_names: Vec<String> =
-            sets.iter().map(|(u, _)| format!("flow balance at `{}`", names[*u])).collect();
+        let balance_names: Vec<String> = sets
+            .iter()
+            .map(|(u, _)| format!("flow balance at `{}`", names[*u]))
+            .collect();
         let mut balances: Vec<Vec<(usize, f64)>> = vec![Vec::new(); sets.len()];
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
             for br in b.info().branches {
@@ -281,7 +316,18 @@ impl Circuit {
             }
         }
         let blocks: Vec<(String, Box<dyn Block>)> = std::mem::take(&mut self.blocks);
-        Network::new(blocks, slots, var_base, balances, balance_names, names, units, fluids, settings, aliases)
+        Network::new(
+            blocks,
+            slots,
+            var_base,
+            balances,
+            balance_names,
+            names,
+            units,
+            fluids,
+            settings,
+            aliases,
+        )
     }
 }
 

@@ -84,8 +84,15 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         Ok(i) => i,
         Err(e) => return Err(fail(results, opts.t0, e.to_string())),
     };
-    let first_out = opts.output_step.unwrap_or((opts.t1 - opts.t0) * 1e-3).min(opts.t1 - opts.t0);
-    let mode = if steady { InitMode::SteadyState } else { InitMode::Derivatives };
+    let first_out = opts
+        .output_step
+        .unwrap_or((opts.t1 - opts.t0) * 1e-3)
+        .min(opts.t1 - opts.t0);
+    let mode = if steady {
+        InitMode::SteadyState
+    } else {
+        InitMode::Derivatives
+    };
     if let Err(e) = initialize(&mut ida, mode, opts.t0 + first_out) {
         return Err(fail(results, opts.t0, e.to_string()));
     }
@@ -139,7 +146,10 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                 ida.solution_at(t, &mut y, &mut yp);
                 let (yy, yyp) = (y.clone(), yp.clone());
                 ida.system_mut().set_modes(t, &yy, &yyp);
-                if let Err(e) = ida.reinit(t, &yy, &yyp).and_then(|_| initialize(&mut ida, InitMode::Derivatives, t + first_out)) {
+                if let Err(e) = ida
+                    .reinit(t, &yy, &yyp)
+                    .and_then(|_| initialize(&mut ida, InitMode::Derivatives, t + first_out))
+                {
                     return Err(fail(results, t, describe(&ida, e)));
                 }
                 ida.solution_at(t, &mut y, &mut yp);
@@ -176,9 +186,10 @@ fn initialize(ida: &mut Ida<Network>, mode: InitMode, tout1: f64) -> Result<(), 
             return Ok(());
         }
     }
-    Err(SolveError::Initialization("modes do not settle: the event iteration did not converge".into()))
+    Err(SolveError::Initialization(
+        "modes do not settle: the event iteration did not converge".into(),
+    ))
 }
-
 
 fn describe(ida: &Ida<Network>, e: SolveError) -> String {
     let _ = ida;

@@ -54,5 +54,11 @@ network_block!(
     "Solver Configuration: network solver settings.",
     Hydraulic,
     A,
-    &[ParamInfo { name: "constraint_tolerance", unit: "1", default: ParamDefault::Scalar(1e-9), options: &[], doc: "Constraint Residual Tolerance." }]
+    &[ParamInfo {
+        name: "constraint_tolerance",
+        unit: "1",
+        default: ParamDefault::Scalar(1e-9),
+        options: &[],
+        doc: "Constraint Residual Tolerance."
+    }]
 );

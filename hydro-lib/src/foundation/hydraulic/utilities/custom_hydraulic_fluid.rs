@@ -11,23 +11,20 @@ use hydro_core::param::Quantity;
 use crate::network_block::network_block;
 
 /// Custom Hydraulic Fluid: working fluid given by its properties.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct CustomHydraulicFluid {
     props: FluidProps,
     errors: Vec<ParamError>,
 }
 
-impl Default for CustomHydraulicFluid {
-    fn default() -> Self {
-        CustomHydraulicFluid {
-            props: FluidProps::default(),
-            errors: Vec::new(),
-        }
-    }
-}
-
 impl CustomHydraulicFluid {
-    fn set(mut self, param: &str, unit: &str, value: Quantity, field: fn(&mut FluidProps) -> &mut f64) -> Self {
+    fn set(
+        mut self,
+        param: &str,
+        unit: &str,
+        value: Quantity,
+        field: fn(&mut FluidProps) -> &mut f64,
+    ) -> Self {
         match value.to_si(unit) {
             Ok(v) => *field(&mut self.props) = v,
             Err(message) => self.errors.push(ParamError {
@@ -90,9 +87,33 @@ network_block!(
     Hydraulic,
     A,
     &[
-        ParamInfo { name: "density", unit: "kg/m^3", default: ParamDefault::Scalar(850.0), options: &[], doc: "Fluid density." },
-        ParamInfo { name: "viscosity", unit: "m^2/s", default: ParamDefault::Scalar(1.8e-5), options: &[], doc: "Kinematic viscosity." },
-        ParamInfo { name: "bulk_modulus", unit: "Pa", default: ParamDefault::Scalar(8e8), options: &[], doc: "Bulk modulus." },
-        ParamInfo { name: "trapped_air", unit: "1", default: ParamDefault::Scalar(0.005), options: &[], doc: "Relative amount of trapped air." },
+        ParamInfo {
+            name: "density",
+            unit: "kg/m^3",
+            default: ParamDefault::Scalar(850.0),
+            options: &[],
+            doc: "Fluid density."
+        },
+        ParamInfo {
+            name: "viscosity",
+            unit: "m^2/s",
+            default: ParamDefault::Scalar(1.8e-5),
+            options: &[],
+            doc: "Kinematic viscosity."
+        },
+        ParamInfo {
+            name: "bulk_modulus",
+            unit: "Pa",
+            default: ParamDefault::Scalar(8e8),
+            options: &[],
+            doc: "Bulk modulus."
+        },
+        ParamInfo {
+            name: "trapped_air",
+            unit: "1",
+            default: ParamDefault::Scalar(0.005),
+            options: &[],
+            doc: "Relative amount of trapped air."
+        },
     ]
 );
