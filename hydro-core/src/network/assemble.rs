@@ -46,6 +46,10 @@ pub struct Network {
     pub(crate) modes: Vec<bool>,
     scratch_y: Vec<f64>,
     scratch_yp: Vec<f64>,
+    /// The Jacobian pattern with the source of each value, built once.
+    pattern: Vec<(usize, usize, Source)>,
+    jy: Vec<Vec<f64>>,
+    jyp: Vec<Vec<f64>>,
 }
 
 impl Network {
@@ -80,7 +84,7 @@ impl Network {
             .map(|(_, b)| b.info().slots())
             .max()
             .unwrap_or(0);
-        let net = Network {
+        let mut net = Network {
             blocks,
             slots,
             entries,
@@ -97,7 +101,13 @@ impl Network {
             modes: vec![false; rel],
             scratch_y: vec![0.0; max_slots],
             scratch_yp: vec![0.0; max_slots],
+            pattern: Vec::new(),
+            jy: Vec::new(),
+            jyp: Vec::new(),
         };
+        net.pattern = net.full_pattern();
+        net.jy = net.blocks.iter().map(|(_, b)| vec![0.0; b.info().jac_y.len()]).collect();
+        net.jyp = net.blocks.iter().map(|(_, b)| vec![0.0; b.info().jac_yp.len()]).collect();
         net.check_structure()?;
         Ok(net)
     }
@@ -240,7 +250,7 @@ impl Network {
     fn check_structure(&self) -> Result<(), BuildError> {
         let n = self.names.len();
         let mut adj = vec![Vec::new(); self.n_eq];
-        for (r, c, _) in self.full_pattern() {
+        for &(r, c, _) in &self.pattern {
             if !adj[r].contains(&c) {
                 adj[r].push(c);
             }
@@ -337,16 +347,12 @@ impl DaeSystem for Network {
     }
 
     fn jacobian(&mut self, t: f64, y: &[f64], yp: &[f64], cj: f64, values: &mut [f64]) {
-        let mut jy: Vec<Vec<f64>> = Vec::with_capacity(self.entries.len());
-        let mut jyp: Vec<Vec<f64>> = Vec::with_capacity(self.entries.len());
         for k in 0..self.entries.len() {
             let (bi, roff) = (self.entries[k].block, self.entries[k].relation_offset);
             self.gather(bi, y, yp);
             let (_, b) = &self.blocks[bi];
             let info = b.info();
             let ns = info.slots();
-            let mut a = vec![0.0; info.jac_y.len()];
-            let mut bp = vec![0.0; info.jac_yp.len()];
             let e = Eval {
                 t,
                 y: &self.scratch_y[..ns],
@@ -354,14 +360,12 @@ impl DaeSystem for Network {
                 modes: &self.modes[roff..roff + info.relations.len()],
                 fluid: &self.fluids[bi],
             };
-            b.jacobian(&e, &mut a, &mut bp);
-            jy.push(a);
-            jyp.push(bp);
+            b.jacobian(&e, &mut self.jy[bi], &mut self.jyp[bi]);
         }
-        for (v, (_, _, src)) in values.iter_mut().zip(self.full_pattern()) {
-            *v = match src {
-                Source::Y(b, k) => jy[b][k],
-                Source::Yp(b, k) => cj * jyp[b][k],
+        for (v, (_, _, src)) in values.iter_mut().zip(&self.pattern) {
+            *v = match *src {
+                Source::Y(b, k) => self.jy[b][k],
+                Source::Yp(b, k) => cj * self.jyp[b][k],
                 Source::Const(s) => s,
             };
         }
@@ -369,9 +373,9 @@ impl DaeSystem for Network {
 
     fn differential(&self) -> Vec<bool> {
         let mut d = vec![false; self.names.len()];
-        for (_, c, src) in self.full_pattern() {
+        for (_, c, src) in &self.pattern {
             if matches!(src, Source::Yp(..)) {
-                d[c] = true;
+                d[*c] = true;
             }
         }
         d
