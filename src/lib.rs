@@ -18,5 +18,6 @@ pub mod prelude {
     pub use hydro_lib::foundation::hydraulic::sensors::*;
     pub use hydro_lib::foundation::hydraulic::sources::*;
     pub use hydro_lib::foundation::hydraulic::utilities::*;
+    pub use hydro_lib::simhydraulics::utilities::*;
     pub use hydro_lib::utilities::*;
 }

@@ -4,4 +4,5 @@
 
 pub mod foundation;
 mod network_block;
+pub mod simhydraulics;
 pub mod utilities;

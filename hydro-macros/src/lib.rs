@@ -44,8 +44,10 @@
 //! `^` is power and binds tighter than `*`, `/` and unary minus. Functions:
 //! der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan,
 //! asin, acos, atan, atan2, sinh, cosh, tanh, interp1 (xs, ys, x, method,
-//! extrapolation), interp2 (xs, ys, zs, x, y, method, extrapolation); `time`
-//! and `PI`. The differentiation rule of each is documented in `diff`.
+//! extrapolation), interp2 (xs, ys, zs, x, y, method, extrapolation),
+//! mixture_bulk_modulus (p, n: the loop fluid's bulk modulus with entrained
+//! gas, Constant Volume Chamber page); `time`, `PI` and `P_ATM`
+//! (101325 Pa, with its unit). The differentiation rule of each is documented in `diff`.
 //! Every `if` whose condition depends on unknowns or time is an event: the
 //! relation `lhs op rhs` gets the zero-crossing function `lhs - rhs`, and the
 //! branch in force (the mode) is held between located events. `min`, `max`,

@@ -830,16 +830,53 @@ impl<'a> Lowerer<'a> {
                 (self.arena.add(Node::Atan2(y, x)), Some(Dimension::NONE))
             }
             "interp1" | "interp2" => self.table(f, args),
+            "mixture_bulk_modulus" => {
+                if !self.arity(f, args, 2) {
+                    return zero;
+                }
+                let (p, dp) = self.expr(&args[0]);
+                let (n, dn) = self.expr(&args[1]);
+                self.same_dim(
+                    args[0].span(),
+                    dp,
+                    Some(si("Pa")),
+                    "the pressure argument and Pa",
+                );
+                self.dimensionless(args[1].span(), dn, "the specific heat ratio");
+                (self.mixture(p, n), Some(si("Pa")))
+            }
             _ => {
                 self.err(
                     f.span(),
                     format!(
-                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2"
+                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2, mixture_bulk_modulus"
                     ),
                 );
                 zero
             }
         }
+    }
+
+    /// E = β·(1 + α·r)/(1 + α·r·β/(n·(p_a + p))), r = (p_a/(p_a + p))^(1/n), with the loop's β and α.
+    fn mixture(&mut self, p: Id, n: Id) -> Id {
+        self.fluid_used = true;
+        let a = &mut self.arena;
+        let beta = a.intern(Node::Fluid(2));
+        let alpha = a.intern(Node::Fluid(3));
+        let pa = a.num(101_325.0);
+        let one = a.num(1.0);
+        let pabs = a.sum(pa, p);
+        let ratio = a.div(pa, pabs);
+        let inv_n = a.div(one, n);
+        let r = a.pow(ratio, inv_n);
+        let ar = a.mul(alpha, r);
+        let num_s = a.sum(one, ar);
+        let num = a.mul(beta, num_s);
+        let arb = a.mul(ar, beta);
+        let npabs = a.mul(n, pabs);
+        let q = a.div(arb, npabs);
+        let den = a.sum(one, q);
+        a.div(num, den)
     }
 
     /// `interp1(xs, ys, x, method, extrapolation)`, `interp2(xs, ys, zs, x, y, method, extrapolation)`.

@@ -106,8 +106,16 @@ impl Network {
             jyp: Vec::new(),
         };
         net.pattern = net.full_pattern();
-        net.jy = net.blocks.iter().map(|(_, b)| vec![0.0; b.info().jac_y.len()]).collect();
-        net.jyp = net.blocks.iter().map(|(_, b)| vec![0.0; b.info().jac_yp.len()]).collect();
+        net.jy = net
+            .blocks
+            .iter()
+            .map(|(_, b)| vec![0.0; b.info().jac_y.len()])
+            .collect();
+        net.jyp = net
+            .blocks
+            .iter()
+            .map(|(_, b)| vec![0.0; b.info().jac_yp.len()])
+            .collect();
         net.check_structure()?;
         Ok(net)
     }

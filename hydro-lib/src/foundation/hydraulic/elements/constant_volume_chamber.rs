@@ -14,7 +14,7 @@
 //! start value. E_l and α are the loop's fluid bulk modulus and gas ratio, so
 //! α = 0 gives the pure-liquid regimes. The mixture formula
 //! `α·p_a^(1/n)/(n·(p_a+p)^((n+1)/n))` is written as `α·r/(n·(p_a+p))`, the
-//! same quantity. No guard below p = −p_a (errata: proposed, not adopted).
+//! same quantity (the DSL's `mixture_bulk_modulus`). No guard below p = −p_a (errata: proposed, not adopted).
 //! See also: Variable Volume Chamber.
 
 use hydro_macros::component;
@@ -65,9 +65,7 @@ component! {
         }
         branches { q: A.q -> *; }
         intermediates {
-            pa = P_ATM;
-            r = (pa / (pa + p))^(1.0 / n);
-            e = beta * (1.0 + alpha * r) / (1.0 + alpha * r * beta / (n * (pa + p)));
+            e = mixture_bulk_modulus(p, n);
             d = d0 + dd;
             vc = if spec == "By volume" { volume } else { PI * d^2 / 4.0 * length };
         }

@@ -1,0 +1,3 @@
+//! The SimHydraulics library.
+
+pub mod utilities;

@@ -1,0 +1,5 @@
+//! Hydraulic Utilities (SimHydraulics).
+
+mod hydraulic_fluid;
+
+pub use hydraulic_fluid::{HydraulicFluid, HydraulicFluidPorts};
