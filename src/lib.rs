@@ -18,6 +18,9 @@ pub mod prelude {
     pub use hydro_lib::foundation::hydraulic::sensors::*;
     pub use hydro_lib::foundation::hydraulic::sources::*;
     pub use hydro_lib::foundation::hydraulic::utilities::*;
+    pub use hydro_lib::foundation::physical_signals::{
+        functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
+    };
     pub use hydro_lib::simhydraulics::utilities::*;
     pub use hydro_lib::utilities::*;
 }

@@ -8,18 +8,21 @@ use hydro::core::network::BuildError;
 use hydro::prelude::*;
 
 fn blocks() -> Vec<Box<dyn Block>> {
-    vec![
-        Box::new(FixedOrifice::default()),
-        Box::new(LinearHydraulicResistance::default()),
-        Box::new(ConstantVolumeChamber::default()),
-        Box::new(
-            ConstantVolumeChamber::default()
-                .spec("By length and diameter")
-                .wall("Compliant"),
-        ),
-        Box::new(IdealHydraulicPressureSource::default()),
-        Box::new(IdealHydraulicPressureSensor::default()),
-    ]
+    // every catalog block, plus the variants whose equations differ by option
+    let mut v: Vec<Box<dyn Block>> = hydro::lib::catalog::catalog()
+        .iter()
+        .map(|e| (e.make)())
+        .collect();
+    v.push(Box::new(
+        ConstantVolumeChamber::default()
+            .spec("By length and diameter")
+            .wall("Compliant"),
+    ));
+    for m in ["Cubic", "Spline"] {
+        v.push(Box::new(PsLookupTable1d::default().method(m)));
+        v.push(Box::new(PsLookupTable2d::default().method(m)));
+    }
+    v
 }
 
 /// A small deterministic generator (no dependency).
@@ -44,7 +47,7 @@ fn every_block_jacobian_matches_finite_differences() {
             let modes: Vec<bool> = (0..nrel).map(|k| mask & (1 << k) != 0).collect();
             for _ in 0..3 {
                 // scale: pressures ~1e6, flows ~1e-4, lengths ~1e-3
-                let y: Vec<f64> = (0..n).map(|_| 1e-3 + rand(&mut seed)).collect();
+                let y: Vec<f64> = (0..n).map(|_| 1e-3 + 6.0 * rand(&mut seed)).collect();
                 let yp: Vec<f64> = (0..n).map(|_| rand(&mut seed) - 0.5).collect();
                 let e = Eval {
                     t: 0.3,

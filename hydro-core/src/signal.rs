@@ -6,6 +6,8 @@
 
 use std::sync::Arc;
 
+use crate::table::{Curve, Extrapolation, Method};
+
 use crate::component::{
     Block, BlockId, Component, ComponentInfo, Eval, Output, ParamError, Priority, SignalInfo,
     VarInfo,
@@ -56,6 +58,16 @@ pub enum Signal {
         /// Phase delay [s].
         delay: f64,
     },
+    /// Simulink's Repeating Sequence: (time, value) pairs, linear in between,
+    /// repeated with the period of the last time (times start at 0, increasing).
+    Repeating {
+        /// Breakpoint times [s].
+        times: Vec<f64>,
+        /// Values at the breakpoints.
+        values: Vec<f64>,
+    },
+    /// A time table interpolated by a [`Curve`] (its method and extrapolation).
+    Table(Curve),
     /// Any function of time, with its discontinuity times.
     Function(Arc<dyn Fn(f64) -> f64 + Send + Sync>, Vec<f64>),
 }
@@ -64,6 +76,8 @@ impl std::fmt::Debug for Signal {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Signal::Function(_, e) => write!(f, "Function(<closure>, {e:?})"),
+            Signal::Repeating { times, values } => write!(f, "Repeating({times:?}, {values:?})"),
+            Signal::Table(c) => write!(f, "Table({c:?})"),
             Signal::Constant(c) => write!(f, "Constant({c})"),
             Signal::Step {
                 time,
@@ -136,7 +150,35 @@ impl Signal {
                     0.0
                 }
             }
+            Signal::Repeating { times, values } => {
+                let period = times[times.len() - 1];
+                let tau = t.rem_euclid(period);
+                match Curve::new(times, values, Method::Linear, Extrapolation::FromLastPoint) {
+                    Ok(c) => c.eval(tau, 0),
+                    Err(_) => f64::NAN,
+                }
+            }
+            Signal::Table(c) => c.eval(t, 0),
             Signal::Function(f, _) => f(t),
+        }
+    }
+
+    /// Checks the signal's own parameters.
+    pub fn validate(&self) -> Result<(), String> {
+        match self {
+            Signal::Pulse { period, width, .. }
+                if period.is_nan() || *period <= 0.0 || !(0.0..=100.0).contains(width) =>
+            {
+                Err("a pulse needs period > 0 and width within 0..100 %".into())
+            }
+            Signal::Repeating { times, values } => {
+                Curve::new(times, values, Method::Linear, Extrapolation::FromLastPoint)?;
+                if times[0] != 0.0 {
+                    return Err("a repeating sequence's times start at 0".into());
+                }
+                Ok(())
+            }
+            _ => Ok(()),
         }
     }
 
@@ -164,6 +206,17 @@ impl Signal {
                 }
                 v
             }
+            Signal::Repeating { times, .. } => {
+                let period = times[times.len() - 1];
+                let mut v = Vec::new();
+                let mut base = (t0 / period).floor() * period;
+                while base <= t1 {
+                    v.extend(times[..times.len() - 1].iter().map(|t| base + t));
+                    base += period;
+                }
+                v
+            }
+            Signal::Table(c) => c.breakpoints().to_vec(),
             Signal::Function(_, e) => e.clone(),
             _ => vec![],
         };

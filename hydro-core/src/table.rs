@@ -182,6 +182,11 @@ impl Curve {
         })
     }
 
+    /// The breakpoints.
+    pub fn breakpoints(&self) -> &[f64] {
+        &self.x
+    }
+
     /// The `order`-th derivative at `x` (order 0: the value).
     pub fn eval(&self, x: f64, order: usize) -> f64 {
         let n = self.x.len();

@@ -19,23 +19,63 @@ fn close(a: f64, b: f64) -> bool {
 
 #[test]
 fn pchip_matches_scipy() {
-    let v = [0.7861999999999999, 2.223888319088319, 3.855076923076922, 3.784];
-    let d = [2.5086666666666666, 0.17593162393162398, 2.6861538461538466, -0.5400000000000001];
+    let v = [
+        0.7861999999999999,
+        2.223888319088319,
+        3.855076923076922,
+        3.784,
+    ];
+    let d = [
+        2.5086666666666666,
+        0.17593162393162398,
+        2.6861538461538466,
+        -0.5400000000000001,
+    ];
     let c = curve(Method::Cubic);
     for k in 0..4 {
-        assert!(close(c.eval(Q[k], 0), v[k]), "{} vs {}", c.eval(Q[k], 0), v[k]);
-        assert!(close(c.eval(Q[k], 1), d[k]), "{} vs {}", c.eval(Q[k], 1), d[k]);
+        assert!(
+            close(c.eval(Q[k], 0), v[k]),
+            "{} vs {}",
+            c.eval(Q[k], 0),
+            v[k]
+        );
+        assert!(
+            close(c.eval(Q[k], 1), d[k]),
+            "{} vs {}",
+            c.eval(Q[k], 1),
+            d[k]
+        );
     }
 }
 
 #[test]
 fn spline_matches_scipy_not_a_knot() {
-    let v = [1.0863815384615383, 1.8929107692307694, 3.651495384615384, 6.774375384615388];
-    let d = [2.768994871794872, -0.14731282051282069, 3.413548717948718, -0.7116512820512826];
+    let v = [
+        1.0863815384615383,
+        1.8929107692307694,
+        3.651495384615384,
+        6.774375384615388,
+    ];
+    let d = [
+        2.768994871794872,
+        -0.14731282051282069,
+        3.413548717948718,
+        -0.7116512820512826,
+    ];
     let c = curve(Method::Spline);
     for k in 0..4 {
-        assert!(close(c.eval(Q[k], 0), v[k]), "{} vs {}", c.eval(Q[k], 0), v[k]);
-        assert!(close(c.eval(Q[k], 1), d[k]), "{} vs {}", c.eval(Q[k], 1), d[k]);
+        assert!(
+            close(c.eval(Q[k], 0), v[k]),
+            "{} vs {}",
+            c.eval(Q[k], 0),
+            v[k]
+        );
+        assert!(
+            close(c.eval(Q[k], 1), d[k]),
+            "{} vs {}",
+            c.eval(Q[k], 1),
+            d[k]
+        );
     }
 }
 
@@ -88,7 +128,10 @@ fn derivatives_match_finite_differences() {
             for order in 0..2 {
                 let h = 1e-6;
                 let fd = (c.eval(x + h, order) - c.eval(x - h, order)) / (2.0 * h);
-                assert!((fd - c.eval(x, order + 1)).abs() < 1e-5, "{m:?} order {order} at {x}");
+                assert!(
+                    (fd - c.eval(x, order + 1)).abs() < 1e-5,
+                    "{m:?} order {order} at {x}"
+                );
             }
         }
     }
@@ -96,14 +139,29 @@ fn derivatives_match_finite_differences() {
 
 #[test]
 fn bad_tables_are_refused() {
-    let e = |x: &[f64], y: &[f64], m| Curve::new(x, y, m, Extrapolation::FromLastPoint).unwrap_err();
+    let e =
+        |x: &[f64], y: &[f64], m| Curve::new(x, y, m, Extrapolation::FromLastPoint).unwrap_err();
     assert!(e(&[0.0, 1.0, 1.0], &[1.0, 2.0, 3.0], Method::Linear).contains("strictly increasing"));
     assert!(e(&[0.0, 1.0], &[1.0], Method::Linear).contains("2 breakpoints but 1"));
     assert!(e(&[0.0], &[1.0], Method::Cubic).contains("at least 2 points"));
     assert!(e(&[0.0, 1.0], &[1.0, 2.0], Method::Spline).contains("at least 3 points"));
     assert!(e(&[0.0, 1.0], &[1.0, f64::NAN], Method::Linear).contains("finite"));
-    assert!(Table::new1(&[0.0, 1.0], &[0.0, 1.0], "Quadratic", "From last point").unwrap_err().contains("unknown interpolation"));
-    assert!(Table::new2(&[0.0, 1.0], &[0.0, 1.0], &[vec![0.0, 1.0]], "Linear", "From last point").unwrap_err().contains("2x2"));
+    assert!(
+        Table::new1(&[0.0, 1.0], &[0.0, 1.0], "Quadratic", "From last point")
+            .unwrap_err()
+            .contains("unknown interpolation")
+    );
+    assert!(
+        Table::new2(
+            &[0.0, 1.0],
+            &[0.0, 1.0],
+            &[vec![0.0, 1.0]],
+            "Linear",
+            "From last point"
+        )
+        .unwrap_err()
+        .contains("2x2")
+    );
 }
 
 #[test]
@@ -112,7 +170,10 @@ fn bilinear_table_by_hand_and_its_partials() {
     let xs = [0.0, 1.0, 3.0];
     let ys = [0.0, 2.0];
     let f = |x: f64, y: f64| 1.0 + 2.0 * x + 3.0 * y + 4.0 * x * y;
-    let z: Vec<Vec<f64>> = xs.iter().map(|x| ys.iter().map(|y| f(*x, *y)).collect()).collect();
+    let z: Vec<Vec<f64>> = xs
+        .iter()
+        .map(|x| ys.iter().map(|y| f(*x, *y)).collect())
+        .collect();
     let t = Table::new2(&xs, &ys, &z, "Linear", "From last 2 points").unwrap();
     for (x, y) in [(0.5, 1.0), (2.0, 0.3), (2.9, 1.9)] {
         assert!((t.eval2(x, y, 0, 0) - f(x, y)).abs() < 1e-12);
@@ -120,12 +181,19 @@ fn bilinear_table_by_hand_and_its_partials() {
         assert!((t.eval2(x, y, 0, 1) - (3.0 + 4.0 * x)).abs() < 1e-12);
         assert!((t.eval2(x, y, 1, 1) - 4.0).abs() < 1e-12);
     }
-    let s = Table::new2(&[0.0, 1.0, 2.0, 4.0], &[0.0, 1.0, 3.0], &[
-        vec![0.0, 1.0, 2.0],
-        vec![1.0, 3.0, 2.0],
-        vec![2.0, 2.0, 5.0],
-        vec![0.0, 1.0, 1.0],
-    ], "Spline", "From last point").unwrap();
+    let s = Table::new2(
+        &[0.0, 1.0, 2.0, 4.0],
+        &[0.0, 1.0, 3.0],
+        &[
+            vec![0.0, 1.0, 2.0],
+            vec![1.0, 3.0, 2.0],
+            vec![2.0, 2.0, 5.0],
+            vec![0.0, 1.0, 1.0],
+        ],
+        "Spline",
+        "From last point",
+    )
+    .unwrap();
     let h = 1e-6;
     let (x, y) = (1.3, 1.7);
     let fdx = (s.eval2(x + h, y, 0, 0) - s.eval2(x - h, y, 0, 0)) / (2.0 * h);

@@ -2,6 +2,7 @@
 //! laid out like the manual's library tree (`foundation/hydraulic/elements`,
 //! `utilities`, ...), one block a file named after the manual's block.
 
+pub mod catalog;
 pub mod foundation;
 mod network_block;
 pub mod simhydraulics;

@@ -589,16 +589,34 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: 0, doc: #d })
     });
     let n_vars = def.variables.len();
-    let outputs = def.outputs.iter().enumerate().map(|(k, s)| {
+    // an output is a declared variable of its name, or a variable of its own after them
+    let own_outputs: Vec<&crate::ast::SignalDecl> = def
+        .outputs
+        .iter()
+        .filter(|s| !def.variables.iter().any(|v| v.name == s.name))
+        .collect();
+    let output_var = |s: &crate::ast::SignalDecl| {
+        def.variables
+            .iter()
+            .position(|v| v.name == s.name)
+            .unwrap_or_else(|| {
+                n_vars
+                    + own_outputs
+                        .iter()
+                        .position(|o| o.name == s.name)
+                        .unwrap_or(0)
+            })
+    };
+    let outputs = def.outputs.iter().map(|s| {
         let (n, u, d) = (s.name.to_string(), unit_of(&s.unit), doc_text(&s.docs));
-        let var = n_vars + k;
+        let var = output_var(s);
         quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: #var, doc: #d })
     });
     let vars = def
         .variables
         .iter()
         .map(|v| (v.name.to_string(), unit_of(&v.unit), v.high, doc_text(&v.docs)))
-        .chain(def.outputs.iter().map(|s| (s.name.to_string(), unit_of(&s.unit), false, doc_text(&s.docs))))
+        .chain(own_outputs.iter().map(|s| (s.name.to_string(), unit_of(&s.unit), false, doc_text(&s.docs))))
         .map(|(n, u, high, d)| {
             let pr = if high { quote!(High) } else { quote!(Low) };
             quote!(::hydro_core::component::VarInfo { name: #n, unit: #u, priority: ::hydro_core::component::Priority::#pr, doc: #d })
@@ -679,9 +697,9 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Input,));
         port_inits.push(quote!(#pn: ::hydro_core::component::Input { block, index: #k },));
     }
-    for (k, s) in def.outputs.iter().enumerate() {
+    for s in &def.outputs {
         let pn = &s.name;
-        let var = n_vars + k;
+        let var = output_var(s);
         let doc = format!("Physical-signal output `{pn}`. {}", doc_text(&s.docs));
         port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Output,));
         port_inits.push(quote!(#pn: ::hydro_core::component::Output { block, var: #var },));

@@ -257,7 +257,11 @@ impl<'a> Lowerer<'a> {
             });
             self.declare(&v.name, Sym::Slot(slot));
         }
-        for s in &def.outputs {
+        for s in def
+            .outputs
+            .iter()
+            .filter(|s| !def.variables.iter().any(|v| v.name == s.name))
+        {
             let u = self.unit(&s.unit);
             let slot = self.slots.len() as u32;
             self.slots.push(Slot {
@@ -279,7 +283,11 @@ impl<'a> Lowerer<'a> {
             self.same_dim(v.start.span(), d, Some(want), "start value and variable");
             starts.push(id);
         }
-        for _ in &def.outputs {
+        for _ in def
+            .outputs
+            .iter()
+            .filter(|s| !def.variables.iter().any(|v| v.name == s.name))
+        {
             starts.push(self.arena.num(0.0));
         }
         // branches

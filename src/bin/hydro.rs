@@ -1,52 +1,7 @@
 //! The `hydro` command: `hydro blocks [--json]` lists the block library.
 
-use hydro::core::component::{Block, ParamDefault};
-
-fn catalog() -> Vec<(&'static str, &'static str, Box<dyn Block>)> {
-    use hydro::prelude::*;
-    vec![
-        (
-            "Fixed Orifice",
-            "Foundation/Hydraulic/Hydraulic Elements",
-            Box::new(FixedOrifice::default()),
-        ),
-        (
-            "Linear Hydraulic Resistance",
-            "Foundation/Hydraulic/Hydraulic Elements",
-            Box::new(LinearHydraulicResistance::default()),
-        ),
-        (
-            "Constant Volume Chamber",
-            "Foundation/Hydraulic/Hydraulic Elements",
-            Box::new(ConstantVolumeChamber::default()),
-        ),
-        (
-            "Ideal Hydraulic Pressure Source",
-            "Foundation/Hydraulic/Hydraulic Sources",
-            Box::new(IdealHydraulicPressureSource::default()),
-        ),
-        (
-            "Ideal Hydraulic Pressure Sensor",
-            "Foundation/Hydraulic/Hydraulic Sensors",
-            Box::new(IdealHydraulicPressureSensor::default()),
-        ),
-        (
-            "Hydraulic Reference",
-            "Foundation/Hydraulic/Hydraulic Utilities",
-            Box::new(HydraulicReference),
-        ),
-        (
-            "Custom Hydraulic Fluid",
-            "Foundation/Hydraulic/Hydraulic Utilities",
-            Box::new(CustomHydraulicFluid::default()),
-        ),
-        (
-            "Solver Configuration",
-            "Utilities",
-            Box::new(SolverConfiguration::default()),
-        ),
-    ]
-}
+use hydro::core::component::ParamDefault;
+use hydro::lib::catalog::catalog;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -56,7 +11,9 @@ fn main() {
     }
     let json = args.iter().any(|a| a == "--json");
     let mut out = Vec::new();
-    for (name, path, b) in catalog() {
+    for entry in catalog() {
+        let (name, path) = (entry.name, entry.library);
+        let b = (entry.make)();
         let info = b.info();
         if !json {
             println!("{name:<34} {path}");

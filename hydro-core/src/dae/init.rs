@@ -34,6 +34,7 @@ impl<S: DaeSystem> Ida<S> {
                     self.set_weights(&y)?;
                     self.ic_derivatives(&mut y, &mut yp, tout1)?;
                 }
+                self.algebraic_slopes(&y, &mut yp, tout1)?;
             }
             InitMode::SteadyState => {
                 yp.iter_mut().for_each(|v| *v = 0.0);
@@ -47,6 +48,45 @@ impl<S: DaeSystem> Ida<S> {
             }
         }
         self.reinit(self.tn, &y, &yp)
+    }
+
+    /// Derivatives of the algebraic unknowns, which F = 0 fixes only through
+    /// time: the consistent state is solved again a small δ later (differential
+    /// unknowns advanced along their derivatives) and differenced. Without
+    /// them the first step's predictor misses every time-driven algebraic
+    /// unknown by h·y', and the error test cannot pass.
+    fn algebraic_slopes(
+        &mut self,
+        y: &[f64],
+        yp: &mut [f64],
+        tout1: f64,
+    ) -> Result<(), SolveError> {
+        if self.differential.iter().all(|d| *d) {
+            return Ok(());
+        }
+        let t0 = self.tn;
+        let delta = 1e-7
+            * (tout1 - t0)
+                .abs()
+                .max(1e-3 * (t0.abs() + 1.0) * f64::EPSILON.sqrt());
+        let mut y1: Vec<f64> = y
+            .iter()
+            .zip(yp.iter())
+            .map(|(a, b)| a + delta * b)
+            .collect();
+        let mut yp1 = yp.to_vec();
+        self.tn = t0 + delta;
+        let solved = self.ic_derivatives(&mut y1, &mut yp1, t0 + delta + (tout1 - t0));
+        self.tn = t0;
+        if solved.is_err() {
+            return Ok(()); // keep zero slopes: the step-size control still copes
+        }
+        for i in 0..self.n {
+            if !self.differential[i] {
+                yp[i] = (y1[i] - y[i]) / delta;
+            }
+        }
+        Ok(())
     }
 
     fn ic_derivatives(

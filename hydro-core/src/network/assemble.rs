@@ -213,14 +213,44 @@ impl Network {
         }
     }
 
+    /// Sets the modes at a located event: a relation whose function crossed
+    /// zero takes the truth value of the side it crossed to (`dirs[k]` = +1:
+    /// g now positive, −1: negative), since g may be exactly zero at the
+    /// reported root; the others follow the sign of their function.
+    pub(crate) fn set_modes_at_event(&mut self, t: f64, y: &[f64], yp: &[f64], dirs: &[i32]) {
+        self.set_modes(t, y, yp);
+        let mut k = 0;
+        for (_, b) in &self.blocks {
+            for op in b.info().relations {
+                match dirs.get(k) {
+                    Some(1) => self.modes[k] = op.holds(f64::MIN_POSITIVE),
+                    Some(-1) => self.modes[k] = op.holds(-f64::MIN_POSITIVE),
+                    _ => {}
+                }
+                k += 1;
+            }
+        }
+    }
+
     /// Sets every mode from the sign of its zero-crossing function at (t, y, y').
     pub(crate) fn set_modes(&mut self, t: f64, y: &[f64], yp: &[f64]) -> bool {
+        self.update_modes(t, y, yp, false)
+    }
+
+    /// Event iteration: re-evaluates the modes; with `keep_zero`, a relation
+    /// whose function is exactly zero keeps its mode (it sits on its switching
+    /// point, where the side is set by the crossing). Returns whether any changed.
+    pub(crate) fn update_modes(&mut self, t: f64, y: &[f64], yp: &[f64], keep_zero: bool) -> bool {
         let mut g = vec![0.0; self.n_rel];
         DaeSystem::roots(self, t, y, yp, &mut g);
         let mut changed = false;
         let mut k = 0;
         for (_, b) in &self.blocks {
             for op in b.info().relations {
+                if keep_zero && g[k] == 0.0 {
+                    k += 1;
+                    continue;
+                }
                 let m = op.holds(g[k]);
                 changed |= m != self.modes[k];
                 self.modes[k] = m;

@@ -129,7 +129,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                     results.push(t_now, &y);
                 }
             }
-            if let StepOutcome::Root(t, _) = outcome {
+            if let StepOutcome::Root(t, dirs) = outcome {
                 recent_events.retain(|e| t - e <= opts.chatter_window);
                 recent_events.push(t);
                 if recent_events.len() > opts.chatter_events {
@@ -145,7 +145,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                 }
                 ida.solution_at(t, &mut y, &mut yp);
                 let (yy, yyp) = (y.clone(), yp.clone());
-                ida.system_mut().set_modes(t, &yy, &yyp);
+                ida.system_mut().set_modes_at_event(t, &yy, &yyp, &dirs);
                 if let Err(e) = ida
                     .reinit(t, &yy, &yyp)
                     .and_then(|_| initialize(&mut ida, InitMode::Derivatives, t + first_out))
@@ -182,7 +182,7 @@ fn initialize(ida: &mut Ida<Network>, mode: InitMode, tout1: f64) -> Result<(), 
         ida.calc_ic(mode, tout1)?;
         let t = ida.time();
         ida.solution_at(t, &mut y, &mut yp);
-        if !ida.system_mut().set_modes(t, &y, &yp) {
+        if !ida.system_mut().update_modes(t, &y, &yp, true) {
             return Ok(());
         }
     }

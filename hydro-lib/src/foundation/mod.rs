@@ -1,3 +1,4 @@
 //! The Foundation library.
 
 pub mod hydraulic;
+pub mod physical_signals;

@@ -1,0 +1,5 @@
+//! Physical Signals/Linear Operators.
+
+mod ps_integrator;
+
+pub use ps_integrator::{PsIntegrator, PsIntegratorPorts};

@@ -1,0 +1,7 @@
+//! Physical Signals/Nonlinear Operators.
+
+mod ps_dead_zone;
+mod ps_saturation;
+
+pub use ps_dead_zone::{PsDeadZone, PsDeadZonePorts};
+pub use ps_saturation::{PsSaturation, PsSaturationPorts};
