@@ -208,3 +208,74 @@ fn pulse_and_repeating_sequence_hit_their_edges() {
         .is_err()
     );
 }
+
+#[test]
+fn pulse_through_gain_is_exact_across_restarts() {
+    let pulse = Signal::Pulse {
+        amplitude: 1.0,
+        period: 0.5,
+        width: 30.0,
+        delay: 0.1,
+    };
+    let r = run_siso(
+        PsGain::default().gain(-1.5),
+        pulse.clone(),
+        |c, y, b| c.connect_signal(y, b.I),
+        2.0,
+    );
+    for (t, o) in r.time.iter().zip(r.get("b.O").unwrap()) {
+        // output samples sit on the grid and on restarts (post-edge values)
+        let on_edge = pulse
+            .discontinuities(0.0, 2.0)
+            .iter()
+            .any(|e| (e - t).abs() < 1e-9);
+        if !on_edge {
+            assert_eq!(o, -1.5 * pulse.value(*t), "t {t}");
+        }
+    }
+}
+
+#[test]
+fn results_write_csv_with_units_and_plots_as_png_and_svg() {
+    let r = run_siso(
+        PsGain::default().gain(2.0),
+        ramp(),
+        |c, y, b| c.connect_signal(y, b.I),
+        1.0,
+    );
+    let csv = r.to_csv(&["u.Y", "b.O"]).unwrap();
+    assert!(csv.starts_with("time [s],u.Y [1],b.O [1]\n"));
+    assert_eq!(csv.lines().count(), r.time.len() + 1);
+    assert!(
+        r.to_csv(&["nothing"])
+            .unwrap_err()
+            .contains("no signal `nothing`")
+    );
+    let dir = std::env::temp_dir().join(format!("hydro-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let y = r.get("b.O").unwrap();
+    for name in ["p.png", "p.svg"] {
+        let path = dir.join(name);
+        hydro::core::plot::plot(
+            &path,
+            &[hydro::core::plot::Panel {
+                title: "gain",
+                x_label: "time [s]",
+                y_label: "y [1]",
+                series: vec![hydro::core::plot::Series {
+                    label: "y",
+                    x: &r.time,
+                    y: &y,
+                }],
+            }],
+        )
+        .unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        if name.ends_with("png") {
+            assert_eq!(&bytes[..4], b"\x89PNG");
+        } else {
+            let text = String::from_utf8(bytes).unwrap();
+            assert!(text.contains("<svg") && text.contains("time [s]"));
+        }
+    }
+}

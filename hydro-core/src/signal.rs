@@ -140,15 +140,17 @@ impl Signal {
                 width,
                 delay,
             } => {
-                if t < *delay {
-                    return 0.0;
-                }
-                let tau = (t - delay).rem_euclid(*period);
-                if tau < period * width / 100.0 {
-                    *amplitude
-                } else {
-                    0.0
-                }
+                // the same edge formula as `discontinuities`, so that a restart
+                // exactly on an edge sees the value after it
+                let k0 = ((t - delay) / period).floor();
+                let on = [k0 - 1.0, k0, k0 + 1.0]
+                    .into_iter()
+                    .filter(|k| *k >= 0.0)
+                    .any(|k| {
+                        let (start, end) = pulse_edges(*delay, *period, *width, k);
+                        start <= t && t < end
+                    });
+                if on { *amplitude } else { 0.0 }
             }
             Signal::Repeating { times, values } => {
                 let period = times[times.len() - 1];
@@ -196,12 +198,12 @@ impl Signal {
                 let mut v = Vec::new();
                 let mut k = ((t0 - delay) / period).floor().max(0.0);
                 loop {
-                    let on = delay + k * period;
+                    let (on, off) = pulse_edges(*delay, *period, *width, k);
                     if on > t1 {
                         break;
                     }
                     v.push(on);
-                    v.push(on + period * width / 100.0);
+                    v.push(off);
                     k += 1.0;
                 }
                 v
@@ -223,6 +225,12 @@ impl Signal {
         v.retain(|t| *t > t0 && *t <= t1);
         v
     }
+}
+
+/// Rising and falling edge of pulse `k`.
+fn pulse_edges(delay: f64, period: f64, width: f64, k: f64) -> (f64, f64) {
+    let on = delay + k * period;
+    (on, on + period * width / 100.0)
 }
 
 /// A source block: output `Y` = signal(t).

@@ -49,7 +49,7 @@ impl Default for SimOptions {
 }
 
 /// A run that stopped before its end: what was computed, and why.
-#[derive(Debug, thiserror::Error)]
+#[derive(thiserror::Error)]
 #[error("simulation stopped at t = {t:e} s: {reason}")]
 pub struct SimError {
     /// Time reached.
@@ -58,6 +58,18 @@ pub struct SimError {
     pub reason: String,
     /// The results up to the failure.
     pub partial: Box<Results>,
+}
+
+impl std::fmt::Debug for SimError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "SimError {{ t: {:e}, reason: {:?}, partial: {} points }}",
+            self.t,
+            self.reason,
+            self.partial.time.len()
+        )
+    }
 }
 
 /// Simulates `net` over `[t0, t1]`.
@@ -104,8 +116,10 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     stops.push(opts.t1);
     let mut next_out = opts.output_step.map(|dt| opts.t0 + dt);
     let mut recent_events: Vec<f64> = Vec::new();
+    // a stop time counts as reached within this distance (round-off of the step sum)
+    let reach = 1e-12 * (opts.t1 - opts.t0).abs().max(opts.t1.abs());
     for stop in stops {
-        while ida.time() < stop * (1.0 - 1e-14) - 1e-300 {
+        while ida.time() < stop - reach {
             let outcome = match ida.step(opts.t1, Some(stop)) {
                 Ok(o) => o,
                 Err(e) => return Err(fail(results, ida.time(), describe(&ida, e))),
