@@ -18,8 +18,17 @@ use syn::{Ident, LitStr};
 use crate::ast::*;
 use crate::ir::{Arena, Cond, FLUID_NAMES, Func, Id, Names, Node, Rel};
 
-/// Dimension of an expression; `None` for a bare number, which fits any dimension.
+/// Dimension of an expression; `None` for a bare number, which fits any
+/// dimension; [`POISON`] for an expression that already has an error, which
+/// fits anything silently so that one mistake is reported once.
 type Dim = Option<Dimension>;
+
+/// The dimension of an erroneous expression.
+const POISON: Dim = Some(Dimension([i8::MIN; hydro_units::MAX_DIMS]));
+
+fn poisoned(d: &Dim) -> bool {
+    *d == POISON
+}
 
 /// How a table's interpolation method or extrapolation is chosen.
 #[derive(Clone, PartialEq)]
@@ -178,9 +187,17 @@ impl<'a> Lowerer<'a> {
                 }
                 ParamKind::Enum { default, options } => {
                     if !options.iter().any(|o| o.value() == default.value()) {
+                        let list: Vec<String> = options
+                            .iter()
+                            .map(|o| format!("\"{}\"", o.value()))
+                            .collect();
                         self.err(
                             default.span(),
-                            format!("`{}` is not among the options", default.value()),
+                            format!(
+                                "`{}` is not among the options {}",
+                                default.value(),
+                                list.join(", ")
+                            ),
                         );
                     }
                     let idx = enum_params.len() as u32;
@@ -449,6 +466,9 @@ impl<'a> Lowerer<'a> {
     }
 
     fn same_dim(&mut self, span: Span, a: Dim, b: Dim, what: &str) -> Dim {
+        if poisoned(&a) || poisoned(&b) {
+            return POISON;
+        }
         match (a, b) {
             (Some(x), Some(y)) if !x.compatible(y) => {
                 self.err(
@@ -467,6 +487,9 @@ impl<'a> Lowerer<'a> {
     }
 
     fn dimensionless(&mut self, span: Span, d: Dim, what: &str) {
+        if poisoned(&d) {
+            return;
+        }
         if let Some(x) = d
             && !x.is_dimensionless()
         {
@@ -575,7 +598,7 @@ impl<'a> Lowerer<'a> {
                     s.span(),
                     "a string is allowed only in a comparison with an enumerated parameter",
                 );
-                (self.arena.num(0.0), None)
+                (self.arena.num(0.0), POISON)
             }
             Expr::Paren(x) => self.expr(x),
             Expr::Name(n) => self.name(n),
@@ -586,12 +609,12 @@ impl<'a> Lowerer<'a> {
             }
             Expr::Not(_, s) | Expr::Binary(BinOp::And | BinOp::Or, _, _, s) => {
                 self.err(*s, "a logical operator is allowed only in a condition");
-                (self.arena.num(0.0), None)
+                (self.arena.num(0.0), POISON)
             }
             Expr::Binary(op, a, b, span) => {
                 if relation(*op).is_some() {
                     self.err(*span, "a comparison is allowed only in a condition");
-                    return (self.arena.num(0.0), None);
+                    return (self.arena.num(0.0), POISON);
                 }
                 let (x, dx) = self.expr(a);
                 let (y, dy) = self.expr(b);
@@ -624,6 +647,9 @@ impl<'a> Lowerer<'a> {
     fn power(&mut self, x: Id, dx: Dim, y: Id, dy: Dim, span: Span) -> (Id, Dim) {
         self.dimensionless(span, dy, "an exponent");
         let id = self.arena.pow(x, y);
+        if poisoned(&dx) || poisoned(&dy) {
+            return (id, POISON);
+        }
         let d = match dx {
             Some(d) if !d.is_dimensionless() => match self.arena.as_num(y) {
                 Some(n) if n == n.trunc() => Some(d.powi(n as i32)),
@@ -631,7 +657,7 @@ impl<'a> Lowerer<'a> {
                     Some(s) => Some(s.powi((2.0 * n) as i32)),
                     None => {
                         self.err(span, format!("cannot take a half power of {}", dim_of(&dx)));
-                        None
+                        POISON
                     }
                 },
                 _ => {
@@ -642,7 +668,7 @@ impl<'a> Lowerer<'a> {
                             dim_of(&dx)
                         ),
                     );
-                    None
+                    POISON
                 }
             },
             other => other.map(|_| Dimension::NONE),
@@ -678,14 +704,14 @@ impl<'a> Lowerer<'a> {
                     n.span(),
                     format!("`{n}` is an enumerated parameter: compare it with one of its options"),
                 );
-                (self.arena.num(0.0), None)
+                (self.arena.num(0.0), POISON)
             }
             Some(Sym::Table(_)) => {
                 self.err(
                     n.span(),
                     format!("`{n}` is a vector or matrix: use it in a table lookup"),
                 );
-                (self.arena.num(0.0), None)
+                (self.arena.num(0.0), POISON)
             }
             None => {
                 let is_node = self.def.nodes.iter().any(|x| x.name == *n);
@@ -695,7 +721,7 @@ impl<'a> Lowerer<'a> {
                     format!("unknown name `{n}`")
                 };
                 self.err(n.span(), msg);
-                (self.arena.num(0.0), None)
+                (self.arena.num(0.0), POISON)
             }
         }
     }
@@ -704,11 +730,11 @@ impl<'a> Lowerer<'a> {
         let Some(idx) = self.def.nodes.iter().position(|n| n.name == *node) else {
             let m = self.unknown_node(node);
             self.err(node.span(), m);
-            return (self.arena.num(0.0), None);
+            return (self.arena.num(0.0), POISON);
         };
         let dname = self.def.nodes[idx].domain.to_string();
         let Some((across, unit, through, _)) = domain_vars(&dname) else {
-            return (self.arena.num(0.0), None);
+            return (self.arena.num(0.0), POISON);
         };
         if field != across {
             let hint = if field == through {
@@ -743,13 +769,14 @@ impl<'a> Lowerer<'a> {
 
     fn call(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
         let name = f.to_string();
-        let zero = (self.arena.num(0.0), None);
+        let zero = (self.arena.num(0.0), POISON);
         if let Some(func) = Func::from_name(&name) {
             if !self.arity(f, args, 1) {
                 return zero;
             }
             let (x, d) = self.expr(&args[0]);
             let dim = match func {
+                _ if poisoned(&d) => POISON,
                 Func::Sqrt => match d {
                     Some(d) => match d.sqrt() {
                         Some(s) => Some(s),
@@ -758,7 +785,7 @@ impl<'a> Lowerer<'a> {
                                 args[0].span(),
                                 format!("cannot take the square root of {}", dim_of(&Some(d))),
                             );
-                            None
+                            POISON
                         }
                     },
                     None => None,
@@ -891,7 +918,7 @@ impl<'a> Lowerer<'a> {
     fn table(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
         let two = f == "interp2";
         let n_axes = if two { 2 } else { 1 };
-        let zero = (self.arena.num(0.0), None);
+        let zero = (self.arena.num(0.0), POISON);
         if !self.arity(f, args, 2 * n_axes + 3) {
             return zero;
         }
@@ -978,6 +1005,9 @@ fn relation(op: BinOp) -> Option<Rel> {
 }
 
 fn combine(a: Dim, b: Dim, div: bool) -> Dim {
+    if poisoned(&a) || poisoned(&b) {
+        return POISON;
+    }
     match (a, b) {
         (None, None) => None,
         (a, b) => {

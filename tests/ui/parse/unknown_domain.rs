@@ -1,0 +1,17 @@
+use hydro_macros::component;
+
+component! {
+    pub T {
+        nodes { A: hydraulic, B: hydraulic, C: electrical }
+        parameters { area: 1e-4 "m^2", spec: "X" in ["X", "Y"], xs: [0.0, 1.0] }
+        fluid { rho }
+        variables { q: 0.0 "m^3/s" }
+        branches { q: A.q -> B.q; }
+        equations {
+            A.p - B.p == rho * q * q / area^2;
+        }
+        
+    }
+}
+
+fn main() {}
