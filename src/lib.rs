@@ -15,12 +15,15 @@ pub mod prelude {
     pub use hydro_core::network::{Circuit, SimOptions, simulate};
     pub use hydro_core::signal::{Signal, Source};
     pub use hydro_lib::foundation::hydraulic::elements::*;
-    pub use hydro_lib::foundation::hydraulic::sensors::*;
-    pub use hydro_lib::foundation::hydraulic::sources::*;
+    pub use hydro_lib::foundation::hydraulic::sensors_and_sources::*;
     pub use hydro_lib::foundation::hydraulic::utilities::*;
+    pub use hydro_lib::foundation::mechanical::{
+        sensors_and_sources::*, translational_elements::*,
+    };
     pub use hydro_lib::foundation::physical_signals::{
         functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
     };
+    pub use hydro_lib::simhydraulics::hydraulic_cylinders::*;
     pub use hydro_lib::simhydraulics::utilities::*;
     pub use hydro_lib::utilities::*;
 }

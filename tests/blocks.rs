@@ -11,7 +11,7 @@ fn blocks() -> Vec<Box<dyn Block>> {
     // every catalog block, plus the variants whose equations differ by option
     let mut v: Vec<Box<dyn Block>> = hydro::lib::catalog::catalog()
         .iter()
-        .map(|e| (e.make)())
+        .filter_map(|e| e.make.map(|m| m()))
         .collect();
     v.push(Box::new(
         ConstantVolumeChamber::default()

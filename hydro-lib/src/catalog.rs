@@ -2,12 +2,14 @@
 //! a constructor with the manual's defaults. `hydro blocks --json` prints it,
 //! and the tests iterate over it.
 
-use hydro_core::component::Block;
+use hydro_core::component::{Block, ComponentInfo};
 
-use crate::foundation::hydraulic::{elements::*, sensors::*, sources::*, utilities::*};
+use crate::foundation::hydraulic::{elements::*, sensors_and_sources::*, utilities::*};
+use crate::foundation::mechanical::{sensors_and_sources::*, translational_elements::*};
 use crate::foundation::physical_signals::{
     functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
 };
+use crate::simhydraulics::hydraulic_cylinders::*;
 use crate::simhydraulics::utilities::*;
 use crate::utilities::*;
 
@@ -17,37 +19,59 @@ pub struct Entry {
     pub name: &'static str,
     /// The manual's library path.
     pub library: &'static str,
-    /// A block with the manual's defaults.
-    pub make: fn() -> Box<dyn Block>,
+    /// Ports, parameters (SI defaults, units, options) and equations.
+    pub info: &'static ComponentInfo,
+    /// A block with the manual's defaults; `None` for a composite (added with `Circuit::add`).
+    pub make: Option<fn() -> Box<dyn Block>>,
 }
 
 macro_rules! entries {
-    ($($name:literal, $lib:literal, $ty:expr;)*) => {
-        vec![$(Entry { name: $name, library: $lib, make: || Box::new($ty) }),*]
+    ($($kind:ident $name:literal, $lib:literal, $ty:expr;)*) => {
+        vec![$(entries!(@ $kind $name, $lib, $ty)),*]
+    };
+    (@ block $name:literal, $lib:literal, $ty:expr) => {
+        Entry { name: $name, library: $lib, info: Block::info(&$ty), make: Some(|| Box::new($ty)) }
+    };
+    (@ composite $name:literal, $lib:literal, $info:expr) => {
+        Entry { name: $name, library: $lib, info: $info, make: None }
     };
 }
 
 /// Every block of the library, in the manual's order of libraries.
 pub fn catalog() -> Vec<Entry> {
     entries![
-        "Constant Volume Chamber", "Foundation/Hydraulic/Hydraulic Elements", ConstantVolumeChamber::default();
-        "Fixed Orifice", "Foundation/Hydraulic/Hydraulic Elements", FixedOrifice::default();
-        "Linear Hydraulic Resistance", "Foundation/Hydraulic/Hydraulic Elements", LinearHydraulicResistance::default();
-        "Ideal Hydraulic Pressure Sensor", "Foundation/Hydraulic/Hydraulic Sensors", IdealHydraulicPressureSensor::default();
-        "Ideal Hydraulic Pressure Source", "Foundation/Hydraulic/Hydraulic Sources", IdealHydraulicPressureSource::default();
-        "Custom Hydraulic Fluid", "Foundation/Hydraulic/Hydraulic Utilities", CustomHydraulicFluid::default();
-        "Hydraulic Reference", "Foundation/Hydraulic/Hydraulic Utilities", HydraulicReference;
-        "PS Add", "Foundation/Physical Signals/Functions", PsAdd::default();
-        "PS Divide", "Foundation/Physical Signals/Functions", PsDivide::default();
-        "PS Gain", "Foundation/Physical Signals/Functions", PsGain::default();
-        "PS Product", "Foundation/Physical Signals/Functions", PsProduct::default();
-        "PS Subtract", "Foundation/Physical Signals/Functions", PsSubtract::default();
-        "PS Integrator", "Foundation/Physical Signals/Linear Operators", PsIntegrator::default();
-        "PS Lookup Table (1D)", "Foundation/Physical Signals/Lookup Tables", PsLookupTable1d::default();
-        "PS Lookup Table (2D)", "Foundation/Physical Signals/Lookup Tables", PsLookupTable2d::default();
-        "PS Dead Zone", "Foundation/Physical Signals/Nonlinear Operators", PsDeadZone::default();
-        "PS Saturation", "Foundation/Physical Signals/Nonlinear Operators", PsSaturation::default();
-        "Hydraulic Fluid", "SimHydraulics/Hydraulic Utilities", HydraulicFluid::default();
-        "Solver Configuration", "Utilities", SolverConfiguration::default();
+        block "Constant Volume Chamber", "Foundation/Hydraulic/Hydraulic Elements", ConstantVolumeChamber::default();
+        block "Fixed Orifice", "Foundation/Hydraulic/Hydraulic Elements", FixedOrifice::default();
+        block "Hydraulic Reference", "Foundation/Hydraulic/Hydraulic Elements", HydraulicReference;
+        block "Linear Hydraulic Resistance", "Foundation/Hydraulic/Hydraulic Elements", LinearHydraulicResistance::default();
+        block "Translational Hydro-Mechanical Converter", "Foundation/Hydraulic/Hydraulic Elements", TranslationalHydroMechanicalConverter::default();
+        block "Variable Volume Chamber", "Foundation/Hydraulic/Hydraulic Elements", VariableVolumeChamber::default();
+        block "Ideal Hydraulic Flow Rate Sensor", "Foundation/Hydraulic/Hydraulic Sensors and Sources", IdealHydraulicFlowRateSensor::default();
+        block "Ideal Hydraulic Flow Rate Source", "Foundation/Hydraulic/Hydraulic Sensors and Sources", IdealHydraulicFlowRateSource::default();
+        block "Ideal Hydraulic Pressure Sensor", "Foundation/Hydraulic/Hydraulic Sensors and Sources", IdealHydraulicPressureSensor::default();
+        block "Ideal Hydraulic Pressure Source", "Foundation/Hydraulic/Hydraulic Sensors and Sources", IdealHydraulicPressureSource::default();
+        block "Custom Hydraulic Fluid", "Foundation/Hydraulic/Hydraulic Utilities", CustomHydraulicFluid::default();
+        block "Ideal Force Sensor", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealForceSensor::default();
+        block "Ideal Force Source", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealForceSource::default();
+        block "Ideal Translational Motion Sensor", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealTranslationalMotionSensor::default();
+        block "Ideal Translational Velocity Source", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealTranslationalVelocitySource::default();
+        block "Mass", "Foundation/Mechanical/Translational Elements", Mass::default();
+        block "Mechanical Translational Reference", "Foundation/Mechanical/Translational Elements", MechanicalTranslationalReference;
+        block "Translational Damper", "Foundation/Mechanical/Translational Elements", TranslationalDamper::default();
+        block "Translational Hard Stop", "Foundation/Mechanical/Translational Elements", TranslationalHardStop::default();
+        block "Translational Spring", "Foundation/Mechanical/Translational Elements", TranslationalSpring::default();
+        block "PS Add", "Foundation/Physical Signals/Functions", PsAdd::default();
+        block "PS Divide", "Foundation/Physical Signals/Functions", PsDivide::default();
+        block "PS Gain", "Foundation/Physical Signals/Functions", PsGain::default();
+        block "PS Product", "Foundation/Physical Signals/Functions", PsProduct::default();
+        block "PS Subtract", "Foundation/Physical Signals/Functions", PsSubtract::default();
+        block "PS Integrator", "Foundation/Physical Signals/Linear Operators", PsIntegrator::default();
+        block "PS Lookup Table (1D)", "Foundation/Physical Signals/Lookup Tables", PsLookupTable1d::default();
+        block "PS Lookup Table (2D)", "Foundation/Physical Signals/Lookup Tables", PsLookupTable2d::default();
+        block "PS Dead Zone", "Foundation/Physical Signals/Nonlinear Operators", PsDeadZone::default();
+        block "PS Saturation", "Foundation/Physical Signals/Nonlinear Operators", PsSaturation::default();
+        composite "Single-Acting Hydraulic Cylinder", "SimHydraulics/Hydraulic Cylinders", SingleActingHydraulicCylinder::info();
+        block "Hydraulic Fluid", "SimHydraulics/Hydraulic Utilities", HydraulicFluid::default();
+        block "Solver Configuration", "Utilities", SolverConfiguration::default();
     ]
 }

@@ -19,6 +19,23 @@ pub(crate) struct ComponentDef {
     pub branches: Vec<BranchDecl>,
     pub intermediates: Vec<(Ident, Expr)>,
     pub equations: Vec<Equation>,
+    /// Sub-components of a composite.
+    pub components: Vec<SubDecl>,
+    /// Connections of a composite.
+    pub connections: Vec<(ConnEnd, ConnEnd)>,
+}
+
+/// `chamber: VariableVolumeChamber { area: area, x0: x0 }`
+pub(crate) struct SubDecl {
+    pub name: Ident,
+    pub ty: syn::Path,
+    pub args: Vec<(Ident, Expr)>,
+}
+
+/// `A` (a port of the composite) or `chamber.A` (a port of a part).
+pub(crate) struct ConnEnd {
+    pub part: Option<Ident>,
+    pub port: Ident,
 }
 
 /// `A: hydraulic`

@@ -211,7 +211,7 @@ impl Gen<'_> {
 }
 
 /// Translates a `checks` condition into Rust over `self`.
-fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
+pub(crate) fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
     let rec = |x: &Expr| check_tokens(def, x);
     Ok(match e {
         Expr::Num(v, _) => lit(*v),
@@ -236,6 +236,42 @@ fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error>
         Expr::Not(x, _) => {
             let x = rec(x)?;
             quote!((!#x))
+        }
+        Expr::Binary(op @ (BinOp::Eq | BinOp::Ne), x, y, _)
+            if matches!(**x, Expr::Str(_)) || matches!(**y, Expr::Str(_)) =>
+        {
+            let (name, lit) = match (&**x, &**y) {
+                (Expr::Name(n), Expr::Str(l)) | (Expr::Str(l), Expr::Name(n)) => (n, l),
+                _ => {
+                    return Err(syn::Error::new(
+                        x.span(),
+                        "compare an enumerated parameter with one of its options",
+                    ));
+                }
+            };
+            let Some(ParamKind::Enum { options, .. }) =
+                def.params.iter().find(|p| p.name == *name).map(|p| &p.kind)
+            else {
+                return Err(syn::Error::new(
+                    name.span(),
+                    format!("`{name}` is not an enumerated parameter"),
+                ));
+            };
+            let Some(idx) = options.iter().position(|o| o.value() == lit.value()) else {
+                return Err(syn::Error::new(
+                    lit.span(),
+                    format!("`{}` is not an option of `{name}`", lit.value()),
+                ));
+            };
+            if *op == BinOp::Eq {
+                quote!((self.#name == #idx))
+            } else {
+                quote!((self.#name != #idx))
+            }
+        }
+        Expr::If(c, a, b, _) => {
+            let (c, a, b) = (rec(c)?, rec(a)?, rec(b)?);
+            quote!((if #c { #a } else { #b }))
         }
         Expr::Binary(op, x, y, _) => {
             let (x, y) = (rec(x)?, rec(y)?);
@@ -361,36 +397,18 @@ fn equations_text(m: &Model, arena: &Arena, jac: &[(usize, usize, bool, Id)]) ->
     s
 }
 
-pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStream, syn::Error> {
-    // derivatives
-    let mut differ = Differ::default();
-    let mut jac = Vec::new();
-    let n_slots = model.slots.len();
-    for (i, r) in model.residuals.clone().into_iter().enumerate() {
-        for j in 0..n_slots {
-            for prime in [false, true] {
-                let v = if prime {
-                    Var::Yp(j as u32)
-                } else {
-                    Var::Y(j as u32)
-                };
-                let d = differ.d(&mut model.arena, r, v);
-                if !model.arena.is_zero(d) {
-                    jac.push((i, j, prime, d));
-                }
-            }
-        }
-    }
-    let text = equations_text(&model, &model.arena, &jac);
-    let m = &model;
-    let g = Gen { def, m };
-    let a = &m.arena;
-    let name = &def.name;
-    let vis = &def.vis;
-    let name_str = name.to_string();
-    let doc = doc_text(&def.docs);
+/// The parameter pieces shared by leaf and composite components.
+pub(crate) struct Params {
+    pub fields: Vec<TokenStream>,
+    pub defaults: Vec<TokenStream>,
+    pub setters: Vec<TokenStream>,
+    pub infos: Vec<TokenStream>,
+    pub values: Vec<TokenStream>,
+    pub checks: Vec<TokenStream>,
+}
 
-    // parameters
+/// Fields with SI defaults, unit-aware setters, metadata and checks of the parameters.
+pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error> {
     let mut fields = Vec::new();
     let mut defaults = Vec::new();
     let mut setters = Vec::new();
@@ -546,6 +564,53 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
             }
         });
     }
+    Ok(Params {
+        fields,
+        defaults,
+        setters,
+        infos,
+        values,
+        checks,
+    })
+}
+
+pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStream, syn::Error> {
+    // derivatives
+    let mut differ = Differ::default();
+    let mut jac = Vec::new();
+    let n_slots = model.slots.len();
+    for (i, r) in model.residuals.clone().into_iter().enumerate() {
+        for j in 0..n_slots {
+            for prime in [false, true] {
+                let v = if prime {
+                    Var::Yp(j as u32)
+                } else {
+                    Var::Y(j as u32)
+                };
+                let d = differ.d(&mut model.arena, r, v);
+                if !model.arena.is_zero(d) {
+                    jac.push((i, j, prime, d));
+                }
+            }
+        }
+    }
+    let text = equations_text(&model, &model.arena, &jac);
+    let m = &model;
+    let g = Gen { def, m };
+    let a = &m.arena;
+    let name = &def.name;
+    let vis = &def.vis;
+    let name_str = name.to_string();
+    let doc = doc_text(&def.docs);
+
+    let Params {
+        fields,
+        defaults,
+        setters,
+        infos,
+        values,
+        checks,
+    } = params(def, m)?;
     let tables = m.tables.iter().map(|t| {
         let axes = &t.axes;
         let vals = &t.values;

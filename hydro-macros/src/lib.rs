@@ -55,6 +55,7 @@
 
 mod ast;
 mod codegen;
+mod composite;
 mod diff;
 mod fallback;
 mod ir;
@@ -78,9 +79,13 @@ fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
         Ok(d) => d,
         Err(e) => return e.into_compile_error(),
     };
-    let result = lower::Lowerer::new(&def)
-        .lower()
-        .and_then(|model| codegen::generate(&def, model));
+    let result = lower::Lowerer::new(&def).lower().and_then(|model| {
+        if def.components.is_empty() {
+            codegen::generate(&def, model)
+        } else {
+            composite::generate(&def, &model)
+        }
+    });
     match result {
         Ok(tokens) => tokens,
         Err(e) => {

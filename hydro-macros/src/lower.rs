@@ -374,7 +374,7 @@ impl<'a> Lowerer<'a> {
         for eq in &def.equations {
             residuals.extend(self.equation(eq));
         }
-        if residuals.len() != n_vars && self.errors.is_empty() {
+        if residuals.len() != n_vars && self.errors.is_empty() && def.components.is_empty() {
             let vars: Vec<String> = self.slots[var_base..]
                 .iter()
                 .map(|s| format!("`{}`", s.name))

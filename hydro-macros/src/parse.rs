@@ -304,7 +304,61 @@ fn section_semi<T: Parse>(input: ParseStream) -> syn::Result<Vec<T>> {
     Ok(out)
 }
 
-const SECTIONS: &str = "nodes, inputs, outputs, parameters, checks, fluid, variables, branches, intermediates, equations";
+const SECTIONS: &str = "nodes, inputs, outputs, parameters, checks, fluid, variables, branches, intermediates, equations, components, connections";
+
+impl Parse for SubDecl {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let name = input.parse()?;
+        input.parse::<Token![:]>()?;
+        let ty = input.parse()?;
+        let content;
+        braced!(content in input);
+        let mut args = Vec::new();
+        while !content.is_empty() {
+            let arg: Ident = content.parse()?;
+            content.parse::<Token![:]>()?;
+            let e: syn::Expr = content.parse()?;
+            args.push((arg, convert(&e)?));
+            if !content.is_empty() {
+                content.parse::<Token![,]>()?;
+            }
+        }
+        Ok(SubDecl { name, ty, args })
+    }
+}
+
+fn conn_end(e: &syn::Expr) -> syn::Result<ConnEnd> {
+    match e {
+        syn::Expr::Path(p) if p.path.get_ident().is_some() => Ok(ConnEnd {
+            part: None,
+            port: p.path.get_ident().cloned().expect("checked"),
+        }),
+        syn::Expr::Field(f) => match (&*f.base, &f.member) {
+            (syn::Expr::Path(p), syn::Member::Named(m)) if p.path.get_ident().is_some() => {
+                Ok(ConnEnd {
+                    part: p.path.get_ident().cloned(),
+                    port: m.clone(),
+                })
+            }
+            _ => Err(syn::Error::new_spanned(f, "expected `part.port`")),
+        },
+        other => Err(syn::Error::new_spanned(
+            other,
+            "expected a port `A` or `part.port`",
+        )),
+    }
+}
+
+/// `connect(a, b);`
+fn connection(s: &syn::Stmt) -> syn::Result<(ConnEnd, ConnEnd)> {
+    if let syn::Stmt::Expr(syn::Expr::Call(c), _) = s
+        && matches!(&*c.func, syn::Expr::Path(p) if p.path.is_ident("connect"))
+        && c.args.len() == 2
+    {
+        return Ok((conn_end(&c.args[0])?, conn_end(&c.args[1])?));
+    }
+    Err(syn::Error::new_spanned(s, "expected `connect(a, b);`"))
+}
 
 impl Parse for ComponentDef {
     fn parse(input: ParseStream) -> syn::Result<Self> {
@@ -327,6 +381,8 @@ impl Parse for ComponentDef {
             branches: Vec::new(),
             intermediates: Vec::new(),
             equations: Vec::new(),
+            components: Vec::new(),
+            connections: Vec::new(),
         };
         let mut errors: Vec<syn::Error> = Vec::new();
         let mut seen: Vec<String> = Vec::new();
@@ -388,6 +444,15 @@ impl Parse for ComponentDef {
                 "equations" => {
                     let s = stmts(&body)?;
                     def.equations = equations(&s, &mut errors);
+                }
+                "components" => def.components = section(&body)?,
+                "connections" => {
+                    for s in stmts(&body)? {
+                        match connection(&s) {
+                            Ok(c) => def.connections.push(c),
+                            Err(e) => errors.push(e),
+                        }
+                    }
                 }
                 _ => {
                     return Err(syn::Error::new(

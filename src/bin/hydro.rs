@@ -13,8 +13,7 @@ fn main() {
     let mut out = Vec::new();
     for entry in catalog() {
         let (name, path) = (entry.name, entry.library);
-        let b = (entry.make)();
-        let info = b.info();
+        let info = entry.info;
         if !json {
             println!("{name:<34} {path}");
             continue;

@@ -61,6 +61,40 @@ pub struct Circuit {
     pub(crate) blocks: Vec<(String, Box<dyn Block>)>,
     pub(crate) links: Vec<((BlockId, usize), (BlockId, usize))>,
     pub(crate) signals: Vec<(Output, Input)>,
+    deferred: Vec<(String, Vec<ParamError>)>,
+}
+
+/// Anything a circuit holds under a name: a block, or a composite that adds its parts.
+pub trait Addable {
+    /// The port handles returned by [`Circuit::add`].
+    type Ports;
+    /// Adds `self` to `circuit` under `name`.
+    fn add_to(self, circuit: &mut Circuit, name: &str) -> Self::Ports;
+}
+
+impl<C: Component> Addable for C {
+    type Ports = C::Ports;
+    fn add_to(self, circuit: &mut Circuit, name: &str) -> C::Ports {
+        circuit.add_block(name, self)
+    }
+}
+
+/// A port that can be connected to a `B`.
+pub trait Connectable<B> {
+    /// Records the connection in `circuit`.
+    fn connect_in(self, circuit: &mut Circuit, b: B);
+}
+
+impl<D: DomainType> Connectable<Port<D>> for Port<D> {
+    fn connect_in(self, circuit: &mut Circuit, b: Port<D>) {
+        circuit.connect(self, b);
+    }
+}
+
+impl Connectable<Input> for Output {
+    fn connect_in(self, circuit: &mut Circuit, b: Input) {
+        circuit.connect_signal(self, b);
+    }
 }
 
 impl Circuit {
@@ -69,11 +103,30 @@ impl Circuit {
         Self::default()
     }
 
-    /// Adds a block under `name`; returns its typed port handles.
-    pub fn add<C: Component>(&mut self, name: &str, block: C) -> C::Ports {
+    /// Adds a block or a composite under `name`; returns its typed port handles.
+    /// A composite's parts are named `name.part`.
+    pub fn add<A: Addable>(&mut self, name: &str, item: A) -> A::Ports {
+        item.add_to(self, name)
+    }
+
+    /// Adds one block under `name`.
+    pub fn add_block<C: Component>(&mut self, name: &str, block: C) -> C::Ports {
         let id = BlockId(self.blocks.len());
         self.blocks.push((name.to_string(), Box::new(block)));
         C::ports(id)
+    }
+
+    /// Records parameter errors of a composite, reported by [`Circuit::build`].
+    pub fn defer_errors(&mut self, block: &str, errors: Vec<ParamError>) {
+        if !errors.is_empty() {
+            self.deferred.push((block.to_string(), errors));
+        }
+    }
+
+    /// Connects two ports of any kind that fit: two conserving ports of one
+    /// domain, or a signal output to a signal input (what composites emit).
+    pub fn wire<A: Connectable<B>, B>(&mut self, a: A, b: B) {
+        a.connect_in(self, b);
     }
 
     /// Connects two conserving ports of one domain.
@@ -93,6 +146,12 @@ impl Circuit {
 
     /// Checks the circuit and assembles the network.
     pub fn build(mut self) -> Result<Network, BuildError> {
+        if let Some((block, errors)) = self.deferred.first() {
+            return Err(BuildError::Parameters {
+                block: block.clone(),
+                errors: errors.clone(),
+            });
+        }
         // names and parameters
         for i in 0..self.blocks.len() {
             if self.blocks[..i].iter().any(|(n, _)| *n == self.blocks[i].0) {

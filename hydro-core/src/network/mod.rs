@@ -11,7 +11,7 @@ mod circuit;
 mod simulate;
 
 pub use assemble::Network;
-pub use circuit::{BuildError, Circuit};
+pub use circuit::{Addable, BuildError, Circuit, Connectable};
 pub use simulate::{SimError, SimOptions, simulate};
 
 /// Settings of the Solver Configuration block of a network.

@@ -1,4 +1,5 @@
 //! The Foundation library.
 
 pub mod hydraulic;
+pub mod mechanical;
 pub mod physical_signals;

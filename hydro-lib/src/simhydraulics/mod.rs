@@ -1,3 +1,4 @@
 //! The SimHydraulics library.
 
+pub mod hydraulic_cylinders;
 pub mod utilities;

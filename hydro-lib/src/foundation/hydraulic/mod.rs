@@ -1,6 +1,5 @@
 //! Foundation/Hydraulic.
 
 pub mod elements;
-pub mod sensors;
-pub mod sources;
+pub mod sensors_and_sources;
 pub mod utilities;

@@ -1,4 +1,4 @@
-//! Ideal Hydraulic Pressure Source (Foundation/Hydraulic/Hydraulic Sources).
+//! Ideal Hydraulic Pressure Source (Foundation/Hydraulic/Hydraulic Sensors and Sources).
 //!
 //! ```text
 //! p_P − p_T = S   (whatever the flow rate)

@@ -1,4 +1,4 @@
-//! Ideal Hydraulic Pressure Sensor (Foundation/Hydraulic/Hydraulic Sensors).
+//! Ideal Hydraulic Pressure Sensor (Foundation/Hydraulic/Hydraulic Sensors and Sources).
 //!
 //! ```text
 //! P = p_A − p_B,   q = 0

@@ -1,4 +1,4 @@
-//! Hydraulic Reference (Foundation/Hydraulic/Hydraulic Utilities).
+//! Hydraulic Reference (Foundation/Hydraulic/Hydraulic Elements).
 //!
 //! The connection to atmospheric (zero gauge) pressure: the node it is
 //! connected to has p = 0 and no flow balance (the reference absorbs flow).

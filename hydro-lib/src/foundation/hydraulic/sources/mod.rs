@@ -1,5 +1,0 @@
-//! Hydraulic Sources.
-
-mod ideal_hydraulic_pressure_source;
-
-pub use ideal_hydraulic_pressure_source::IdealHydraulicPressureSource;
