@@ -132,6 +132,8 @@ impl<S: DaeSystem> Ida<S> {
         let n = self.n;
         let all_diff = solve_y.iter().all(|s| !s) && cj > 0.0;
         let mut r = vec![0.0; n];
+        self.eval_res(y, yp, &mut r)?;
+        let r_start = max_abs(&r);
         for _jac in 0..4 {
             self.setup_matrix(y, yp, cj)?;
             self.eval_res(y, yp, &mut r)?;
@@ -171,6 +173,9 @@ impl<S: DaeSystem> Ida<S> {
                     if lambda < minlam {
                         y.copy_from_slice(&ys);
                         yp.copy_from_slice(&yps);
+                        if self.residual_negligible(y, yp, r_start) {
+                            return Ok(());
+                        }
                         return Err(SolveError::Initialization(self.residual_message(y, yp)));
                     }
                 }
@@ -180,15 +185,25 @@ impl<S: DaeSystem> Ida<S> {
                     return Ok(());
                 }
                 if newnorm > 0.9 * fnorm {
-                    slow = true;
-                    fnorm = newnorm;
-                    break;
+                    break; // slow: a fresh matrix
                 }
                 fnorm = newnorm;
             }
-            let _ = slow;
+        }
+        if self.residual_negligible(y, yp, r_start) {
+            return Ok(());
         }
         Err(SolveError::Initialization(self.residual_message(y, yp)))
+    }
+
+    /// The Newton correction can stall at round-off while the residual is
+    /// already negligible: in a badly conditioned iteration matrix (an
+    /// ideal source imposing a state, as an ideal velocity source driving a
+    /// mass) the weighted correction stays large. Accept then when the
+    /// residual is at most 1e-8 of what it was at the start.
+    fn residual_negligible(&mut self, y: &[f64], yp: &[f64], r_start: f64) -> bool {
+        let mut r = vec![0.0; self.n];
+        self.eval_res(y, yp, &mut r).is_ok() && max_abs(&r) <= 1e-8 * r_start
     }
 
     fn ic_norm(&self, v: &[f64], cj: f64, all_diff: bool) -> f64 {
@@ -271,4 +286,8 @@ impl<S: DaeSystem> Ida<S> {
             "no steady state found (Newton and pseudo-transient continuation both failed)".into(),
         ))
     }
+}
+
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m, x| m.max(x.abs()))
 }

@@ -83,6 +83,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         rtol: opts.rtol,
         atol: vec![opts.atol],
         hmax: opts.max_step,
+        suppress_alg: true,
         ..Options::default()
     };
     let fail = |results: Results, t: f64, reason: String| SimError {
@@ -160,10 +161,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                 ida.solution_at(t, &mut y, &mut yp);
                 let (yy, yyp) = (y.clone(), yp.clone());
                 ida.system_mut().set_modes_at_event(t, &yy, &yyp, &dirs);
-                if let Err(e) = ida
-                    .reinit(t, &yy, &yyp)
-                    .and_then(|_| initialize(&mut ida, InitMode::Derivatives, t + first_out))
-                {
+                if let Err(e) = restart(&mut ida, t, &yy, &yyp, t + first_out) {
                     return Err(fail(results, t, describe(&ida, e)));
                 }
                 ida.solution_at(t, &mut y, &mut yp);
@@ -174,10 +172,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         if stop < opts.t1 {
             ida.solution_at(stop, &mut y, &mut yp);
             let (yy, yyp) = (y.clone(), yp.clone());
-            let restarted = ida
-                .reinit(stop, &yy, &yyp)
-                .and_then(|_| initialize(&mut ida, InitMode::Derivatives, stop + first_out));
-            if let Err(e) = restarted {
+            if let Err(e) = restart(&mut ida, stop, &yy, &yyp, stop + first_out) {
                 return Err(fail(results, stop, describe(&ida, e)));
             }
             ida.solution_at(stop, &mut y, &mut yp);
@@ -186,6 +181,25 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     }
     results.stats = ida.stats;
     Ok(results)
+}
+
+/// Restart after an event or a source discontinuity: re-initialise
+/// consistently; if that fails (a badly conditioned re-initialisation, as
+/// where an ideal source imposes a state), restart from the interpolated
+/// state and let the first step's corrector settle the algebraic unknowns
+/// (their error is not tested: `suppress_alg`).
+fn restart(
+    ida: &mut Ida<Network>,
+    t: f64,
+    y: &[f64],
+    yp: &[f64],
+    tout1: f64,
+) -> Result<(), SolveError> {
+    ida.reinit(t, y, yp)?;
+    if initialize(ida, InitMode::Derivatives, tout1).is_err() {
+        ida.reinit(t, y, yp)?;
+    }
+    Ok(())
 }
 
 /// Consistent initialisation with event iteration on the modes.

@@ -1,0 +1,29 @@
+use hydro_macros::component;
+
+component! {
+    pub Part {
+        nodes { A: hydraulic }
+        inputs { S: "Pa" }
+        variables { q: 0.0 "m^3/s" }
+        branches { q: A.q -> *; }
+        equations { A.p == S; }
+    }
+}
+
+component! {
+    pub Whole {
+        nodes { A: hydraulic, B: hydraulic }
+        inputs { U: "Pa" }
+        parameters { gain: 2.0 }
+        components {
+            first: Part { },
+            second: Part { },
+        }
+        connections {
+            connect(A, first.A); connect(B, second.A); connect(U, first.S); connect(U, second.S);
+        }
+        
+    }
+}
+
+fn main() {}
