@@ -145,7 +145,6 @@ impl<S: DaeSystem> Ida<S> {
             if fnorm <= EPICCON {
                 return Ok(());
             }
-            let mut slow = false;
             for _it in 0..maxit_per_jac {
                 // line search on f = ½‖J⁻¹F‖²
                 let f0 = 0.5 * fnorm * fnorm;
