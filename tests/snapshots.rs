@@ -1,24 +1,17 @@
-//! The generated equations and their non-zero derivatives, pinned per block.
-//! Review a changed snapshot as code: it is the mathematics the block solves.
-
-use hydro::core::component::Block;
-use hydro::prelude::*;
-
-fn text(b: &dyn Block) -> &'static str {
-    b.info().equations_text
-}
+//! The generated equations and their non-zero derivatives, pinned for every
+//! block of the catalog. Review a changed snapshot as code: it is the
+//! mathematics the block solves.
 
 #[test]
-fn fixed_orifice_equations() {
-    insta::assert_snapshot!(text(&FixedOrifice::default()));
-}
-
-#[test]
-fn constant_volume_chamber_equations() {
-    insta::assert_snapshot!(text(&ConstantVolumeChamber::default()));
-}
-
-#[test]
-fn linear_hydraulic_resistance_equations() {
-    insta::assert_snapshot!(text(&LinearHydraulicResistance::default()));
+fn every_block_equations() {
+    for entry in hydro::lib::catalog::catalog() {
+        let name: String = entry
+            .name
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' })
+            .collect();
+        insta::with_settings!({ snapshot_suffix => name, prepend_module_to_snapshot => false }, {
+            insta::assert_snapshot!("equations", entry.info.equations_text);
+        });
+    }
 }
