@@ -114,16 +114,28 @@ fn every_block_jacobian_matches_finite_differences() {
     }
 }
 
+/// The orifice law by hand (errata §0), default parameters and fluid.
 fn orifice_flow(p: f64) -> f64 {
-    // the manual's equations by hand, default parameters and fluid
     let (area, cd, re_cr, rho, nu) = (1e-4, 0.7, 12.0, 850.0, 1.8e-5);
     let dh = (4.0 * area / std::f64::consts::PI).sqrt();
-    let turbulent = cd * area * (2.0 / rho * p.abs()).sqrt() * p.signum();
-    if (turbulent * dh / (area * nu)).abs() >= re_cr {
-        turbulent
+    let p_cr = rho / 2.0 * (re_cr * nu / (cd * dh)).powi(2);
+    if p.abs() >= p_cr {
+        cd * area * (2.0 / rho * p.abs()).sqrt() * p.signum()
     } else {
         2.0 * (cd / re_cr.sqrt()).powi(2) * area * dh / (nu * rho) * p
     }
+}
+
+#[test]
+fn orifice_law_is_continuous_at_the_critical_pressure() {
+    let (area, cd, re_cr, rho, nu) = (1e-4, 0.7f64, 12.0f64, 850.0, 1.8e-5);
+    let dh = (4.0 * area / std::f64::consts::PI).sqrt();
+    let p_cr = rho / 2.0 * (re_cr * nu / (cd * dh)).powi(2);
+    assert!((p_cr - 0.3178).abs() < 1e-3, "p_cr {p_cr} (errata: about 0.32 Pa)");
+    let (below, above) = (orifice_flow(p_cr * (1.0 - 1e-9)), orifice_flow(p_cr));
+    assert!((below / above - 1.0).abs() < 1e-6);
+    // both give |q| = A·Re_cr·ν/D_H there
+    assert!((above / (area * re_cr * nu / dh) - 1.0).abs() < 1e-9);
 }
 
 fn orifice_circuit(dp: f64) -> f64 {

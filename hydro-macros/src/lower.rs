@@ -525,14 +525,7 @@ impl<'a> Lowerer<'a> {
                         self.err(*span, "`==` and `!=` of time-varying quantities cannot be events; use `<`, `<=`, `>` or `>=`");
                     }
                     let g = self.arena.sub(l, r);
-                    let i = match self.relations.iter().position(|x| *x == (g, rel)) {
-                        Some(i) => i,
-                        None => {
-                            self.relations.push((g, rel));
-                            self.relations.len() - 1
-                        }
-                    };
-                    Cond::Mode(i as u32)
+                    self.relation(g, rel)
                 } else {
                     Cond::Static(rel, l, r)
                 }
@@ -545,6 +538,79 @@ impl<'a> Lowerer<'a> {
                 Cond::Static(Rel::Eq, self.arena.num(0.0), self.arena.num(0.0))
             }
         }
+    }
+
+    /// The mode of zero-crossing relation `g rel 0` (shared when it already exists).
+    fn relation(&mut self, g: Id, rel: Rel) -> Cond {
+        let i = match self.relations.iter().position(|x| *x == (g, rel)) {
+            Some(i) => i,
+            None => {
+                self.relations.push((g, rel));
+                self.relations.len() - 1
+            }
+        };
+        Cond::Mode(i as u32)
+    }
+
+    /// The sharp-edged orifice law shared by every orifice and valve (errata §0):
+    /// laminar below the critical pressure p_cr = ρ/2·(Re_cr·ν/(C_D·D_H))²,
+    /// q = 2·C_D²/Re_cr·A·D_H/(ν·ρ)·p; turbulent above, q = C_D·A·√(2/ρ·|p|)·sign(p).
+    /// The switch |p| ≥ p_cr is a zero-crossing event; q is continuous across it.
+    fn orifice(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
+        if args.len() != 4 && args.len() != 5 {
+            self.err(f.span(), format!("`orifice_flow` takes 4 or 5 arguments (area, p, cd, re_cr[, dh]), found {}", args.len()));
+            return (self.arena.num(0.0), POISON);
+        }
+        let wants = [("m^2", "the area"), ("Pa", "the pressure drop"), ("1", "the discharge coefficient"), ("1", "the critical Reynolds number"), ("m", "the hydraulic diameter")];
+        let mut ids = Vec::new();
+        for (arg, (unit, what)) in args.iter().zip(wants) {
+            let (id, d) = self.expr(arg);
+            self.same_dim(arg.span(), d, Some(si(unit)), &format!("{what} and {unit}"));
+            ids.push(id);
+        }
+        self.fluid_used = true;
+        let a = &mut self.arena;
+        let (area, p, cd, re) = (ids[0], ids[1], ids[2], ids[3]);
+        let rho = a.intern(Node::Fluid(0));
+        let nu = a.intern(Node::Fluid(1));
+        let (one, two, four) = (a.num(1.0), a.num(2.0), a.num(4.0));
+        let dh = match ids.get(4) {
+            Some(d) => *d,
+            None => {
+                let pi = a.num(std::f64::consts::PI);
+                let four_a = a.mul(four, area);
+                let q = a.div(four_a, pi);
+                a.f1(Func::Sqrt, q)
+            }
+        };
+        let re_nu = a.mul(re, nu);
+        let cd_dh = a.mul(cd, dh);
+        let ratio = a.div(re_nu, cd_dh);
+        let ratio2 = a.pow(ratio, two);
+        let half_rho = a.div(rho, two);
+        let p_cr = a.mul(half_rho, ratio2);
+        let abs_p = a.f1(Func::Abs, p);
+        let g = a.sub(abs_p, p_cr);
+        // laminar
+        let cd2 = a.pow(cd, two);
+        let cdl = a.div(cd2, re);
+        let k = a.mul(two, cdl);
+        let k = a.mul(k, area);
+        let nu_rho = a.mul(nu, rho);
+        let k = a.mul(k, dh);
+        let k = a.div(k, nu_rho);
+        let laminar = a.mul(k, p);
+        // turbulent
+        let two_rho = a.div(two, rho);
+        let arg = a.mul(two_rho, abs_p);
+        let root = a.f1(Func::Sqrt, arg);
+        let sign = a.f1(Func::Sign, p);
+        let t = a.mul(cd, area);
+        let t = a.mul(t, root);
+        let turbulent = a.mul(t, sign);
+        let _ = one;
+        let c = self.relation(g, Rel::Ge);
+        (self.arena.add(Node::Select(c, turbulent, laminar)), Some(si("m^3/s")))
     }
 
     fn enum_cond(&mut self, rel: Rel, a: &Expr, b: &Expr, span: Span) -> Option<Cond> {
@@ -865,6 +931,7 @@ impl<'a> Lowerer<'a> {
                 (self.arena.add(Node::Atan2(y, x)), Some(Dimension::NONE))
             }
             "interp1" | "interp2" => self.table(f, args),
+            "orifice_flow" => self.orifice(f, args),
             "mixture_bulk_modulus" => {
                 if !self.arity(f, args, 2) {
                     return zero;
@@ -884,7 +951,7 @@ impl<'a> Lowerer<'a> {
                 self.err(
                     f.span(),
                     format!(
-                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2, mixture_bulk_modulus"
+                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2, mixture_bulk_modulus, orifice_flow"
                     ),
                 );
                 zero

@@ -1,14 +1,16 @@
 //! Fixed Orifice (Foundation/Hydraulic/Hydraulic Elements).
 //!
 //! ```text
-//! q = C_D·A·√(2/ρ·|p|)·sign(p)       for |Re| ≥ Re_cr   (turbulent)
-//! q = 2·C_DL·A·D_H/(ν·ρ)·p            for |Re| < Re_cr   (laminar)
-//! p = p_A − p_B,  Re = q·D_H/(A·ν),  C_DL = (C_D/√Re_cr)²,  D_H = √(4A/π)
+//! q = C_D·A·√(2/ρ·|p|)·sign(p)       for |p| ≥ p_cr   (turbulent)
+//! q = 2·C_DL·A·D_H/(ν·ρ)·p            for |p| < p_cr   (laminar)
+//! p = p_A − p_B,  C_DL = (C_D/√Re_cr)²,  D_H = √(4A/π),  p_cr = ρ/2·(Re_cr·ν/(C_D·D_H))²
 //! ```
-//! Positive direction A → B. Interpretation: the manual prints `Re` without
-//! `|q|`; the regime test uses |Re| (the catalog notes the garble). The
-//! switch is a zero-crossing event on |Re| − Re_cr (sharp transition, as the
-//! manual assumes). Fluid inertia is not taken into account.
+//! Positive direction A → B. Interpretation (errata §0): the manual tests
+//! the regime on Re = q·D_H/(A·ν) with the signed, unknown q; the intended
+//! test is on the pressure drop against p_cr, which is |Re| ≥ Re_cr on the
+//! turbulent branch and keeps q continuous. The switch is a zero-crossing
+//! event (sharp transition, as the manual assumes). The law is the DSL's
+//! shared `orifice_flow`. Fluid inertia is not taken into account.
 //! See also: Variable Orifice, Annular Orifice.
 
 use hydro_macros::component;
@@ -35,24 +37,13 @@ component! {
             cd > 0.0;
             re_cr > 0.0;
         }
-        fluid { rho, nu }
         variables {
             /// Flow rate from A to B.
             q: 0.0 "m^3/s",
         }
         branches { q: A.q -> B.q; }
-        intermediates {
-            p = A.p - B.p;
-            dh = sqrt(4.0 * area / PI);
-            re = q * dh / (area * nu);
-            cdl = (cd / sqrt(re_cr))^2;
-        }
         equations {
-            if abs(re) >= re_cr {
-                q == cd * area * sqrt(2.0 / rho * abs(p)) * sign(p);
-            } else {
-                q == 2.0 * cdl * area * dh / (nu * rho) * p;
-            }
+            q == orifice_flow(area, A.p - B.p, cd, re_cr);
         }
     }
 }
