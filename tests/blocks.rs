@@ -18,6 +18,14 @@ fn blocks() -> Vec<Box<dyn Block>> {
             .spec("By length and diameter")
             .wall("Compliant"),
     ));
+    for option in [
+        "By area vs. opening table",
+        "By pressure-flow characteristic",
+    ] {
+        v.push(Box::new(
+            VariableOrifice::default().parameterization(option),
+        ));
+    }
     for m in ["Cubic", "Spline"] {
         v.push(Box::new(PsLookupTable1d::default().method(m)));
         v.push(Box::new(PsLookupTable2d::default().method(m)));
@@ -131,7 +139,10 @@ fn orifice_law_is_continuous_at_the_critical_pressure() {
     let (area, cd, re_cr, rho, nu) = (1e-4, 0.7f64, 12.0f64, 850.0, 1.8e-5);
     let dh = (4.0 * area / std::f64::consts::PI).sqrt();
     let p_cr = rho / 2.0 * (re_cr * nu / (cd * dh)).powi(2);
-    assert!((p_cr - 0.3178).abs() < 1e-3, "p_cr {p_cr} (errata: about 0.32 Pa)");
+    assert!(
+        (p_cr - 0.3178).abs() < 1e-3,
+        "p_cr {p_cr} (errata: about 0.32 Pa)"
+    );
     let (below, above) = (orifice_flow(p_cr * (1.0 - 1e-9)), orifice_flow(p_cr));
     assert!((below / above - 1.0).abs() < 1e-6);
     // both give |q| = A·Re_cr·ν/D_H there

@@ -8,7 +8,14 @@ use hydro::prelude::*;
 
 fn push(p: f64) -> (f64, f64) {
     let mut c = Circuit::new();
-    let s = c.add("p", Source::new(Signal::Step { time: 0.01, before: 0.0, after: p }));
+    let s = c.add(
+        "p",
+        Source::new(Signal::Step {
+            time: 0.01,
+            before: 0.0,
+            after: p,
+        }),
+    );
     let src = c.add("source", IdealHydraulicPressureSource::default());
     let r = c.add("line", LinearHydraulicResistance::default().resistance(1e9));
     let cyl = c.add("cyl", SingleActingHydraulicCylinder::default());
@@ -29,7 +36,16 @@ fn push(p: f64) -> (f64, f64) {
     c.connect(spring.C, frame.R);
     c.connect(mass.M, damper.R);
     c.connect(damper.C, frame.R);
-    let res = simulate(c.build().unwrap(), &SimOptions { t1: 8.0, rtol: 1e-7, atol: 1e-10, ..SimOptions::default() }).unwrap();
+    let res = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 8.0,
+            rtol: 1e-7,
+            atol: 1e-10,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
     let last = |n: &str| *res.get(n).unwrap().last().unwrap();
     (last("spring.x"), last("cyl.sensor.P"))
 }

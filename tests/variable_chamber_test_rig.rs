@@ -9,7 +9,11 @@ mod rig;
 #[test]
 fn extremal_pressures_satisfy_the_orifice_balance() {
     let r = rig::run(2.0).unwrap();
-    let rho = hydro::core::fluid::stock_fluid("Skydrol LD-4").unwrap().properties(75.0, 0.005).unwrap().rho;
+    let rho = hydro::core::fluid::stock_fluid("Skydrol LD-4")
+        .unwrap()
+        .properties(75.0, 0.005)
+        .unwrap()
+        .rho;
     let c = 0.7 * 1e-6 * (2.0 / rho).sqrt();
     let v = r.get("sensor.V").unwrap();
     for (name, sign) in [("top.p", 1.0), ("bottom.p", -1.0)] {
@@ -20,7 +24,11 @@ fn extremal_pressures_satisfy_the_orifice_balance() {
                 let lhs = c * (rig::P_S - p[k]).sqrt() - c * p[k].sqrt();
                 let rhs = sign * 5e-4 * v[k];
                 // the sampled extremum is within one output step (2 ms) of the true one
-                assert!((lhs - rhs).abs() < 0.02 * 5e-6, "{name} at t = {}: {lhs} vs {rhs}", r.time[k]);
+                assert!(
+                    (lhs - rhs).abs() < 0.02 * 5e-6,
+                    "{name} at t = {}: {lhs} vs {rhs}",
+                    r.time[k]
+                );
             }
         }
     }

@@ -45,6 +45,7 @@ pub fn catalog() -> Vec<Entry> {
         block "Hydraulic Reference", "Foundation/Hydraulic/Hydraulic Elements", HydraulicReference;
         block "Linear Hydraulic Resistance", "Foundation/Hydraulic/Hydraulic Elements", LinearHydraulicResistance::default();
         block "Translational Hydro-Mechanical Converter", "Foundation/Hydraulic/Hydraulic Elements", TranslationalHydroMechanicalConverter::default();
+        block "Variable Orifice", "Foundation/Hydraulic/Hydraulic Elements", VariableOrifice::default();
         block "Variable Volume Chamber", "Foundation/Hydraulic/Hydraulic Elements", VariableVolumeChamber::default();
         block "Ideal Hydraulic Flow Rate Sensor", "Foundation/Hydraulic/Hydraulic Sensors and Sources", IdealHydraulicFlowRateSensor::default();
         block "Ideal Hydraulic Flow Rate Source", "Foundation/Hydraulic/Hydraulic Sensors and Sources", IdealHydraulicFlowRateSource::default();

@@ -558,10 +558,22 @@ impl<'a> Lowerer<'a> {
     /// The switch |p| ≥ p_cr is a zero-crossing event; q is continuous across it.
     fn orifice(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
         if args.len() != 4 && args.len() != 5 {
-            self.err(f.span(), format!("`orifice_flow` takes 4 or 5 arguments (area, p, cd, re_cr[, dh]), found {}", args.len()));
+            self.err(
+                f.span(),
+                format!(
+                    "`orifice_flow` takes 4 or 5 arguments (area, p, cd, re_cr[, dh]), found {}",
+                    args.len()
+                ),
+            );
             return (self.arena.num(0.0), POISON);
         }
-        let wants = [("m^2", "the area"), ("Pa", "the pressure drop"), ("1", "the discharge coefficient"), ("1", "the critical Reynolds number"), ("m", "the hydraulic diameter")];
+        let wants = [
+            ("m^2", "the area"),
+            ("Pa", "the pressure drop"),
+            ("1", "the discharge coefficient"),
+            ("1", "the critical Reynolds number"),
+            ("m", "the hydraulic diameter"),
+        ];
         let mut ids = Vec::new();
         for (arg, (unit, what)) in args.iter().zip(wants) {
             let (id, d) = self.expr(arg);
@@ -610,7 +622,10 @@ impl<'a> Lowerer<'a> {
         let turbulent = a.mul(t, sign);
         let _ = one;
         let c = self.relation(g, Rel::Ge);
-        (self.arena.add(Node::Select(c, turbulent, laminar)), Some(si("m^3/s")))
+        (
+            self.arena.add(Node::Select(c, turbulent, laminar)),
+            Some(si("m^3/s")),
+        )
     }
 
     fn enum_cond(&mut self, rel: Rel, a: &Expr, b: &Expr, span: Span) -> Option<Cond> {

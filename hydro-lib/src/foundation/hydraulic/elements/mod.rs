@@ -5,6 +5,7 @@ mod fixed_orifice;
 mod hydraulic_reference;
 mod linear_hydraulic_resistance;
 mod translational_hydro_mechanical_converter;
+mod variable_orifice;
 mod variable_volume_chamber;
 
 pub use constant_volume_chamber::ConstantVolumeChamber;
@@ -14,4 +15,5 @@ pub use linear_hydraulic_resistance::LinearHydraulicResistance;
 pub use translational_hydro_mechanical_converter::{
     TranslationalHydroMechanicalConverter, TranslationalHydroMechanicalConverterPorts,
 };
+pub use variable_orifice::{VariableOrifice, VariableOrificePorts};
 pub use variable_volume_chamber::{VariableVolumeChamber, VariableVolumeChamberPorts};
