@@ -263,3 +263,26 @@ fn structural_errors_name_the_blocks() {
         Err(BuildError::StructurallySingular { .. })
     ));
 }
+
+#[test]
+fn velocity_source_on_a_mass_is_recognised_as_index_two() {
+    let build = |with_mass: bool| {
+        let mut c = Circuit::new();
+        let s = c.add("s", Source::new(Signal::Constant(1.0)));
+        let vs = c.add("vs", IdealTranslationalVelocitySource::default());
+        let frame = c.add("frame", MechanicalTranslationalReference);
+        c.connect_signal(s.Y, vs.S);
+        c.connect(vs.C, frame.R);
+        if with_mass {
+            let m = c.add("m", Mass::default());
+            c.connect(vs.R, m.M);
+        } else {
+            let d = c.add("d", TranslationalDamper::default());
+            c.connect(vs.R, d.R);
+            c.connect(d.C, frame.R);
+        }
+        c.build().unwrap()
+    };
+    assert!(build(true).high_index());
+    assert!(!build(false).high_index());
+}

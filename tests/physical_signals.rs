@@ -279,3 +279,73 @@ fn results_write_csv_with_units_and_plots_as_png_and_svg() {
         }
     }
 }
+
+#[test]
+fn simulink_ps_converters_convert_units_both_ways() {
+    let mut c = Circuit::new();
+    let s = c.add("speed", Source::new(Signal::Constant(60.0)));
+    let to_ps = c.add("to_ps", SimulinkPsConverter::default().unit("rpm"));
+    let back = c.add("back", PsSimulinkConverter::default().unit("rev/s"));
+    let temp = c.add("temp", Source::new(Signal::Constant(75.0)));
+    let kelvin = c.add("kelvin", SimulinkPsConverter::default().unit("degC"));
+    c.connect_signal(s.Y, to_ps.I);
+    c.connect_signal(to_ps.O, back.I);
+    c.connect_signal(temp.Y, kelvin.I);
+    let r = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 0.1,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
+    let last = |n: &str| *r.get(n).unwrap().last().unwrap();
+    assert!((last("to_ps.O") - 2.0 * std::f64::consts::PI).abs() < 1e-12);
+    assert!((last("back.O") - 1.0).abs() < 1e-12);
+    assert!((last("kelvin.O") - 348.15).abs() < 1e-12);
+    let mut bad = Circuit::new();
+    let s = bad.add("s", Source::new(Signal::Constant(1.0)));
+    let conv = bad.add("conv", SimulinkPsConverter::default().unit("furlong"));
+    bad.connect_signal(s.Y, conv.I);
+    let e = bad.build().err().unwrap().to_string();
+    assert!(
+        e.contains("`conv`") && e.contains("unknown unit `furlong`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn integrated_dead_zone_follows_its_piecewise_exact_solution() {
+    // u = t − 2 through the dead zone into an integrator: x' = dz(u) switches
+    // at u = ±0.5 (events); x = −((0.5 − (t−2))²)/2 + ... derived piecewise:
+    // for t < 1.5: x = ∫₀ᵗ (τ − 1.5) dτ = t²/2 − 1.5t; flat on [1.5, 2.5]; then + (t − 2.5)²/2.
+    let mut c = Circuit::new();
+    let u = c.add("u", Source::new(ramp()));
+    let dz = c.add("dz", PsDeadZone::default());
+    let int = c.add("int", PsIntegrator::default());
+    c.connect_signal(u.Y, dz.I);
+    c.connect_signal(dz.O, int.I);
+    let r = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 4.0,
+            output_step: Some(0.01),
+            rtol: 1e-9,
+            atol: 1e-12,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
+    for (t, x) in r.time.iter().zip(r.get("int.O").unwrap()) {
+        let x_15 = 1.5f64.powi(2) / 2.0 - 1.5 * 1.5;
+        let exact = if *t < 1.5 {
+            t * t / 2.0 - 1.5 * t
+        } else if *t <= 2.5 {
+            x_15
+        } else {
+            x_15 + (t - 2.5).powi(2) / 2.0
+        };
+        assert!((x - exact).abs() < 1e-7, "t {t}: {x} vs {exact}");
+    }
+    assert_eq!(r.stats.roots, 2, "two mode switches");
+}

@@ -73,6 +73,8 @@ pub fn catalog() -> Vec<Entry> {
         block "PS Saturation", "Foundation/Physical Signals/Nonlinear Operators", PsSaturation::default();
         composite "Single-Acting Hydraulic Cylinder", "SimHydraulics/Hydraulic Cylinders", SingleActingHydraulicCylinder::info();
         block "Hydraulic Fluid", "SimHydraulics/Hydraulic Utilities", HydraulicFluid::default();
+        block "PS-Simulink Converter", "Utilities", PsSimulinkConverter::default();
+        block "Simulink-PS Converter", "Utilities", SimulinkPsConverter::default();
         block "Solver Configuration", "Utilities", SolverConfiguration::default();
     ]
 }

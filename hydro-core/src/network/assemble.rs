@@ -284,6 +284,34 @@ impl Network {
         p
     }
 
+    /// Whether the DAE is structurally of index two or more: no matching of
+    /// the equations to the algebraic unknowns and the derivatives of the
+    /// differential ones (the unknowns of a consistent initialisation). An
+    /// ideal velocity source driving a mass is such a circuit.
+    pub fn high_index(&self) -> bool {
+        let d = DaeSystem::differential(self);
+        let n = self.names.len();
+        let mut adj = vec![Vec::new(); self.n_eq];
+        for &(r, c, src) in &self.pattern {
+            let edge = match src {
+                Source::Yp(..) => d[c],
+                Source::Y(..) | Source::Const(_) => !d[c],
+            };
+            if edge && !adj[r].contains(&c) {
+                adj[r].push(c);
+            }
+        }
+        let mut match_col = vec![usize::MAX; n];
+        let mut matched = 0;
+        for r in 0..self.n_eq {
+            let mut seen = vec![false; n];
+            if augment(r, &adj, &mut match_col, &mut seen) {
+                matched += 1;
+            }
+        }
+        matched < n
+    }
+
     /// Maximum matching of equations to unknowns on the structure of dF/dy + dF/dy'.
     fn check_structure(&self) -> Result<(), BuildError> {
         let n = self.names.len();

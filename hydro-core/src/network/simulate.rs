@@ -83,7 +83,9 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         rtol: opts.rtol,
         atol: vec![opts.atol],
         hmax: opts.max_step,
-        suppress_alg: true,
+        // algebraic unknowns of an index-2 circuit have O(1) local errors that
+        // would stall the step control; leave them out of the error test then
+        suppress_alg: net.high_index(),
         ..Options::default()
     };
     let fail = |results: Results, t: f64, reason: String| SimError {
