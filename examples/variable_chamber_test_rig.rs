@@ -16,6 +16,8 @@
 use std::error::Error;
 use std::path::Path;
 
+use hydro::core::component::domain::{Hydraulic, Translational};
+use hydro::core::component::{Output, Port};
 use hydro::core::plot::{Panel, Series, plot};
 use hydro::core::results::Results;
 use hydro::prelude::*;
@@ -23,17 +25,17 @@ use hydro::prelude::*;
 /// Supply pressure [Pa].
 pub const P_S: f64 = 1e6;
 
+/// The connection points every chamber branch shares.
+struct Rig {
+    supply: Port<Hydraulic>,
+    tank: Port<Hydraulic>,
+    piston: Port<Translational>,
+    frame: Port<Translational>,
+    x: Output,
+}
+
 /// Adds one chamber with its two orifices and its converter; `grows` picks the orientations.
-fn chamber_branch(
-    c: &mut Circuit,
-    name: &str,
-    grows: bool,
-    supply: hydro::core::component::Port<hydro::core::component::domain::Hydraulic>,
-    tank: hydro::core::component::Port<hydro::core::component::domain::Hydraulic>,
-    piston: hydro::core::component::Port<hydro::core::component::domain::Translational>,
-    frame: hydro::core::component::Port<hydro::core::component::domain::Translational>,
-    x: hydro::core::component::Output,
-) {
+fn chamber_branch(c: &mut Circuit, name: &str, grows: bool, rig: &Rig) {
     let inlet = c.add(&format!("{name}_inlet"), FixedOrifice::default().area(1e-6));
     let outlet = c.add(
         &format!("{name}_outlet"),
@@ -61,14 +63,14 @@ fn chamber_branch(
                 "Acts in negative direction"
             }),
     );
-    c.connect(supply, inlet.A);
+    c.connect(rig.supply, inlet.A);
     c.connect(inlet.B, chamber.A);
     c.connect(chamber.A, outlet.A);
-    c.connect(outlet.B, tank);
+    c.connect(outlet.B, rig.tank);
     c.connect(conv.A, chamber.A);
-    c.connect(conv.R, piston);
-    c.connect(conv.C, frame);
-    c.connect_signal(x, chamber.P);
+    c.connect(conv.R, rig.piston);
+    c.connect(conv.C, rig.frame);
+    c.connect_signal(rig.x, chamber.P);
 }
 
 /// Builds and runs the rig over `t1` seconds.
