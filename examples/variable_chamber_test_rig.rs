@@ -102,12 +102,15 @@ pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
     c.connect(vs.C, frame.R);
     c.connect(sensor.R, vs.R);
     c.connect(sensor.C, frame.R);
-    chamber_branch(
-        &mut c, "top", true, supply.P, tank.A, vs.R, frame.R, sensor.P,
-    );
-    chamber_branch(
-        &mut c, "bottom", false, supply.P, tank.A, vs.R, frame.R, sensor.P,
-    );
+    let rig = Rig {
+        supply: supply.P,
+        tank: tank.A,
+        piston: vs.R,
+        frame: frame.R,
+        x: sensor.P,
+    };
+    chamber_branch(&mut c, "top", true, &rig);
+    chamber_branch(&mut c, "bottom", false, &rig);
     let opts = SimOptions {
         t1,
         output_step: Some(2e-3),
