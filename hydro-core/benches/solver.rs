@@ -1,0 +1,49 @@
+//! Solver benchmarks on the shared test models: ROBER (dense, 3 unknowns)
+//! and the 2D heat equation at 10×10 (dense) and 100×100 (sparse LU,
+//! 10,000 unknowns). Run with `cargo bench -p hydro-core`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use hydro_core::dae::{Ida, InitMode, Options, linalg::Choice};
+use hydro_core::test_models::{Heat2d, Roberts};
+
+fn roberts() {
+    let (y0, yp0) = Roberts::initial();
+    let opts = Options {
+        rtol: 1e-4,
+        atol: vec![1e-8, 1e-6, 1e-6],
+        ..Options::default()
+    };
+    let mut ida = Ida::new(Roberts, 0.0, &y0, &yp0, opts).expect("valid problem");
+    while ida.time() < 4e10 {
+        ida.step(4e10, None).expect("ROBER integrates");
+    }
+}
+
+fn heat(m: usize, choice: Choice, t1: f64) {
+    let model = Heat2d { m };
+    let (u0, up0) = model.initial();
+    let opts = Options {
+        rtol: 0.0,
+        atol: vec![1e-3],
+        linear_solver: choice,
+        ..Options::default()
+    };
+    let mut ida = Ida::new(model, 0.0, &u0, &up0, opts).expect("valid problem");
+    ida.calc_ic(InitMode::Derivatives, 0.01).expect("consistent start");
+    while ida.time() < t1 {
+        ida.step(t1, None).expect("heat2d integrates");
+    }
+}
+
+fn benches(c: &mut Criterion) {
+    c.bench_function("roberts_dns to 4e10", |b| b.iter(roberts));
+    c.bench_function("heat2d 10x10 dense to 10.24", |b| b.iter(|| heat(10, Choice::Dense, 10.24)));
+    c.bench_function("heat2d 10x10 sparse to 10.24", |b| b.iter(|| heat(10, Choice::Sparse, 10.24)));
+    let mut slow = c.benchmark_group("large");
+    slow.sample_size(10);
+    slow.bench_function("heat2d 100x100 sparse to 0.16", |b| b.iter(|| heat(100, Choice::Sparse, 0.16)));
+    slow.finish();
+}
+
+criterion_group!(solver, benches);
+criterion_main!(solver);
