@@ -29,7 +29,8 @@ fn heat(m: usize, choice: Choice, t1: f64) {
         ..Options::default()
     };
     let mut ida = Ida::new(model, 0.0, &u0, &up0, opts).expect("valid problem");
-    ida.calc_ic(InitMode::Derivatives, 0.01).expect("consistent start");
+    ida.calc_ic(InitMode::Derivatives, 0.01)
+        .expect("consistent start");
     while ida.time() < t1 {
         ida.step(t1, None).expect("heat2d integrates");
     }
@@ -37,11 +38,17 @@ fn heat(m: usize, choice: Choice, t1: f64) {
 
 fn benches(c: &mut Criterion) {
     c.bench_function("roberts_dns to 4e10", |b| b.iter(roberts));
-    c.bench_function("heat2d 10x10 dense to 10.24", |b| b.iter(|| heat(10, Choice::Dense, 10.24)));
-    c.bench_function("heat2d 10x10 sparse to 10.24", |b| b.iter(|| heat(10, Choice::Sparse, 10.24)));
+    c.bench_function("heat2d 10x10 dense to 10.24", |b| {
+        b.iter(|| heat(10, Choice::Dense, 10.24))
+    });
+    c.bench_function("heat2d 10x10 sparse to 10.24", |b| {
+        b.iter(|| heat(10, Choice::Sparse, 10.24))
+    });
     let mut slow = c.benchmark_group("large");
     slow.sample_size(10);
-    slow.bench_function("heat2d 100x100 sparse to 0.16", |b| b.iter(|| heat(100, Choice::Sparse, 0.16)));
+    slow.bench_function("heat2d 100x100 sparse to 0.16", |b| {
+        b.iter(|| heat(100, Choice::Sparse, 0.16))
+    });
     slow.finish();
 }
 

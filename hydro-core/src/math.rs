@@ -2,11 +2,6 @@
 
 /// sign(x): 1, -1, or 0 at 0 (as the manual's `sign`).
 pub fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
+    // NaN stays NaN, so a failed evaluation is seen by the solver
+    if x == 0.0 { 0.0 } else { x.signum() }
 }

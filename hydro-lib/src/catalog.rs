@@ -5,7 +5,9 @@
 use hydro_core::component::{Block, ComponentInfo};
 
 use crate::foundation::hydraulic::{elements::*, sensors_and_sources::*, utilities::*};
-use crate::foundation::mechanical::{sensors_and_sources::*, translational_elements::*};
+use crate::foundation::mechanical::{
+    rotational_elements::*, sensors_and_sources::*, translational_elements::*,
+};
 use crate::foundation::physical_signals::{
     functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
 };
@@ -52,10 +54,19 @@ pub fn catalog() -> Vec<Entry> {
         block "Ideal Hydraulic Pressure Sensor", "Foundation/Hydraulic/Hydraulic Sensors and Sources", IdealHydraulicPressureSensor::default();
         block "Ideal Hydraulic Pressure Source", "Foundation/Hydraulic/Hydraulic Sensors and Sources", IdealHydraulicPressureSource::default();
         block "Custom Hydraulic Fluid", "Foundation/Hydraulic/Hydraulic Utilities", CustomHydraulicFluid::default();
+        block "Ideal Angular Velocity Source", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealAngularVelocitySource::default();
         block "Ideal Force Sensor", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealForceSensor::default();
         block "Ideal Force Source", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealForceSource::default();
+        block "Ideal Rotational Motion Sensor", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealRotationalMotionSensor::default();
+        block "Ideal Torque Sensor", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealTorqueSensor::default();
+        block "Ideal Torque Source", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealTorqueSource::default();
         block "Ideal Translational Motion Sensor", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealTranslationalMotionSensor::default();
         block "Ideal Translational Velocity Source", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealTranslationalVelocitySource::default();
+        block "Inertia", "Foundation/Mechanical/Rotational Elements", Inertia::default();
+        block "Mechanical Rotational Reference", "Foundation/Mechanical/Rotational Elements", MechanicalRotationalReference;
+        block "Rotational Damper", "Foundation/Mechanical/Rotational Elements", RotationalDamper::default();
+        block "Rotational Hard Stop", "Foundation/Mechanical/Rotational Elements", RotationalHardStop::default();
+        block "Rotational Spring", "Foundation/Mechanical/Rotational Elements", RotationalSpring::default();
         block "Mass", "Foundation/Mechanical/Translational Elements", Mass::default();
         block "Mechanical Translational Reference", "Foundation/Mechanical/Translational Elements", MechanicalTranslationalReference;
         block "Translational Damper", "Foundation/Mechanical/Translational Elements", TranslationalDamper::default();

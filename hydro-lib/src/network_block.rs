@@ -68,3 +68,26 @@ macro_rules! network_block {
 }
 
 pub(crate) use network_block;
+
+/// Declares a reference block of one domain: its single node's across
+/// variable is zero and the node has no balance (the reference absorbs flow).
+macro_rules! reference_block {
+    ($(#[$doc:meta])* $ty:ident, $ports:ident, $name:literal, $info_doc:literal, $domain:ident, $port:ident) => {
+        $(#[$doc])*
+        #[derive(Clone, Debug, Default)]
+        pub struct $ty;
+
+        impl $ty {
+            fn validate(&self) -> Result<(), Vec<hydro_core::component::ParamError>> {
+                Ok(())
+            }
+            fn network_role(&self) -> hydro_core::component::Role {
+                hydro_core::component::Role::Reference
+            }
+        }
+
+        $crate::network_block::network_block!($ty, $ports, $name, $info_doc, $domain, $port, &[]);
+    };
+}
+
+pub(crate) use reference_block;

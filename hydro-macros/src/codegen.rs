@@ -16,7 +16,7 @@ use syn::Ident;
 use crate::ast::{BinOp, ComponentDef, Expr, ParamKind};
 use crate::diff::{Differ, Var};
 use crate::ir::{Arena, Cond, Func, Id, Node, Rel, children, cond_operands, print, write_cond};
-use crate::lower::{Choice, Model, domain_vars};
+use crate::lower::{Choice, Model};
 
 fn lit(v: f64) -> TokenStream {
     let l = Literal::f64_suffixed(v.abs());
@@ -208,6 +208,28 @@ impl Gen<'_> {
         });
         quote!(#(#lets)*)
     }
+}
+
+/// The hydro-core domain marker named by a node's domain keyword.
+pub(crate) fn domain_tokens(domain: &Ident) -> TokenStream {
+    match domain.to_string().as_str() {
+        "translational" => quote!(Translational),
+        "rotational" => quote!(Rotational),
+        _ => quote!(Hydraulic),
+    }
+}
+
+/// `NodeInfo` metadata of the declared nodes.
+pub(crate) fn node_infos(def: &ComponentDef) -> Vec<TokenStream> {
+    def.nodes
+        .iter()
+        .map(|n| {
+            let s = n.name.to_string();
+            let d = domain_tokens(&n.domain);
+            let doc = doc_text(&n.docs);
+            quote!(::hydro_core::component::NodeInfo { name: #s, domain: ::hydro_core::component::Domain::#d, doc: #doc })
+        })
+        .collect()
 }
 
 /// Translates a `checks` condition into Rust over `self`.
@@ -637,16 +659,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
     });
 
     // metadata
-    let nodes = def.nodes.iter().map(|n| {
-        let s = n.name.to_string();
-        let d = match n.domain.to_string().as_str() {
-            "translational" => quote!(Translational),
-            "rotational" => quote!(Rotational),
-            _ => quote!(Hydraulic),
-        };
-        let doc = doc_text(&n.docs);
-        quote!(::hydro_core::component::NodeInfo { name: #s, domain: ::hydro_core::component::Domain::#d, doc: #doc })
-    });
+    let nodes = node_infos(def);
     let unit_of =
         |u: &Option<syn::LitStr>| u.as_ref().map(|l| l.value()).unwrap_or_else(|| "1".into());
     let inputs = def.inputs.iter().map(|s| {
@@ -743,11 +756,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
     let mut port_inits = Vec::new();
     for (k, n) in def.nodes.iter().enumerate() {
         let pn = &n.name;
-        let d = match domain_vars(&n.domain.to_string()).map(|d| d.0) {
-            Some("v") => quote!(Translational),
-            Some("w") => quote!(Rotational),
-            _ => quote!(Hydraulic),
-        };
+        let d = domain_tokens(&n.domain);
         let doc = format!(
             "Conserving port `{pn}` ({}). {}",
             n.domain,

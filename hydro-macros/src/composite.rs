@@ -16,7 +16,7 @@ use quote::{format_ident, quote};
 use syn::Ident;
 
 use crate::ast::{ComponentDef, ConnEnd, Expr, ParamKind};
-use crate::codegen::{Params, check_tokens, params};
+use crate::codegen::{Params, check_tokens, domain_tokens, node_infos, params};
 use crate::lower::Model;
 
 enum Kind {
@@ -27,12 +27,7 @@ enum Kind {
 
 fn kind_of(def: &ComponentDef, port: &Ident) -> Option<Kind> {
     if let Some(n) = def.nodes.iter().find(|n| n.name == *port) {
-        let d = match n.domain.to_string().as_str() {
-            "translational" => quote!(Translational),
-            "rotational" => quote!(Rotational),
-            _ => quote!(Hydraulic),
-        };
-        return Some(Kind::Node(d));
+        return Some(Kind::Node(domain_tokens(&n.domain)));
     }
     if def.inputs.iter().any(|s| s.name == *port) {
         return Some(Kind::Input);
@@ -235,16 +230,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
     let doc = def.docs.join("\n");
     let ports_name = format_ident!("{}Ports", name);
     let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
-    let nodes = def.nodes.iter().map(|n| {
-        let s = n.name.to_string();
-        let d = match n.domain.to_string().as_str() {
-            "translational" => quote!(Translational),
-            "rotational" => quote!(Rotational),
-            _ => quote!(Hydraulic),
-        };
-        let doc = n.docs.join("\n");
-        quote!(::hydro_core::component::NodeInfo { name: #s, domain: ::hydro_core::component::Domain::#d, doc: #doc })
-    });
+    let nodes = node_infos(def);
     let signal = |s: &crate::ast::SignalDecl| {
         let (n, d) = (s.name.to_string(), s.docs.join("\n"));
         let u = s

@@ -85,15 +85,9 @@ impl Func {
     }
 }
 
-/// sign with sign(0) = 0 (as MATLAB's and the manual's).
+/// sign with sign(0) = 0 (as MATLAB's and the manual's; `f64::signum` gives ±1 at ±0).
 pub(crate) fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
+    if x == 0.0 { 0.0 } else { x.signum() }
 }
 
 /// Comparison of a relation.

@@ -1,4 +1,6 @@
 //! Foundation/Mechanical.
 
+pub mod rotational_elements;
 pub mod sensors_and_sources;
+mod templates;
 pub mod translational_elements;

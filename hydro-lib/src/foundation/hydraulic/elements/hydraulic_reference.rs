@@ -4,29 +4,14 @@
 //! connected to has p = 0 and no flow balance (the reference absorbs flow).
 //! The manual leaves its port unlabeled; it is `A` here.
 
-use hydro_core::component::{ParamError, Role};
+use crate::network_block::reference_block;
 
-use crate::network_block::network_block;
-
-/// Hydraulic Reference: zero gauge pressure.
-#[derive(Clone, Debug, Default)]
-pub struct HydraulicReference;
-
-impl HydraulicReference {
-    fn validate(&self) -> Result<(), Vec<ParamError>> {
-        Ok(())
-    }
-    fn network_role(&self) -> Role {
-        Role::Reference
-    }
-}
-
-network_block!(
+reference_block!(
+    /// Hydraulic Reference: zero gauge pressure.
     HydraulicReference,
     HydraulicReferencePorts,
     "HydraulicReference",
     "Hydraulic Reference: connection to atmospheric pressure.",
     Hydraulic,
-    A,
-    &[]
+    A
 );

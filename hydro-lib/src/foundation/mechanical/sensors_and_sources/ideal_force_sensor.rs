@@ -5,29 +5,14 @@
 //! ```
 //! A positive force applied at R (the positive probe) gives a positive signal.
 
-use hydro_macros::component;
+use crate::foundation::mechanical::templates::effort_sensor;
 
-component! {
-    /// Ideal Force Sensor: force through it as a signal.
-    pub IdealForceSensor {
-        nodes {
-            /// Rod port (positive probe).
-            R: translational,
-            /// Case port.
-            C: translational,
-        }
-        outputs {
-            /// Force from R to C.
-            F: "N",
-        }
-        variables {
-            /// Force through the sensor.
-            f: 0.0 "N",
-        }
-        branches { f: R.f -> C.f; }
-        equations {
-            R.v == C.v;
-            F == f;
-        }
-    }
-}
+effort_sensor!(
+    "Ideal Force Sensor: force through it as a signal.",
+    IdealForceSensor,
+    translational,
+    v,
+    f,
+    "N",
+    F
+);

@@ -5,28 +5,12 @@
 //! ```
 //! Positive direction C → R: a positive signal is a force acting from C to R.
 
-use hydro_macros::component;
+use crate::foundation::mechanical::templates::effort_source;
 
-component! {
-    /// Ideal Force Source: force set by the signal S.
-    pub IdealForceSource {
-        nodes {
-            /// Rod port.
-            R: translational,
-            /// Case port.
-            C: translational,
-        }
-        inputs {
-            /// Force from C to R.
-            S: "N",
-        }
-        variables {
-            /// Force through the source, from C to R.
-            f: 0.0 "N",
-        }
-        branches { f: C.f -> R.f; }
-        equations {
-            f == S;
-        }
-    }
-}
+effort_source!(
+    "Ideal Force Source: force set by the signal S.",
+    IdealForceSource,
+    translational,
+    f,
+    "N"
+);

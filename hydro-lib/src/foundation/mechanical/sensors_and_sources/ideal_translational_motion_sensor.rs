@@ -5,38 +5,17 @@
 //! ```
 //! Positive direction R → C.
 
-use hydro_macros::component;
+use crate::foundation::mechanical::templates::motion_sensor;
 
-component! {
-    /// Ideal Translational Motion Sensor: relative velocity and position as signals.
-    pub IdealTranslationalMotionSensor {
-        nodes {
-            /// Rod port (positive probe).
-            R: translational,
-            /// Case port.
-            C: translational,
-        }
-        outputs {
-            /// Relative velocity.
-            V: "m/s",
-            /// Relative position (the state).
-            P: "m",
-        }
-        parameters {
-            /// Initial position.
-            x0: 0.0 "m",
-        }
-        variables {
-            /// Force through the sensor (zero).
-            f: 0.0 "N",
-            /// Relative position.
-            P: x0 "m" high,
-        }
-        branches { f: R.f -> C.f; }
-        equations {
-            f == 0.0;
-            V == R.v - C.v;
-            der(P) == R.v - C.v;
-        }
-    }
-}
+motion_sensor!(
+    "Ideal Translational Motion Sensor: relative velocity and position as signals.",
+    IdealTranslationalMotionSensor,
+    translational,
+    v,
+    f,
+    "N",
+    V,
+    P,
+    "m/s",
+    "m"
+);

@@ -5,29 +5,15 @@
 //! ```
 //! Positive direction R → C.
 
-use hydro_macros::component;
+use crate::foundation::mechanical::templates::damper;
 
-component! {
-    /// Translational Damper: ideal viscous damper.
-    pub TranslationalDamper {
-        nodes {
-            /// Rod port.
-            R: translational,
-            /// Case port.
-            C: translational,
-        }
-        parameters {
-            /// Damping coefficient.
-            d: 100.0 "N/(m/s)",
-        }
-        checks { d >= 0.0; }
-        variables {
-            /// Force from R to C.
-            f: 0.0 "N",
-        }
-        branches { f: R.f -> C.f; }
-        equations {
-            f == d * (R.v - C.v);
-        }
-    }
-}
+damper!(
+    "Translational Damper: ideal viscous damper.",
+    TranslationalDamper,
+    translational,
+    v,
+    f,
+    "N",
+    100.0,
+    "N/(m/s)"
+);

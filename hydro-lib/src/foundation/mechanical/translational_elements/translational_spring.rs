@@ -6,34 +6,16 @@
 //! Positive direction R → C: the force is positive when it acts from R to C
 //! (transmitted through the spring). The deformation x is the state.
 
-use hydro_macros::component;
+use crate::foundation::mechanical::templates::spring;
 
-component! {
-    /// Translational Spring: ideal linear spring.
-    pub TranslationalSpring {
-        nodes {
-            /// Rod port.
-            R: translational,
-            /// Case port.
-            C: translational,
-        }
-        parameters {
-            /// Spring rate.
-            k: 1000.0 "N/m",
-            /// Initial deformation.
-            x0: 0.0 "m",
-        }
-        checks { k > 0.0; }
-        variables {
-            /// Force from R to C.
-            f: 0.0 "N",
-            /// Deformation.
-            x: x0 "m" high,
-        }
-        branches { f: R.f -> C.f; }
-        equations {
-            der(x) == R.v - C.v;
-            f == k * x;
-        }
-    }
-}
+spring!(
+    "Translational Spring: ideal linear spring.",
+    TranslationalSpring,
+    translational,
+    v,
+    f,
+    "N",
+    "m",
+    1000.0,
+    "N/m"
+);

@@ -1,0 +1,18 @@
+//! Ideal Torque Sensor (Foundation/Mechanical/Mechanical Sensors and Sources).
+//!
+//! ```text
+//! T = torque through the sensor from R to C,   ω_R = ω_C
+//! ```
+//! Positive direction R → C.
+
+use crate::foundation::mechanical::templates::effort_sensor;
+
+effort_sensor!(
+    "Ideal Torque Sensor: torque through it as a signal.",
+    IdealTorqueSensor,
+    rotational,
+    w,
+    t,
+    "N*m",
+    T
+);

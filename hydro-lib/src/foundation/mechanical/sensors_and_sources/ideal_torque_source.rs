@@ -1,0 +1,16 @@
+//! Ideal Torque Source (Foundation/Mechanical/Mechanical Sensors and Sources).
+//!
+//! ```text
+//! T = S   (acting from C to R),   ω = ω_R − ω_C
+//! ```
+//! Positive direction C → R.
+
+use crate::foundation::mechanical::templates::effort_source;
+
+effort_source!(
+    "Ideal Torque Source: torque set by the signal S.",
+    IdealTorqueSource,
+    rotational,
+    t,
+    "N*m"
+);
