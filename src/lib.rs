@@ -18,7 +18,7 @@ pub mod prelude {
     pub use hydro_lib::foundation::hydraulic::sensors_and_sources::*;
     pub use hydro_lib::foundation::hydraulic::utilities::*;
     pub use hydro_lib::foundation::mechanical::{
-        sensors_and_sources::*, translational_elements::*,
+        mechanisms::*, rotational_elements::*, sensors_and_sources::*, translational_elements::*,
     };
     pub use hydro_lib::foundation::physical_signals::{
         functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,

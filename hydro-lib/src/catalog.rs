@@ -6,7 +6,7 @@ use hydro_core::component::{Block, ComponentInfo};
 
 use crate::foundation::hydraulic::{elements::*, sensors_and_sources::*, utilities::*};
 use crate::foundation::mechanical::{
-    rotational_elements::*, sensors_and_sources::*, translational_elements::*,
+    mechanisms::*, rotational_elements::*, sensors_and_sources::*, translational_elements::*,
 };
 use crate::foundation::physical_signals::{
     functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
@@ -62,6 +62,9 @@ pub fn catalog() -> Vec<Entry> {
         block "Ideal Torque Source", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealTorqueSource::default();
         block "Ideal Translational Motion Sensor", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealTranslationalMotionSensor::default();
         block "Ideal Translational Velocity Source", "Foundation/Mechanical/Mechanical Sensors and Sources", IdealTranslationalVelocitySource::default();
+        block "Gear Box", "Foundation/Mechanical/Mechanisms", GearBox::default();
+        block "Lever", "Foundation/Mechanical/Mechanisms", Lever::default();
+        block "Wheel and Axle", "Foundation/Mechanical/Mechanisms", WheelAndAxle::default();
         block "Inertia", "Foundation/Mechanical/Rotational Elements", Inertia::default();
         block "Mechanical Rotational Reference", "Foundation/Mechanical/Rotational Elements", MechanicalRotationalReference;
         block "Rotational Damper", "Foundation/Mechanical/Rotational Elements", RotationalDamper::default();

@@ -1,5 +1,6 @@
 //! Foundation/Mechanical.
 
+pub mod mechanisms;
 pub mod rotational_elements;
 pub mod sensors_and_sources;
 mod templates;
