@@ -23,11 +23,33 @@ fn residual(b: &mut dyn Block, y: &[f64], yp: &[f64], modes: &[bool]) -> Vec<f64
     r
 }
 
-fn assert_zero(r: &[f64], what: &str) {
+/// The residuals vanish at the state, to round-off relative to each
+/// equation's own scale: the sum of its terms' sizes |∂r/∂y·y| + |∂r/∂y'·y'|.
+fn check(b: &mut dyn Block, y: &[f64], yp: &[f64], modes: &[bool], what: &str) {
+    let r = residual(b, y, yp, modes);
+    let info = b.info();
+    let fluid = FluidProps::default();
+    let e = Eval {
+        t: 0.0,
+        y,
+        yp,
+        modes,
+        fluid: &fluid,
+    };
+    let (mut jy, mut jyp) = (vec![0.0; info.jac_y.len()], vec![0.0; info.jac_yp.len()]);
+    b.jacobian(&e, &mut jy, &mut jyp);
+    let mut scale = vec![0.0f64; r.len()];
+    for ((i, j), v) in info.jac_y.iter().zip(&jy) {
+        scale[*i as usize] += (v * y[*j as usize]).abs();
+    }
+    for ((i, j), v) in info.jac_yp.iter().zip(&jyp) {
+        scale[*i as usize] += (v * yp[*j as usize]).abs();
+    }
     for (i, v) in r.iter().enumerate() {
         assert!(
-            v.abs() < 1e-9 * (1.0 + v.abs()),
-            "{what}: residual {i} = {v}"
+            v.abs() <= 1e-9 * scale[i].max(1e-300),
+            "{what}: residual {i} = {v} (scale {})",
+            scale[i]
         );
     }
 }
@@ -39,8 +61,11 @@ fn constant_volume_chamber_rise_rate_is_q_e_over_v() {
     let (e, _) = mixture_bulk_modulus(8e8, 0.005, p, 1.4);
     let dpdt = q * e / 1e-4;
     let mut b = ConstantVolumeChamber::default();
-    assert_zero(
-        &residual(&mut b, &[p, q, p, 0.0], &[0.0, 0.0, dpdt, 0.0], &[]),
+    check(
+        &mut b,
+        &[p, q, p, 0.0],
+        &[0.0, 0.0, dpdt, 0.0],
+        &[],
         "chamber",
     );
     let wrong = residual(&mut b, &[p, q, p, 0.0], &[0.0, 0.0, 2.0 * dpdt, 0.0], &[]);
@@ -60,8 +85,11 @@ fn compliant_chamber_lags_its_diameter() {
     let mut b = ConstantVolumeChamber::default()
         .spec("By length and diameter")
         .wall("Compliant");
-    assert_zero(
-        &residual(&mut b, &[p, q, p, dd], &[0.0, 0.0, dpdt, ddd], &[]),
+    check(
+        &mut b,
+        &[p, q, p, dd],
+        &[0.0, 0.0, dpdt, ddd],
+        &[],
         "compliant chamber",
     );
 }
@@ -73,30 +101,29 @@ fn variable_volume_chamber_uses_the_moving_volume() {
     let (e, _) = mixture_bulk_modulus(8e8, 0.005, p, 1.4);
     let q = (1e-4 + 5e-4 * x) / e * dpdt;
     let mut b = VariableVolumeChamber::default();
-    assert_zero(
-        &residual(&mut b, &[p, x, q, p], &[0.0, 0.0, 0.0, dpdt], &[true]),
+    check(
+        &mut b,
+        &[p, x, q, p],
+        &[0.0, 0.0, 0.0, dpdt],
+        &[true],
         "growing",
     );
     let mut shrinking = VariableVolumeChamber::default().orientation("Decreases at positive");
     let q2 = (1e-4 - 5e-4 * x) / e * dpdt;
-    assert_zero(
-        &residual(
-            &mut shrinking,
-            &[p, x, q2, p],
-            &[0.0, 0.0, 0.0, dpdt],
-            &[true],
-        ),
+    check(
+        &mut shrinking,
+        &[p, x, q2, p],
+        &[0.0, 0.0, 0.0, dpdt],
+        &[true],
         "shrinking",
     );
     // below the 1e-6 m³ floor (mode off): the floor volume
     let q3 = 1e-6 / e * dpdt;
-    assert_zero(
-        &residual(
-            &mut shrinking,
-            &[p, 0.5, q3, p],
-            &[0.0, 0.0, 0.0, dpdt],
-            &[false],
-        ),
+    check(
+        &mut shrinking,
+        &[p, 0.5, q3, p],
+        &[0.0, 0.0, 0.0, dpdt],
+        &[false],
         "floored",
     );
 }
@@ -106,24 +133,20 @@ fn converter_transmits_p_a_and_consumes_a_v() {
     // slots A.p, R.v, C.v, q, f
     let (p, vr, vc, area) = (3e6, 0.2, -0.05, 5e-4);
     let mut pos = TranslationalHydroMechanicalConverter::default();
-    assert_zero(
-        &residual(
-            &mut pos,
-            &[p, vr, vc, area * (vr - vc), area * p],
-            &[0.0; 5],
-            &[],
-        ),
+    check(
+        &mut pos,
+        &[p, vr, vc, area * (vr - vc), area * p],
+        &[0.0; 5],
+        &[],
         "positive",
     );
     let mut neg =
         TranslationalHydroMechanicalConverter::default().orientation("Acts in negative direction");
-    assert_zero(
-        &residual(
-            &mut neg,
-            &[p, vr, vc, -area * (vr - vc), -area * p],
-            &[0.0; 5],
-            &[],
-        ),
+    check(
+        &mut neg,
+        &[p, vr, vc, -area * (vr - vc), -area * p],
+        &[0.0; 5],
+        &[],
         "negative",
     );
 }
@@ -134,32 +157,26 @@ fn hard_stop_force_at_a_penetration_and_velocity() {
     let (vr, vc) = (0.3, 0.1);
     let mut b = TranslationalHardStop::default();
     let up = 1e7 * (0.006 - 0.005) + 150.0 * (vr - vc);
-    assert_zero(
-        &residual(
-            &mut b,
-            &[vr, vc, up, 0.006],
-            &[0.0, 0.0, 0.0, vr - vc],
-            &[true, false],
-        ),
+    check(
+        &mut b,
+        &[vr, vc, up, 0.006],
+        &[0.0, 0.0, 0.0, vr - vc],
+        &[true, false],
         "upper",
     );
     let low = 1e7 * (-0.007 + 0.005) + 150.0 * (vr - vc);
-    assert_zero(
-        &residual(
-            &mut b,
-            &[vr, vc, low, -0.007],
-            &[0.0, 0.0, 0.0, vr - vc],
-            &[false, true],
-        ),
+    check(
+        &mut b,
+        &[vr, vc, low, -0.007],
+        &[0.0, 0.0, 0.0, vr - vc],
+        &[false, true],
         "lower",
     );
-    assert_zero(
-        &residual(
-            &mut b,
-            &[vr, vc, 0.0, 0.001],
-            &[0.0, 0.0, 0.0, vr - vc],
-            &[false, false],
-        ),
+    check(
+        &mut b,
+        &[vr, vc, 0.0, 0.001],
+        &[0.0, 0.0, 0.0, vr - vc],
+        &[false, false],
         "free",
     );
 }
@@ -168,54 +185,59 @@ fn hard_stop_force_at_a_penetration_and_velocity() {
 fn mechanical_elements_follow_their_laws() {
     // mass: slots M.v, f, v
     let mut m = Mass::default().mass(3.0);
-    assert_zero(
-        &residual(&mut m, &[2.0, 3.0 * 0.5, 2.0], &[0.0, 0.0, 0.5], &[]),
+    check(
+        &mut m,
+        &[2.0, 3.0 * 0.5, 2.0],
+        &[0.0, 0.0, 0.5],
+        &[],
         "mass",
     );
     // spring: slots R.v, C.v, f, x
     let mut k = TranslationalSpring::default();
-    assert_zero(
-        &residual(
-            &mut k,
-            &[1.0, 0.25, 1000.0 * 0.01, 0.01],
-            &[0.0, 0.0, 0.0, 0.75],
-            &[],
-        ),
+    check(
+        &mut k,
+        &[1.0, 0.25, 1000.0 * 0.01, 0.01],
+        &[0.0, 0.0, 0.0, 0.75],
+        &[],
         "spring",
     );
     // damper: slots R.v, C.v, f
     let mut d = TranslationalDamper::default();
-    assert_zero(
-        &residual(&mut d, &[1.0, 0.25, 100.0 * 0.75], &[0.0; 3], &[]),
-        "damper",
-    );
+    check(&mut d, &[1.0, 0.25, 100.0 * 0.75], &[0.0; 3], &[], "damper");
     // force source: slots R.v, C.v, S, f
     let mut fs = IdealForceSource::default();
-    assert_zero(
-        &residual(&mut fs, &[0.0, 0.0, 42.0, 42.0], &[0.0; 4], &[]),
+    check(
+        &mut fs,
+        &[0.0, 0.0, 42.0, 42.0],
+        &[0.0; 4],
+        &[],
         "force source",
     );
     // velocity source: slots R.v, C.v, S, f
     let mut vs = IdealTranslationalVelocitySource::default();
-    assert_zero(
-        &residual(&mut vs, &[1.5, 0.5, 1.0, 7.0], &[0.0; 4], &[]),
+    check(
+        &mut vs,
+        &[1.5, 0.5, 1.0, 7.0],
+        &[0.0; 4],
+        &[],
         "velocity source",
     );
     // motion sensor: slots R.v, C.v, f, P, V
     let mut ms = IdealTranslationalMotionSensor::default();
-    assert_zero(
-        &residual(
-            &mut ms,
-            &[1.5, 0.5, 0.0, 0.3, 1.0],
-            &[0.0, 0.0, 0.0, 1.0, 0.0],
-            &[],
-        ),
+    check(
+        &mut ms,
+        &[1.5, 0.5, 0.0, 0.3, 1.0],
+        &[0.0, 0.0, 0.0, 1.0, 0.0],
+        &[],
         "motion sensor",
     );
     // force sensor: slots R.v, C.v, f, F
     let mut f = IdealForceSensor::default();
-    assert_zero(
-        &residual(&mut f, &[0.5, 0.5, 12.0, 12.0], &[0.0; 4], &[]),
+    check(
+        &mut f,
+        &[0.5, 0.5, 12.0, 12.0],
+        &[0.0; 4],
+        &[],
         "force sensor",
     );
 }
@@ -224,32 +246,47 @@ fn mechanical_elements_follow_their_laws() {
 fn hydraulic_sources_and_sensors_follow_their_laws() {
     // pressure source: slots P.p, T.p, S, q
     let mut ps = IdealHydraulicPressureSource::default();
-    assert_zero(
-        &residual(&mut ps, &[5e6, 1e5, 4.9e6, 1e-3], &[0.0; 4], &[]),
+    check(
+        &mut ps,
+        &[5e6, 1e5, 4.9e6, 1e-3],
+        &[0.0; 4],
+        &[],
         "pressure source",
     );
     // flow source: slots T.p, P.p, S, q
     let mut fs = IdealHydraulicFlowRateSource::default();
-    assert_zero(
-        &residual(&mut fs, &[0.0, 3e6, 2e-4, 2e-4], &[0.0; 4], &[]),
+    check(
+        &mut fs,
+        &[0.0, 3e6, 2e-4, 2e-4],
+        &[0.0; 4],
+        &[],
         "flow source",
     );
     // pressure sensor: slots A.p, B.p, q, P
     let mut pse = IdealHydraulicPressureSensor::default();
-    assert_zero(
-        &residual(&mut pse, &[3e6, 1e6, 0.0, 2e6], &[0.0; 4], &[]),
+    check(
+        &mut pse,
+        &[3e6, 1e6, 0.0, 2e6],
+        &[0.0; 4],
+        &[],
         "pressure sensor",
     );
     // flow sensor: slots A.p, B.p, q, Q
     let mut fse = IdealHydraulicFlowRateSensor::default();
-    assert_zero(
-        &residual(&mut fse, &[2e6, 2e6, 1e-4, 1e-4], &[0.0; 4], &[]),
+    check(
+        &mut fse,
+        &[2e6, 2e6, 1e-4, 1e-4],
+        &[0.0; 4],
+        &[],
         "flow sensor",
     );
     // linear resistance: slots A.p, B.p, q
     let mut lr = LinearHydraulicResistance::default();
-    assert_zero(
-        &residual(&mut lr, &[2e6, 1e6, 1e6 / 1e10], &[0.0; 3], &[]),
+    check(
+        &mut lr,
+        &[2e6, 1e6, 1e6 / 1e10],
+        &[0.0; 3],
+        &[],
         "linear resistance",
     );
 }
@@ -286,4 +323,85 @@ fn bad_parameters_name_block_and_parameter() {
         let errors = b.prepare().expect_err(b.info().name);
         assert_eq!(errors[0].param, param, "{}: {:?}", b.info().name, errors);
     }
+}
+
+#[test]
+fn resistive_tube_is_hagen_poiseuille_when_laminar_and_haaland_when_turbulent() {
+    // slots A.p, B.p, q; modes [Re <= Re_L, Re < Re_T]
+    let (rho, nu, d, l) = (850.0, 1.8e-5, 0.01, 6.0);
+    let area = std::f64::consts::PI * d * d / 4.0;
+    let mut b = ResistiveTube::default();
+    let q = 1e-5; // Re = 70
+    let p = 128.0 * nu * rho * l * q / (std::f64::consts::PI * d.powi(4));
+    check(&mut b, &[p, 0.0, q], &[0.0; 3], &[true, true], "laminar");
+    let q = 2e-3; // Re ≈ 14 000
+    let re = q * d / (area * nu);
+    let f = (-1.8 * (6.9 / re + (1.5e-5 / (3.7 * d)).powf(1.11)).log10()).powi(-2);
+    let p = f * l / d * rho / (2.0 * area * area) * q * q;
+    check(
+        &mut b,
+        &[p, 0.0, q],
+        &[0.0; 3],
+        &[false, false],
+        "turbulent",
+    );
+}
+
+#[test]
+fn fluid_inertia_and_annular_orifice_follow_their_laws() {
+    // fluid inertia: slots A.p, B.p, q
+    let mut fi = FluidInertia::default();
+    let dqdt = 1e-3;
+    check(
+        &mut fi,
+        &[850.0 * 1.0 / 8e-5 * dqdt, 0.0, 0.0],
+        &[0.0, 0.0, dqdt],
+        &[],
+        "inertia",
+    );
+    // annular orifice: slots A.p, B.p, S, q
+    let (big_r, r, e, l0, x) = (0.01, 0.0098, 1e-4, 0.003, 0.001);
+    let eps = e / (big_r - r);
+    let p = 2e6;
+    let q = std::f64::consts::PI * big_r * (big_r - r).powi(3) * (1.0 + 1.5 * eps * eps) * p
+        / (6.0 * 1.8e-5 * 850.0 * (l0 + x));
+    let mut ao = AnnularOrifice::default().eccentricity(e);
+    check(&mut ao, &[p, 0.0, x, q], &[0.0; 4], &[], "annular");
+}
+
+#[test]
+fn round_holes_and_slot_open_as_their_geometry() {
+    // half-open round holes: θ = π, A = z·d0²/8·π (half of the full area)
+    let (d0, z, p): (f64, f64, f64) = (5e-3, 6.0, 1e6);
+    let a_half = z * d0 * d0 / 8.0 * std::f64::consts::PI + 1e-15;
+    let q = 0.6 * a_half * (2.0 / 850.0 * p).sqrt();
+    let mut rh = OrificeWithVariableAreaRoundHoles::default();
+    // modes: [h <= 0, h < d0, |p| >= p_cr]
+    check(
+        &mut rh,
+        &[p, 0.0, d0 / 2.0, q],
+        &[0.0; 4],
+        &[false, true, true],
+        "round holes",
+    );
+    let a_full = z * std::f64::consts::PI * d0 * d0 / 4.0 + 1e-15;
+    let q = 0.6 * a_full * (2.0 / 850.0 * p).sqrt();
+    check(
+        &mut rh,
+        &[p, 0.0, 2.0 * d0, q],
+        &[0.0; 4],
+        &[false, false, true],
+        "fully open",
+    );
+    // slot: A = b·h + leak
+    let mut slot = OrificeWithVariableAreaSlot::default();
+    let a = 1e-2 * 1e-3 + 1e-12;
+    let q = 0.7 * a * (2.0 / 850.0 * p).sqrt();
+    check(
+        &mut slot,
+        &[p, 0.0, 1e-3, q],
+        &[0.0; 4],
+        &[true, true],
+        "slot",
+    );
 }

@@ -51,11 +51,14 @@ fn every_block_jacobian_matches_finite_differences() {
         let n = info.slots();
         let nv = info.variables.len();
         let nrel = info.relations.len();
+        let mut checked = 0;
         for mask in 0..(1u32 << nrel) {
             let modes: Vec<bool> = (0..nrel).map(|k| mask & (1 << k) != 0).collect();
             for _ in 0..3 {
                 // scale: pressures ~1e6, flows ~1e-4, lengths ~1e-3
-                let y: Vec<f64> = (0..n).map(|_| 1e-3 + 6.0 * rand(&mut seed)).collect();
+                // lengths and openings span 0..6e-3 and 0..6 alternately
+                let span = if seed % 2 == 0 { 6.0 } else { 6e-3 };
+                let y: Vec<f64> = (0..n).map(|_| 1e-5 + span * rand(&mut seed)).collect();
                 let yp: Vec<f64> = (0..n).map(|_| rand(&mut seed) - 0.5).collect();
                 let e = Eval {
                     t: 0.3,
@@ -64,6 +67,14 @@ fn every_block_jacobian_matches_finite_differences() {
                     modes: &modes,
                     fluid: &fluid,
                 };
+                // a mode combination can put the state outside the selected
+                // branch's domain (acos beyond ±1): such points are skipped
+                let mut r0 = vec![0.0; nv];
+                b.residual(&e, &mut r0);
+                if r0.iter().any(|v| !v.is_finite()) {
+                    continue;
+                }
+                checked += 1;
                 let mut jy = vec![0.0; info.jac_y.len()];
                 let mut jyp = vec![0.0; info.jac_yp.len()];
                 b.jacobian(&e, &mut jy, &mut jyp);
@@ -119,6 +130,11 @@ fn every_block_jacobian_matches_finite_differences() {
                 }
             }
         }
+        assert!(
+            checked > 0,
+            "{}: no point in the domain was checked",
+            info.name
+        );
     }
 }
 

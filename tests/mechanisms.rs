@@ -18,12 +18,23 @@ fn gear_box_scales_speed_and_torque() {
     c.connect(sensor.C, gear.S);
     c.connect(gear.O, damper.R);
     c.connect(damper.C, frame.R);
-    let r = simulate(c.build().unwrap(), &SimOptions { t1: 0.1, ..SimOptions::default() }).unwrap();
+    let r = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 0.1,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
     let last = |n: &str| *r.get(n).unwrap().last().unwrap();
     assert!((last("gear.O.w") - 2.0).abs() < 1e-9, "output speed ω_S/N");
     // load torque D·ω_O = 0.4 N·m at the output is 0.4/N = 0.08 N·m at the input
     assert!((last("load.t") - 0.4).abs() < 1e-9);
-    assert!((last("torque.T") - 0.08).abs() < 1e-9, "{}", last("torque.T"));
+    assert!(
+        (last("torque.T") - 0.08).abs() < 1e-9,
+        "{}",
+        last("torque.T")
+    );
 }
 
 #[test]
@@ -44,7 +55,14 @@ fn wheel_and_lever_transmit_power_without_loss() {
     c.connect(lever.B, frame.R);
     c.connect(lever.C, d.R);
     c.connect(d.C, frame.R);
-    let r = simulate(c.build().unwrap(), &SimOptions { t1: 0.1, ..SimOptions::default() }).unwrap();
+    let r = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 0.1,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
     let last = |n: &str| *r.get(n).unwrap().last().unwrap();
     // v_A = r·ω = 0.2 m/s; v_C = K_AC·v_A with K_AC = 0.3/0.4
     assert!((last("wheel.P.v") - 0.2).abs() < 1e-12);
@@ -65,7 +83,13 @@ fn inertia_on_a_spring_oscillates_at_its_natural_frequency() {
     c.connect(k.C, frame.R);
     let r = simulate(
         c.build().unwrap(),
-        &SimOptions { t1: 0.5, output_step: Some(0.01), rtol: 1e-8, atol: 1e-10, ..SimOptions::default() },
+        &SimOptions {
+            t1: 0.5,
+            output_step: Some(0.01),
+            rtol: 1e-8,
+            atol: 1e-10,
+            ..SimOptions::default()
+        },
     )
     .unwrap();
     let wn = (10.0f64 / 0.01).sqrt();

@@ -42,10 +42,15 @@ macro_rules! entries {
 /// Every block of the library, in the manual's order of libraries.
 pub fn catalog() -> Vec<Entry> {
     entries![
+        block "Annular Orifice", "Foundation/Hydraulic/Hydraulic Elements", AnnularOrifice::default();
         block "Constant Volume Chamber", "Foundation/Hydraulic/Hydraulic Elements", ConstantVolumeChamber::default();
         block "Fixed Orifice", "Foundation/Hydraulic/Hydraulic Elements", FixedOrifice::default();
+        block "Fluid Inertia", "Foundation/Hydraulic/Hydraulic Elements", FluidInertia::default();
         block "Hydraulic Reference", "Foundation/Hydraulic/Hydraulic Elements", HydraulicReference;
         block "Linear Hydraulic Resistance", "Foundation/Hydraulic/Hydraulic Elements", LinearHydraulicResistance::default();
+        block "Orifice with Variable Area Round Holes", "Foundation/Hydraulic/Hydraulic Elements", OrificeWithVariableAreaRoundHoles::default();
+        block "Orifice with Variable Area Slot", "Foundation/Hydraulic/Hydraulic Elements", OrificeWithVariableAreaSlot::default();
+        block "Resistive Tube", "Foundation/Hydraulic/Hydraulic Elements", ResistiveTube::default();
         block "Translational Hydro-Mechanical Converter", "Foundation/Hydraulic/Hydraulic Elements", TranslationalHydroMechanicalConverter::default();
         block "Variable Orifice", "Foundation/Hydraulic/Hydraulic Elements", VariableOrifice::default();
         block "Variable Volume Chamber", "Foundation/Hydraulic/Hydraulic Elements", VariableVolumeChamber::default();

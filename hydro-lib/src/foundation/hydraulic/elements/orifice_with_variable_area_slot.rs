@@ -1,0 +1,61 @@
+//! Orifice with Variable Area Slot (Foundation/Hydraulic/Hydraulic Elements).
+//!
+//! ```text
+//! h = x₀ + x·or,   A(h) = b·h + A_leak  for h > 0,   A_leak  for h ≤ 0
+//! q = orifice law (laminar/turbulent on p_cr, errata §0),  D_H = √(4A/π)
+//! ```
+//! A rectangular slot of width b uncovered by a spool. Interpretations
+//! (errata): sign(p) stands outside the square root; the area has no upper
+//! limit; the leakage is additive, as the manual prints. The opening's edge
+//! and the regime are zero-crossing events.
+
+use hydro_macros::component;
+
+component! {
+    /// Orifice with Variable Area Slot: rectangular slot opened by a spool.
+    pub OrificeWithVariableAreaSlot {
+        nodes {
+            /// Orifice inlet.
+            A: hydraulic,
+            /// Orifice outlet.
+            B: hydraulic,
+        }
+        inputs {
+            /// Spool displacement x.
+            S: "m",
+        }
+        parameters {
+            /// Orifice width b.
+            width: 1e-2 "m",
+            /// Flow discharge coefficient.
+            cd: 0.7,
+            /// Initial opening x₀.
+            x0: 0.0 "m",
+            /// Orifice orientation.
+            orientation: "Opens in positive direction" in ["Opens in positive direction", "Opens in negative direction"],
+            /// Critical Reynolds number.
+            re_cr: 12.0,
+            /// Leakage area.
+            area_leak: 1e-12 "m^2",
+        }
+        checks {
+            width > 0.0;
+            cd > 0.0;
+            re_cr > 0.0;
+            area_leak > 0.0;
+        }
+        variables {
+            /// Flow rate from A to B.
+            q: 0.0 "m^3/s",
+        }
+        branches { q: A.q -> B.q; }
+        intermediates {
+            or = if orientation == "Opens in positive direction" { 1.0 } else { -1.0 };
+            h = x0 + S * or;
+            area = if h > 0.0 { width * h + area_leak } else { area_leak };
+        }
+        equations {
+            q == orifice_flow(area, A.p - B.p, cd, re_cr);
+        }
+    }
+}
