@@ -12,6 +12,7 @@ use crate::foundation::physical_signals::{
     functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
 };
 use crate::simhydraulics::hydraulic_cylinders::*;
+use crate::simhydraulics::pumps_and_motors::*;
 use crate::simhydraulics::utilities::*;
 use crate::utilities::*;
 
@@ -92,6 +93,11 @@ pub fn catalog() -> Vec<Entry> {
         block "PS Saturation", "Foundation/Physical Signals/Nonlinear Operators", PsSaturation::default();
         composite "Single-Acting Hydraulic Cylinder", "SimHydraulics/Hydraulic Cylinders", SingleActingHydraulicCylinder::info();
         block "Hydraulic Fluid", "SimHydraulics/Hydraulic Utilities", HydraulicFluid::default();
+        block "Fixed-Displacement Pump", "SimHydraulics/Pumps and Motors", FixedDisplacementPump::default();
+        block "Hydraulic Motor", "SimHydraulics/Pumps and Motors", HydraulicMotor::default();
+        block "Variable-Displacement Motor", "SimHydraulics/Pumps and Motors", VariableDisplacementMotor::default();
+        block "Variable-Displacement Pressure-Compensated Pump", "SimHydraulics/Pumps and Motors", VariableDisplacementPressureCompensatedPump::default();
+        block "Variable-Displacement Pump", "SimHydraulics/Pumps and Motors", VariableDisplacementPump::default();
         block "PS-Simulink Converter", "Utilities", PsSimulinkConverter::default();
         block "Simulink-PS Converter", "Utilities", SimulinkPsConverter::default();
         block "Solver Configuration", "Utilities", SolverConfiguration::default();

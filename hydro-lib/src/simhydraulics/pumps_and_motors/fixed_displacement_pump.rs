@@ -1,0 +1,27 @@
+//! Fixed-Displacement Pump (SimHydraulics/Pumps and Motors).
+//!
+//! ```text
+//! q = D·ω − k_leak·p,   T = D·p/η_mech,   p = p_P − p_T
+//! k_leak = k_HP/ν,   k_HP = D·ω_nom·(1 − η_V)·ν_nom/p_nom,   η_mech = η_total/η_V
+//! ```
+//! Flow from the suction T to the outlet P; T is the torque drawn at the
+//! shaft S. The law is the shared displacement machine (`machine`).
+
+use super::machine::machine;
+
+machine! {
+    "Fixed-Displacement Pump: positive-displacement pump of constant displacement.",
+    FixedDisplacementPump, T, P, leak -, torque (displacement * p / eta_mech),
+    eta_v 0.92, eta_total 0.8,
+    inputs {}
+    parameters {
+        /// Pump displacement.
+        d: 5e-6 "m^3/rad",
+    }
+    checks { d > 0.0; }
+    intermediates {
+        p = P.p - T.p;
+        displacement = d;
+        d_nom = d;
+    }
+}

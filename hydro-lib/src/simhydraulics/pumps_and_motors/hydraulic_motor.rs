@@ -1,0 +1,27 @@
+//! Hydraulic Motor (SimHydraulics/Pumps and Motors).
+//!
+//! ```text
+//! q = D·ω + k_leak·p,   T = D·p·η_mech (delivered at S),   p = p_A − p_B
+//! k_leak = k_HP/ν,   k_HP = D·ω_nom·(1 − η_V)·ν_nom/p_nom,   η_mech = η_total/η_V
+//! ```
+//! Flow from A to B through the motor; the efficiency applies identically
+//! in all quadrants (errata). The law is the shared displacement machine.
+
+use super::machine::machine;
+
+machine! {
+    "Hydraulic Motor: positive-displacement motor of constant displacement.",
+    HydraulicMotor, A, B, leak +, torque (-displacement * p * eta_mech),
+    eta_v 0.92, eta_total 0.8,
+    inputs {}
+    parameters {
+        /// Motor displacement.
+        d: 5e-6 "m^3/rad",
+    }
+    checks { d > 0.0; }
+    intermediates {
+        p = A.p - B.p;
+        displacement = d;
+        d_nom = d;
+    }
+}

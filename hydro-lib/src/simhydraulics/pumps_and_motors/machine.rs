@@ -1,0 +1,89 @@
+//! The displacement machine shared by every pump and motor: ideal
+//! displacement flow D·ω with a laminar leakage, and the shaft torque with
+//! the mechanical efficiency.
+//!
+//! ```text
+//! q = D·ω ∓ k_leak·p                   (− pump, + motor)
+//! t = D·p/η_mech  (pump: torque drawn at S)   t = −D·p·η_mech  (motor: torque delivered at S)
+//! k_leak = k_HP/ν,   k_HP = D_nom·ω_nom·(1 − η_V)·ν_nom/p_nom,   η_mech = η_total/η_V
+//! ```
+//! (ρ cancels in the manual's k_leak = k_HP/(ν·ρ)·ρ form, per the errata.)
+//! D_nom is the constant displacement the leakage is sized with: the
+//! displacement of a fixed machine, the maximum displacement of a variable
+//! one (errata). t is the torque into the machine at S, so for a motor the
+//! delivered torque D·p·η_mech appears with a minus sign; the power balance
+//! t·ω = q·p/η (pump) and −t·ω = η·q·p (motor, no leakage) holds.
+
+/// Declares a pump or motor: its name and doc, ports (inlet → outlet), the
+/// leakage sign, the torque law, and the block's own parameters, checks,
+/// inputs and intermediates; the latter define `p` (the manual's pressure
+/// differential), `displacement` (D) and `d_nom` (the displacement the
+/// leakage is sized with).
+macro_rules! machine {
+    (
+        $doc:literal, $ty:ident, $inlet:ident, $outlet:ident, leak $leak:tt, torque $torque:tt,
+        eta_v $eta_v:literal, eta_total $eta_t:literal,
+        inputs { $($inputs:tt)* }
+        parameters { $($params:tt)* }
+        checks { $($checks:tt)* }
+        intermediates { $($inter:tt)* }
+    ) => {
+        hydro_macros::component! {
+            #[doc = $doc]
+            pub $ty {
+                nodes {
+                    /// Inlet.
+                    $inlet: hydraulic,
+                    /// Outlet.
+                    $outlet: hydraulic,
+                    /// Shaft.
+                    S: rotational,
+                }
+                inputs { $($inputs)* }
+                parameters {
+                    $($params)*
+                    /// Volumetric efficiency.
+                    eta_v: $eta_v,
+                    /// Total efficiency.
+                    eta_total: $eta_t,
+                    /// Nominal pressure.
+                    p_nom: 1e7 "Pa",
+                    /// Nominal angular velocity.
+                    w_nom: 188.0 "rad/s",
+                    /// Nominal kinematic viscosity.
+                    nu_nom: 18.0 "cSt",
+                }
+                checks {
+                    $($checks)*
+                    eta_v > 0.0 && eta_v <= 1.0;
+                    eta_total > 0.0 && eta_total <= eta_v;
+                    p_nom > 0.0;
+                    w_nom > 0.0;
+                    nu_nom > 0.0;
+                }
+                fluid { nu }
+                variables {
+                    /// Flow rate from inlet to outlet.
+                    q: 0.0 "m^3/s",
+                    /// Torque into the machine at S.
+                    t: 0.0 "N*m",
+                }
+                branches {
+                    q: $inlet.q -> $outlet.q;
+                    t: S.t -> *;
+                }
+                intermediates {
+                    $($inter)*
+                    k_leak = d_nom * w_nom * (1.0 - eta_v) * nu_nom / (p_nom * nu);
+                    eta_mech = eta_total / eta_v;
+                }
+                equations {
+                    q == displacement * S.w $leak k_leak * p;
+                    t == $torque;
+                }
+            }
+        }
+    };
+}
+
+pub(crate) use machine;

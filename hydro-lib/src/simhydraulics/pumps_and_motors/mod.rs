@@ -1,0 +1,16 @@
+//! Pumps and Motors.
+
+mod fixed_displacement_pump;
+mod hydraulic_motor;
+mod machine;
+mod variable_displacement_motor;
+mod variable_displacement_pressure_compensated_pump;
+mod variable_displacement_pump;
+
+pub use fixed_displacement_pump::{FixedDisplacementPump, FixedDisplacementPumpPorts};
+pub use hydraulic_motor::{HydraulicMotor, HydraulicMotorPorts};
+pub use variable_displacement_motor::{VariableDisplacementMotor, VariableDisplacementMotorPorts};
+pub use variable_displacement_pressure_compensated_pump::{
+    VariableDisplacementPressureCompensatedPump, VariableDisplacementPressureCompensatedPumpPorts,
+};
+pub use variable_displacement_pump::{VariableDisplacementPump, VariableDisplacementPumpPorts};
