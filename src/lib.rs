@@ -24,6 +24,7 @@ pub mod prelude {
         functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
     };
     pub use hydro_lib::simhydraulics::hydraulic_cylinders::*;
+    pub use hydro_lib::simhydraulics::local_hydraulic_resistances::*;
     pub use hydro_lib::simhydraulics::pumps_and_motors::*;
     pub use hydro_lib::simhydraulics::utilities::*;
     pub use hydro_lib::utilities::*;

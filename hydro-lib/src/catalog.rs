@@ -12,6 +12,7 @@ use crate::foundation::physical_signals::{
     functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
 };
 use crate::simhydraulics::hydraulic_cylinders::*;
+use crate::simhydraulics::local_hydraulic_resistances::*;
 use crate::simhydraulics::pumps_and_motors::*;
 use crate::simhydraulics::utilities::*;
 use crate::utilities::*;
@@ -93,6 +94,12 @@ pub fn catalog() -> Vec<Entry> {
         block "PS Saturation", "Foundation/Physical Signals/Nonlinear Operators", PsSaturation::default();
         composite "Single-Acting Hydraulic Cylinder", "SimHydraulics/Hydraulic Cylinders", SingleActingHydraulicCylinder::info();
         block "Hydraulic Fluid", "SimHydraulics/Hydraulic Utilities", HydraulicFluid::default();
+        composite "Elbow", "SimHydraulics/Local Hydraulic Resistances", Elbow::info();
+        composite "Gradual Area Change", "SimHydraulics/Local Hydraulic Resistances", GradualAreaChange::info();
+        block "Local Resistance", "SimHydraulics/Local Hydraulic Resistances", LocalResistance::default();
+        composite "Pipe Bend", "SimHydraulics/Local Hydraulic Resistances", PipeBend::info();
+        composite "Sudden Area Change", "SimHydraulics/Local Hydraulic Resistances", SuddenAreaChange::info();
+        composite "T-junction", "SimHydraulics/Local Hydraulic Resistances", TJunction::info();
         block "Fixed-Displacement Pump", "SimHydraulics/Pumps and Motors", FixedDisplacementPump::default();
         block "Hydraulic Motor", "SimHydraulics/Pumps and Motors", HydraulicMotor::default();
         block "Variable-Displacement Motor", "SimHydraulics/Pumps and Motors", VariableDisplacementMotor::default();

@@ -241,6 +241,7 @@ pub(crate) fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, 
             let x = rec(x)?;
             quote!((#x))
         }
+        Expr::Name(n) if n == "PI" => quote!(::std::f64::consts::PI),
         Expr::Name(n) => match def.params.iter().find(|p| p.name == *n).map(|p| &p.kind) {
             Some(ParamKind::Scalar { .. }) => quote!(self.#n),
             Some(ParamKind::Integer { .. }) => quote!((self.#n as f64)),
@@ -337,8 +338,10 @@ pub(crate) fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, 
                     let v = vec_arg(0)?;
                     quote!(::hydro_core::table::is_increasing(&self.#v))
                 }
-                "abs" | "sqrt" => {
-                    let m = format_ident!("{}", f.to_string());
+                name @ ("abs" | "sqrt" | "sin" | "cos" | "tan" | "exp" | "log")
+                    if args.len() == 1 =>
+                {
+                    let m = format_ident!("{}", if name == "log" { "ln" } else { name });
                     let x = rec(&args[0])?;
                     quote!((#x).#m())
                 }
@@ -346,7 +349,7 @@ pub(crate) fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, 
                     return Err(syn::Error::new(
                         f.span(),
                         format!(
-                            "unknown check function `{f}`; expected one of: len, rows, cols, increasing, abs, sqrt"
+                            "unknown parameter function `{f}`; expected one of: len, rows, cols, increasing, abs, sqrt, sin, cos, tan, exp, log"
                         ),
                     ));
                 }
@@ -799,12 +802,15 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
             tables: ::std::vec::Vec<::hydro_core::table::Table>,
         }
 
+        // defaults converted to SI can print as approximations of constants (90 deg = π/2)
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
         impl ::std::default::Default for #name {
             fn default() -> Self {
                 #name { #(#defaults)* errors: ::std::vec::Vec::new(), tables: ::std::vec::Vec::new() }
             }
         }
 
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
         impl #name {
             #(#setters)*
         }

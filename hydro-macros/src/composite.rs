@@ -44,10 +44,35 @@ fn part_port(end: &ConnEnd) -> TokenStream {
     quote!(#var.#port)
 }
 
+/// Functions a parameter expression evaluates itself; any other call names
+/// a Rust function in scope of the component (e.g. a loss-data lookup).
+const PARAMETER_FUNCTIONS: &[&str] = &[
+    "len",
+    "rows",
+    "cols",
+    "increasing",
+    "abs",
+    "sqrt",
+    "sin",
+    "cos",
+    "tan",
+    "exp",
+    "log",
+];
+
 /// The value passed to a part's setter.
 fn arg_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
     if let Expr::Str(s) = e {
         return Ok(quote!(#s));
+    }
+    if let Expr::Call(f, args) = e
+        && !PARAMETER_FUNCTIONS.contains(&f.to_string().as_str())
+    {
+        let args = args
+            .iter()
+            .map(|a| arg_tokens(def, a))
+            .collect::<Result<Vec<_>, _>>()?;
+        return Ok(quote!(#f(#(#args),*)));
     }
     if let Expr::Name(n) = e
         && let Some(p) = def.params.iter().find(|p| p.name == *n)
@@ -151,6 +176,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
     }
     let mut port_fields = Vec::new();
     let mut port_values = Vec::new();
+    let mut names = Vec::new();
     for (port, list) in &partners {
         let Some(kind) = kind_of(def, port) else {
             continue;
@@ -193,6 +219,14 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             }
         }
         port_values.push(quote!(#port: #first_tokens,));
+        let label = port.to_string();
+        match kind_of(def, port) {
+            Some(Kind::Node(_)) => names
+                .push(quote!(circuit.name_port(&format!("{}.{}", name, #label), #first_tokens);)),
+            Some(Kind::Output) => names
+                .push(quote!(circuit.name_output(&format!("{}.{}", name, #label), #first_tokens);)),
+            _ => {}
+        }
     }
     let mut parts = Vec::new();
     for part in &def.components {
@@ -252,12 +286,15 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             errors: ::std::vec::Vec<::hydro_core::component::ParamError>,
         }
 
+        // defaults converted to SI can print as approximations of constants (90 deg = π/2)
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
         impl ::std::default::Default for #name {
             fn default() -> Self {
                 #name { #(#defaults)* errors: ::std::vec::Vec::new() }
             }
         }
 
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
         impl #name {
             #(#setters)*
 
@@ -297,6 +334,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                 circuit.defer_errors(name, errs);
                 #(#parts)*
                 #(#wires)*
+                #(#names)*
                 #ports_name { #(#port_values)* }
             }
         }

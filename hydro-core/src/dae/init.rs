@@ -32,7 +32,7 @@ impl<S: DaeSystem> Ida<S> {
             InitMode::Derivatives => {
                 for _pass in 0..2 {
                     self.set_weights(&y)?;
-                    self.ic_derivatives(&mut y, &mut yp, tout1)?;
+                    self.ic_derivatives_robust(&mut y, &mut yp, tout1)?;
                 }
                 self.algebraic_slopes(&y, &mut yp, tout1)?;
             }
@@ -89,6 +89,36 @@ impl<S: DaeSystem> Ida<S> {
         Ok(())
     }
 
+    /// `ic_derivatives`, restarted from a nudged guess when the iteration
+    /// matrix is singular at the start values: a quadratic loss p ∝ q·|q|
+    /// has ∂p/∂q = 0 at q = 0, the usual start value of a flow. The algebraic
+    /// unknowns (guesses only) move by their tolerance scale, then by ten and
+    /// a hundred times that; the law itself stays exact.
+    fn ic_derivatives_robust(
+        &mut self,
+        y: &mut [f64],
+        yp: &mut [f64],
+        tout1: f64,
+    ) -> Result<(), SolveError> {
+        let (y0, yp0) = (y.to_vec(), yp.to_vec());
+        let mut scale = 1.0;
+        loop {
+            match self.ic_derivatives(y, yp, tout1) {
+                Err(SolveError::Singular { .. }) if scale < 1e3 => {
+                    for i in 0..self.n {
+                        y[i] = y0[i];
+                        yp[i] = yp0[i];
+                        if !self.differential[i] {
+                            y[i] += scale / self.ewt[i];
+                        }
+                    }
+                    scale *= 10.0;
+                }
+                other => return other,
+            }
+        }
+    }
+
     fn ic_derivatives(
         &mut self,
         y: &mut [f64],
@@ -134,7 +164,8 @@ impl<S: DaeSystem> Ida<S> {
         let mut r = vec![0.0; n];
         self.eval_res(y, yp, &mut r)?;
         let r_start = max_abs(&r);
-        for _jac in 0..4 {
+        // more matrix refreshes than IDA's 4: a far start (a quadratic loss from q ≈ 0) needs full Newton
+        for _jac in 0..20 {
             self.setup_matrix(y, yp, cj)?;
             self.eval_res(y, yp, &mut r)?;
             self.lin

@@ -62,6 +62,8 @@ pub struct Circuit {
     pub(crate) links: Vec<((BlockId, usize), (BlockId, usize))>,
     pub(crate) signals: Vec<(Output, Input)>,
     deferred: Vec<(String, Vec<ParamError>)>,
+    port_names: Vec<(String, (BlockId, usize))>,
+    output_names: Vec<(String, Output)>,
 }
 
 /// Anything a circuit holds under a name: a block, or a composite that adds its parts.
@@ -114,6 +116,17 @@ impl Circuit {
         let id = BlockId(self.blocks.len());
         self.blocks.push((name.to_string(), Box::new(block)));
         C::ports(id)
+    }
+
+    /// Names a composite's conserving port (`cyl.A`), so results can address `cyl.A.p`.
+    pub fn name_port<D>(&mut self, name: &str, port: Port<D>) {
+        self.port_names
+            .push((name.to_string(), (port.block, port.index)));
+    }
+
+    /// Names a composite's signal output (`cyl.P`), so results can address it.
+    pub fn name_output(&mut self, name: &str, output: Output) {
+        self.output_names.push((name.to_string(), output));
     }
 
     /// Records parameter errors of a composite, reported by [`Circuit::build`].
@@ -349,6 +362,20 @@ impl Circuit {
                 s.push(Slot::Unknown(var_base[bi] + v));
             }
             slots.push(s);
+        }
+        // composites' own ports read as their first part's port
+        for (alias, (b, n)) in &self.port_names {
+            let r = uf.find(offsets[b.0] + n);
+            let slot = if grounded[r] {
+                Slot::Zero
+            } else {
+                Slot::Unknown(set_unknown[r])
+            };
+            let (across, _, _, _) = self.blocks[b.0].1.info().nodes[*n].domain.variables();
+            aliases.push((format!("{alias}.{across}"), slot));
+        }
+        for (alias, o) in &self.output_names {
+            aliases.push((alias.clone(), Slot::Unknown(var_base[o.block.0] + o.var)));
         }
         // node balances: one per free node set, in unknown order
         let mut sets: Vec<(usize, usize)> = (0..total)
