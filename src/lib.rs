@@ -27,5 +27,8 @@ pub mod prelude {
     pub use hydro_lib::simhydraulics::local_hydraulic_resistances::*;
     pub use hydro_lib::simhydraulics::pumps_and_motors::*;
     pub use hydro_lib::simhydraulics::utilities::*;
+    pub use hydro_lib::simhydraulics::valves::{
+        directional_valves::*, flow_control_valves::*, pressure_control_valves::*,
+    };
     pub use hydro_lib::utilities::*;
 }

@@ -15,6 +15,9 @@ use crate::simhydraulics::hydraulic_cylinders::*;
 use crate::simhydraulics::local_hydraulic_resistances::*;
 use crate::simhydraulics::pumps_and_motors::*;
 use crate::simhydraulics::utilities::*;
+use crate::simhydraulics::valves::{
+    directional_valves::*, flow_control_valves::*, pressure_control_valves::*,
+};
 use crate::utilities::*;
 
 /// One block of the catalog.
@@ -52,6 +55,7 @@ pub fn catalog() -> Vec<Entry> {
         block "Linear Hydraulic Resistance", "Foundation/Hydraulic/Hydraulic Elements", LinearHydraulicResistance::default();
         block "Orifice with Variable Area Round Holes", "Foundation/Hydraulic/Hydraulic Elements", OrificeWithVariableAreaRoundHoles::default();
         block "Orifice with Variable Area Slot", "Foundation/Hydraulic/Hydraulic Elements", OrificeWithVariableAreaSlot::default();
+        block "Pressure Compensator", "Foundation/Hydraulic/Hydraulic Elements", PressureCompensator::default();
         block "Resistive Tube", "Foundation/Hydraulic/Hydraulic Elements", ResistiveTube::default();
         block "Translational Hydro-Mechanical Converter", "Foundation/Hydraulic/Hydraulic Elements", TranslationalHydroMechanicalConverter::default();
         block "Variable Orifice", "Foundation/Hydraulic/Hydraulic Elements", VariableOrifice::default();
@@ -105,6 +109,13 @@ pub fn catalog() -> Vec<Entry> {
         block "Variable-Displacement Motor", "SimHydraulics/Pumps and Motors", VariableDisplacementMotor::default();
         block "Variable-Displacement Pressure-Compensated Pump", "SimHydraulics/Pumps and Motors", VariableDisplacementPressureCompensatedPump::default();
         block "Variable-Displacement Pump", "SimHydraulics/Pumps and Motors", VariableDisplacementPump::default();
+        block "Check Valve", "SimHydraulics/Valves/Directional Valves", CheckValve::default();
+        block "Pilot-Operated Check Valve", "SimHydraulics/Valves/Directional Valves", PilotOperatedCheckValve::default();
+        block "Shuttle Valve", "SimHydraulics/Valves/Directional Valves", ShuttleValve::default();
+        block "Ball Valve", "SimHydraulics/Valves/Flow Control Valves", BallValve::default();
+        block "Needle Valve", "SimHydraulics/Valves/Flow Control Valves", NeedleValve::default();
+        block "Poppet Valve", "SimHydraulics/Valves/Flow Control Valves", PoppetValve::default();
+        block "Pressure Relief Valve", "SimHydraulics/Valves/Pressure Control Valves", PressureReliefValve::default();
         block "PS-Simulink Converter", "Utilities", PsSimulinkConverter::default();
         block "Simulink-PS Converter", "Utilities", SimulinkPsConverter::default();
         block "Solver Configuration", "Utilities", SolverConfiguration::default();

@@ -48,7 +48,9 @@
 //! mixture_bulk_modulus (p, n: the loop fluid's bulk modulus with entrained
 //! gas, Constant Volume Chamber page), orifice_flow (area, p, cd, re_cr[, dh]:
 //! the sharp-edged orifice law every orifice and valve shares, laminar and
-//! turbulent with its event); `time`, `PI` and `P_ATM`
+//! turbulent with its event), ramp (x, x_lo, x_hi, y_lo, y_hi: a level
+//! rising linearly between two thresholds, with events; the valves' opening
+//! law); `time`, `PI` and `P_ATM`
 //! (101325 Pa, with its unit). The differentiation rule of each is documented in `diff`.
 //! Every `if` whose condition depends on unknowns or time is an event: the
 //! relation `lhs op rhs` gets the zero-crossing function `lhs - rhs`, and the

@@ -628,6 +628,48 @@ impl<'a> Lowerer<'a> {
         )
     }
 
+    /// `ramp(x, x_lo, x_hi, y_lo, y_hi)`: y_lo up to x_lo, y_hi from x_hi,
+    /// linear in between; both thresholds are zero-crossing events. The
+    /// opening law of every pressure-operated valve (area against pressure).
+    fn ramp(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
+        if !self.arity(f, args, 5) {
+            return (self.arena.num(0.0), POISON);
+        }
+        let lowered: Vec<(Id, Dim)> = args.iter().map(|a| self.expr(a)).collect();
+        let dx = self.same_dim(
+            args[1].span(),
+            lowered[0].1,
+            lowered[1].1,
+            "the ramp's input and its thresholds",
+        );
+        self.same_dim(
+            args[2].span(),
+            dx,
+            lowered[2].1,
+            "the ramp's input and its thresholds",
+        );
+        let dy = self.same_dim(
+            args[4].span(),
+            lowered[3].1,
+            lowered[4].1,
+            "the ramp's two levels",
+        );
+        let [x, lo, hi, y_lo, y_hi] = [0, 1, 2, 3, 4].map(|k| lowered[k].0);
+        let a = &mut self.arena;
+        let g_lo = a.sub(x, lo);
+        let g_hi = a.sub(x, hi);
+        let rise = a.sub(y_hi, y_lo);
+        let run = a.sub(hi, lo);
+        let slope = a.div(rise, run);
+        let dxl = a.sub(x, lo);
+        let t = a.mul(slope, dxl);
+        let mid = a.sum(y_lo, t);
+        let below = self.relation(g_lo, Rel::Le);
+        let above = self.relation(g_hi, Rel::Ge);
+        let upper = self.arena.add(Node::Select(above, y_hi, mid));
+        (self.arena.add(Node::Select(below, y_lo, upper)), dy)
+    }
+
     fn enum_cond(&mut self, rel: Rel, a: &Expr, b: &Expr, span: Span) -> Option<Cond> {
         let (name, lit) = match (a, b) {
             (Expr::Name(n), Expr::Str(s)) | (Expr::Str(s), Expr::Name(n)) => (n, s),
@@ -947,6 +989,7 @@ impl<'a> Lowerer<'a> {
             }
             "interp1" | "interp2" => self.table(f, args),
             "orifice_flow" => self.orifice(f, args),
+            "ramp" => self.ramp(f, args),
             "mixture_bulk_modulus" => {
                 if !self.arity(f, args, 2) {
                     return zero;
@@ -966,7 +1009,7 @@ impl<'a> Lowerer<'a> {
                 self.err(
                     f.span(),
                     format!(
-                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2, mixture_bulk_modulus, orifice_flow"
+                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2, mixture_bulk_modulus, orifice_flow, ramp, ramp"
                     ),
                 );
                 zero

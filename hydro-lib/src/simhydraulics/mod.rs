@@ -4,3 +4,4 @@ pub mod hydraulic_cylinders;
 pub mod local_hydraulic_resistances;
 pub mod pumps_and_motors;
 pub mod utilities;
+pub mod valves;

@@ -8,6 +8,7 @@ mod hydraulic_reference;
 mod linear_hydraulic_resistance;
 mod orifice_with_variable_area_round_holes;
 mod orifice_with_variable_area_slot;
+mod pressure_compensator;
 mod resistive_tube;
 mod translational_hydro_mechanical_converter;
 mod variable_orifice;
@@ -25,6 +26,7 @@ pub use orifice_with_variable_area_round_holes::{
 pub use orifice_with_variable_area_slot::{
     OrificeWithVariableAreaSlot, OrificeWithVariableAreaSlotPorts,
 };
+pub use pressure_compensator::{PressureCompensator, PressureCompensatorPorts};
 pub use resistive_tube::{ResistiveTube, ResistiveTubePorts};
 pub use translational_hydro_mechanical_converter::{
     TranslationalHydroMechanicalConverter, TranslationalHydroMechanicalConverterPorts,

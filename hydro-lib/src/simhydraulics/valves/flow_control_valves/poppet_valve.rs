@@ -1,0 +1,75 @@
+//! Poppet Valve (SimHydraulics/Valves/Flow Control Valves).
+//!
+//! ```text
+//! h = x₀ + x,   β = α/2 (α the seat cone angle)
+//! A = A_leak                                   h ≤ 0
+//!   = π·h·sin β·(d_s + h·sin β·cos β) + A_leak 0 < h < h_max
+//!   = A_max + A_leak                           h ≥ h_max,   A_max = π·d_s²/4
+//! h_max = (−a₁ + √(a₁² + 4a₂·A_max))/(2a₂),   a₁ = π·d_s·sin β,   a₂ = π·sin²β·cos β
+//! q = orifice law (errata §0)
+//! ```
+//! Interpretations (errata): the π lost from the printed area; h_max (not
+//! defined in the manual) is where the area reaches A_max (2.595 mm for the
+//! defaults); the laminar denominator ν·ρ (printed "v·p").
+
+use hydro_macros::component;
+
+component! {
+    /// Poppet Valve: orifice closed by a poppet on a conical seat.
+    pub PoppetValve {
+        nodes {
+            /// Valve inlet.
+            A: hydraulic,
+            /// Valve outlet.
+            B: hydraulic,
+        }
+        inputs {
+            /// Stem displacement x.
+            S: "m",
+        }
+        parameters {
+            /// Variable stem diameter d_s.
+            d_stem: 0.01 "m",
+            /// Seat cone angle α.
+            cone_angle: 120.0 "deg",
+            /// Initial opening x₀.
+            x0: 0.0 "m",
+            /// Flow discharge coefficient.
+            cd: 0.65,
+            /// Critical Reynolds number.
+            re_cr: 10.0,
+            /// Leakage area.
+            area_leak: 1e-12 "m^2",
+        }
+        checks {
+            d_stem > 0.0;
+            cone_angle > 0.0 && cone_angle < PI;
+            cd > 0.0;
+            re_cr > 0.0;
+            area_leak > 0.0;
+        }
+        variables {
+            /// Flow rate from A to B.
+            q: 0.0 "m^3/s",
+        }
+        branches { q: A.q -> B.q; }
+        intermediates {
+            h = x0 + S;
+            beta = cone_angle / 2.0;
+            area_max = PI * d_stem^2 / 4.0;
+            a1 = PI * d_stem * sin(beta);
+            a2 = PI * sin(beta)^2 * cos(beta);
+            h_max = (-a1 + sqrt(a1^2 + 4.0 * a2 * area_max)) / (2.0 * a2);
+            area = if h <= 0.0 {
+                area_leak
+            } else if h < h_max {
+                PI * h * sin(beta) * (d_stem + h * sin(beta) * cos(beta)) + area_leak
+            } else {
+                area_max + area_leak
+            };
+        }
+        equations {
+            q == orifice_flow(area, A.p - B.p, cd, re_cr);
+        }
+    }
+}

@@ -1,0 +1,5 @@
+//! Pressure Control Valves.
+
+mod pressure_relief_valve;
+
+pub use pressure_relief_valve::{PressureReliefValve, PressureReliefValvePorts};
