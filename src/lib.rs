@@ -23,6 +23,7 @@ pub mod prelude {
     pub use hydro_lib::foundation::physical_signals::{
         functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
     };
+    pub use hydro_lib::simhydraulics::accumulators::*;
     pub use hydro_lib::simhydraulics::hydraulic_cylinders::*;
     pub use hydro_lib::simhydraulics::local_hydraulic_resistances::*;
     pub use hydro_lib::simhydraulics::pumps_and_motors::*;

@@ -47,7 +47,7 @@ fn check(b: &mut dyn Block, y: &[f64], yp: &[f64], modes: &[bool], what: &str) {
     }
     for (i, v) in r.iter().enumerate() {
         assert!(
-            v.abs() <= 1e-9 * scale[i].max(1e-300),
+            v.abs() <= 1e-12 * scale[i].max(1e-300),
             "{what}: residual {i} = {v} (scale {})",
             scale[i]
         );

@@ -111,6 +111,8 @@ fn every_block_jacobian_matches_finite_differences() {
                         let (rp, rm) = (eval(h), eval(-h));
                         for i in 0..nv {
                             let fd = (rp[i] - rm[i]) / (2.0 * h);
+                            // at a table breakpoint (not an event) the derivative is one-sided
+                            let one_sided = [(rp[i] - r0[i]) / h, (r0[i] - rm[i]) / h];
                             let exact: f64 = pattern
                                 .iter()
                                 .zip(vals.iter())
@@ -119,8 +121,9 @@ fn every_block_jacobian_matches_finite_differences() {
                                 .sum();
                             let tol = 1e-6 * (1.0 + row_max[i]);
                             assert!(
-                                (fd - exact).abs() <= tol,
-                                "{}: d r{i}/d {}{} = {exact}, finite difference {fd}",
+                                (fd - exact).abs() <= tol
+                                    || one_sided.iter().any(|d| (d - exact).abs() <= tol),
+                                "{}: d r{i}/d {}{} = {exact}, finite difference {fd} at y {y:?} modes {modes:?}",
                                 info.name,
                                 if prime { "der " } else { "" },
                                 j

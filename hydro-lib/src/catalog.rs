@@ -11,6 +11,7 @@ use crate::foundation::mechanical::{
 use crate::foundation::physical_signals::{
     functions::*, linear_operators::*, lookup_tables::*, nonlinear_operators::*,
 };
+use crate::simhydraulics::accumulators::*;
 use crate::simhydraulics::hydraulic_cylinders::*;
 use crate::simhydraulics::local_hydraulic_resistances::*;
 use crate::simhydraulics::pumps_and_motors::*;
@@ -79,11 +80,13 @@ pub fn catalog() -> Vec<Entry> {
         block "Inertia", "Foundation/Mechanical/Rotational Elements", Inertia::default();
         block "Mechanical Rotational Reference", "Foundation/Mechanical/Rotational Elements", MechanicalRotationalReference;
         block "Rotational Damper", "Foundation/Mechanical/Rotational Elements", RotationalDamper::default();
+        block "Rotational Friction", "Foundation/Mechanical/Rotational Elements", RotationalFriction::default();
         block "Rotational Hard Stop", "Foundation/Mechanical/Rotational Elements", RotationalHardStop::default();
         block "Rotational Spring", "Foundation/Mechanical/Rotational Elements", RotationalSpring::default();
         block "Mass", "Foundation/Mechanical/Translational Elements", Mass::default();
         block "Mechanical Translational Reference", "Foundation/Mechanical/Translational Elements", MechanicalTranslationalReference;
         block "Translational Damper", "Foundation/Mechanical/Translational Elements", TranslationalDamper::default();
+        block "Translational Friction", "Foundation/Mechanical/Translational Elements", TranslationalFriction::default();
         block "Translational Hard Stop", "Foundation/Mechanical/Translational Elements", TranslationalHardStop::default();
         block "Translational Spring", "Foundation/Mechanical/Translational Elements", TranslationalSpring::default();
         block "PS Add", "Foundation/Physical Signals/Functions", PsAdd::default();
@@ -96,8 +99,13 @@ pub fn catalog() -> Vec<Entry> {
         block "PS Lookup Table (2D)", "Foundation/Physical Signals/Lookup Tables", PsLookupTable2d::default();
         block "PS Dead Zone", "Foundation/Physical Signals/Nonlinear Operators", PsDeadZone::default();
         block "PS Saturation", "Foundation/Physical Signals/Nonlinear Operators", PsSaturation::default();
+        block "Gas-Charged Accumulator", "SimHydraulics/Accumulators", GasChargedAccumulator::default();
+        block "Spring-Loaded Accumulator", "SimHydraulics/Accumulators", SpringLoadedAccumulator::default();
+        block "Cylinder Friction", "SimHydraulics/Hydraulic Cylinders", CylinderFriction::default();
+        composite "Double-Acting Hydraulic Cylinder", "SimHydraulics/Hydraulic Cylinders", DoubleActingHydraulicCylinder::info();
         composite "Single-Acting Hydraulic Cylinder", "SimHydraulics/Hydraulic Cylinders", SingleActingHydraulicCylinder::info();
         block "Hydraulic Fluid", "SimHydraulics/Hydraulic Utilities", HydraulicFluid::default();
+        block "Reservoir", "SimHydraulics/Hydraulic Utilities", Reservoir::default();
         composite "Elbow", "SimHydraulics/Local Hydraulic Resistances", Elbow::info();
         composite "Gradual Area Change", "SimHydraulics/Local Hydraulic Resistances", GradualAreaChange::info();
         block "Local Resistance", "SimHydraulics/Local Hydraulic Resistances", LocalResistance::default();

@@ -65,6 +65,14 @@ fn arg_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
     if let Expr::Str(s) = e {
         return Ok(quote!(#s));
     }
+    if let Expr::If(c, a, b, _) = e {
+        let (c, a, b) = (
+            check_tokens(def, c)?,
+            arg_tokens(def, a)?,
+            arg_tokens(def, b)?,
+        );
+        return Ok(quote!(if #c { #a } else { #b }));
+    }
     if let Expr::Call(f, args) = e
         && !PARAMETER_FUNCTIONS.contains(&f.to_string().as_str())
     {

@@ -572,40 +572,79 @@ fn block_expr(b: &syn::Block) -> syn::Result<Expr> {
     }
 }
 
-fn arith(op: BinOp) -> bool {
-    matches!(op, BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div)
+/// An item of a flattened arithmetic expression.
+enum Item {
+    Operand(Expr),
+    Op(BinOp, proc_macro2::Span),
+    Neg(proc_macro2::Span),
 }
 
-/// Re-associates `^` (parsed with bit-xor precedence) to bind tighter than `* / + -` and unary minus.
+fn arith(op: BinOp) -> bool {
+    matches!(
+        op,
+        BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div | BinOp::Pow
+    )
+}
+
+/// Flattens a maximal arithmetic subtree (as Rust grouped it) into infix items.
+fn flatten(e: Expr, out: &mut Vec<Item>) {
+    match e {
+        Expr::Binary(op, l, r, s) if arith(op) => {
+            flatten(*l, out);
+            out.push(Item::Op(op, s));
+            flatten(*r, out);
+        }
+        Expr::Neg(x, s) => {
+            out.push(Item::Neg(s));
+            flatten(*x, out);
+        }
+        other => out.push(Item::Operand(fix_pow(other))),
+    }
+}
+
+fn precedence(op: BinOp) -> u8 {
+    match op {
+        BinOp::Add | BinOp::Sub => 1,
+        BinOp::Mul | BinOp::Div => 2,
+        _ => 4,
+    }
+}
+
+/// Precedence climbing over the items: `+ -` < `* /` < unary minus < `^` (right-associative).
+fn climb(items: &mut std::iter::Peekable<std::vec::IntoIter<Item>>, min: u8) -> Expr {
+    let mut lhs = match items.next() {
+        Some(Item::Operand(e)) => e,
+        Some(Item::Neg(s)) => Expr::Neg(Box::new(climb(items, 3)), s),
+        // unreachable for items built by `flatten`; keep a harmless operand
+        _ => Expr::Num(0.0, proc_macro2::Span::call_site()),
+    };
+    while let Some(Item::Op(op, _)) = items.peek() {
+        let (op, prec) = (*op, precedence(*op));
+        if prec < min {
+            break;
+        }
+        let Some(Item::Op(_, s)) = items.next() else {
+            break;
+        };
+        // `^` is right-associative and binds its right operand tighter than unary minus
+        let next = if op == BinOp::Pow { prec } else { prec + 1 };
+        let rhs = climb(items, next);
+        lhs = Expr::Binary(op, Box::new(lhs), Box::new(rhs), s);
+    }
+    lhs
+}
+
+/// Re-reads `^` as power: Rust parses it as bit-xor, below `+ - * /` and
+/// unary minus; every maximal arithmetic subtree is flattened and regrouped
+/// with the precedence of mathematics (`-x^2` is `-(x^2)`, `a*b^c - d` is
+/// `(a*(b^c)) - d`).
 fn fix_pow(e: Expr) -> Expr {
     match e {
-        Expr::Binary(BinOp::Pow, l, r, s) => {
-            let l = fix_pow(*l);
-            let r = fix_pow(*r);
-            match (l, r) {
-                (Expr::Binary(op, ll, lr, s2), r) if arith(op) => Expr::Binary(
-                    op,
-                    ll,
-                    Box::new(fix_pow(Expr::Binary(BinOp::Pow, lr, Box::new(r), s))),
-                    s2,
-                ),
-                (Expr::Neg(x, s2), r) => Expr::Neg(
-                    Box::new(fix_pow(Expr::Binary(BinOp::Pow, x, Box::new(r), s))),
-                    s2,
-                ),
-                (l, Expr::Binary(op, rl, rr, s2)) if arith(op) => Expr::Binary(
-                    op,
-                    Box::new(fix_pow(Expr::Binary(BinOp::Pow, Box::new(l), rl, s))),
-                    rr,
-                    s2,
-                ),
-                (l, r) => Expr::Binary(BinOp::Pow, Box::new(l), Box::new(r), s),
-            }
-        }
+        Expr::Binary(op, ..) if arith(op) => regroup(e),
+        Expr::Neg(..) => regroup(e),
         Expr::Binary(op, l, r, s) => {
             Expr::Binary(op, Box::new(fix_pow(*l)), Box::new(fix_pow(*r)), s)
         }
-        Expr::Neg(x, s) => Expr::Neg(Box::new(fix_pow(*x)), s),
         Expr::Not(x, s) => Expr::Not(Box::new(fix_pow(*x)), s),
         Expr::Call(f, args) => Expr::Call(f, args.into_iter().map(fix_pow).collect()),
         Expr::If(c, a, b, s) => Expr::If(
@@ -617,4 +656,10 @@ fn fix_pow(e: Expr) -> Expr {
         Expr::Paren(x) => Expr::Paren(Box::new(fix_pow(*x))),
         other => other,
     }
+}
+
+fn regroup(e: Expr) -> Expr {
+    let mut items = Vec::new();
+    flatten(e, &mut items);
+    climb(&mut items.into_iter().peekable(), 0)
 }

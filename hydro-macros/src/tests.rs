@@ -166,3 +166,45 @@ fn simplification_folds_and_shares() {
 fn a_mul(a: &mut Arena, x: Id, y: Id) -> Id {
     a.mul(x, y)
 }
+
+fn eval_ast(e: &crate::ast::Expr) -> f64 {
+    use crate::ast::{BinOp, Expr};
+    match e {
+        Expr::Num(v, _) => *v,
+        Expr::Paren(x) => eval_ast(x),
+        Expr::Neg(x, _) => -eval_ast(x),
+        Expr::Binary(op, l, r, _) => {
+            let (a, b) = (eval_ast(l), eval_ast(r));
+            match op {
+                BinOp::Add => a + b,
+                BinOp::Sub => a - b,
+                BinOp::Mul => a * b,
+                BinOp::Div => a / b,
+                BinOp::Pow => a.powf(b),
+                _ => f64::NAN,
+            }
+        }
+        _ => f64::NAN,
+    }
+}
+
+#[test]
+fn power_binds_as_in_mathematics() {
+    let cases = [
+        ("2.0 * 3.0 ^ 2.0 - 1.0", 17.0),
+        ("1.0 - 2.0 ^ 2.0 * 3.0", -11.0),
+        ("6.0 * 2.0 ^ 2.0 / 8.0 * 4.0 + 1.0", 13.0),
+        ("-2.0 ^ 2.0", -4.0),
+        ("2.0 ^ 3.0 ^ 2.0", 512.0),
+        ("(2.0 + 1.0) ^ 2.0", 9.0),
+        ("2.0 ^ -1.0 + 1.0", 1.5),
+        ("-3.0 * 2.0 + 1.0", -5.0),
+        ("4.0 - -2.0 ^ 2.0", 8.0),
+        ("2.0 * (1.0 - 3.0 ^ 2.0) ^ 2.0", 128.0),
+    ];
+    for (src, want) in cases {
+        let e: syn::Expr = syn::parse_str(src).unwrap();
+        let got = eval_ast(&crate::parse::convert(&e).unwrap());
+        assert_eq!(got, want, "{src}");
+    }
+}

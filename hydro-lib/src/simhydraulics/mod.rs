@@ -1,5 +1,6 @@
 //! The SimHydraulics library.
 
+pub mod accumulators;
 pub mod hydraulic_cylinders;
 pub mod local_hydraulic_resistances;
 pub mod pumps_and_motors;

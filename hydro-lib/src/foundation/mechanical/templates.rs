@@ -295,7 +295,62 @@ macro_rules! effort_sensor {
     };
 }
 
+/// Stribeck friction (errata): linear through zero below the threshold
+/// velocity (the slope making it continuous there), Coulomb plus an
+/// exponentially decaying breakaway excess plus viscous above; the switch
+/// |v| = v_th is an event.
+macro_rules! friction {
+    ($doc:literal, $ty:ident, $domain:ident, $across:ident, $through:ident, $effort:literal, $speed:literal,
+     $brk:literal, $coul:literal, $visc:literal, $viscunit:literal, $cv:literal, $cvunit:literal, $vth:literal) => {
+        hydro_macros::component! {
+            #[doc = $doc]
+            pub $ty {
+                nodes {
+                    /// Rod port.
+                    R: $domain,
+                    /// Case port.
+                    C: $domain,
+                }
+                parameters {
+                    /// Breakaway friction.
+                    breakaway: $brk $effort,
+                    /// Coulomb friction.
+                    coulomb: $coul $effort,
+                    /// Viscous friction coefficient.
+                    viscous: $visc $viscunit,
+                    /// Transition approximation coefficient c_v.
+                    cv: $cv $cvunit,
+                    /// Linear region velocity threshold.
+                    v_th: $vth $speed,
+                }
+                checks {
+                    coulomb > 0.0 && coulomb <= breakaway;
+                    viscous >= 0.0;
+                    cv > 0.0;
+                    v_th > 0.0;
+                }
+                variables {
+                    /// Friction force or torque from R to C.
+                    $through: 0.0 $effort,
+                }
+                branches { $through: R.$through -> C.$through; }
+                intermediates {
+                    rel = R.$across - C.$across;
+                    at_threshold = viscous * v_th + coulomb + (breakaway - coulomb) * exp(-cv * v_th);
+                }
+                equations {
+                    $through == if abs(rel) <= v_th {
+                        rel * at_threshold / v_th
+                    } else {
+                        viscous * rel + sign(rel) * (coulomb + (breakaway - coulomb) * exp(-cv * abs(rel)))
+                    };
+                }
+            }
+        }
+    };
+}
+
 pub(crate) use {
-    damper, effort_sensor, effort_source, hard_stop, inertia, motion_sensor, spring,
+    damper, effort_sensor, effort_source, friction, hard_stop, inertia, motion_sensor, spring,
     velocity_source,
 };
