@@ -405,3 +405,93 @@ fn round_holes_and_slot_open_as_their_geometry() {
         "slot",
     );
 }
+
+#[test]
+fn friction_is_continuous_at_the_threshold_and_stribeck_beyond() {
+    // translational friction: slots R.v, C.v, f; mode [|v| <= v_th]
+    let (fb, fc, f, cv, vth) = (25.0f64, 20.0f64, 100.0f64, 10.0f64, 1e-4f64);
+    let at = f * vth + fc + (fb - fc) * (-cv * vth).exp();
+    let mut b = TranslationalFriction::default();
+    check(
+        &mut b,
+        &[0.5e-4, 0.0, 0.5e-4 * at / vth],
+        &[0.0; 3],
+        &[true],
+        "linear region",
+    );
+    let v = 0.05;
+    let force = f * v + fc + (fb - fc) * (-cv * v).exp();
+    check(&mut b, &[v, 0.0, force], &[0.0; 3], &[false], "sliding");
+    check(
+        &mut b,
+        &[0.0, v, -force],
+        &[0.0; 3],
+        &[false],
+        "sliding backwards",
+    );
+    // continuity: both laws agree at v_th
+    let sliding_at_vth = f * vth + fc + (fb - fc) * (-cv * vth).exp();
+    assert!((sliding_at_vth - at).abs() < 1e-12);
+}
+
+#[test]
+fn cylinder_friction_grows_with_both_chamber_pressures() {
+    // slots A.p, B.p, R.v, C.v, f, q_a, q_b; mode [|v| <= v_th]
+    let (pa, pb, v) = (3e6, -1e5, 0.02);
+    let fc = 10.0 + 1e-6 * (pa + 0.0); // negative gauge pressure at B does not count
+    let force = 100.0 * v + fc * 1.0;
+    let mut b = CylinderFriction::default();
+    check(
+        &mut b,
+        &[pa, pb, v, 0.0, force, 0.0, 0.0],
+        &[0.0; 7],
+        &[false],
+        "cylinder friction",
+    );
+}
+
+#[test]
+fn accumulators_store_per_their_laws() {
+    // gas: slots A.p, q, p, volume; mode [p <= p_preload]
+    let (va, ppr, k, pa) = (0.008f64, 1e6f64, 1.4f64, 101325.0f64);
+    let p = 2e6;
+    let ratio = (ppr + pa) / (p + pa);
+    let vol = 1e-13 * (ppr + pa) + va * (1.0 - ratio.powf(1.0 / k));
+    let dpdt = 1e5;
+    let q = va / k * ratio.powf(1.0 / k) / (p + pa) * dpdt;
+    let mut gas = GasChargedAccumulator::default();
+    check(
+        &mut gas,
+        &[p, q, p, vol],
+        &[0.0, 0.0, dpdt, 0.0],
+        &[false],
+        "gas-charged",
+    );
+    // spring: slots A.p, q, p, volume; modes [p <= p_pr, p < p_max]
+    let kk = 0.008 / 2e6;
+    let vol = 1e-6 * kk * 1e6 + kk * (2e6 - 1e6);
+    let mut spring = SpringLoadedAccumulator::default();
+    check(
+        &mut spring,
+        &[2e6, kk * dpdt, 2e6, vol],
+        &[0.0, 0.0, dpdt, 0.0],
+        &[false, true],
+        "spring-loaded",
+    );
+}
+
+#[test]
+fn reservoir_fills_from_both_lines() {
+    // slots P.p, R.p, q_p, q_r, V; return line turbulent (mode [|p| >= p_cr] on)
+    let (pr, q_p, dvdt_extra) = (2e4f64, -1e-3f64, 0.0f64);
+    let a = std::f64::consts::PI * 0.02f64.powi(2) / 4.0;
+    let q_r = a * (2.0 / 850.0 * pr).sqrt();
+    let mut b = Reservoir::default();
+    check(
+        &mut b,
+        &[0.0, pr, q_p, q_r, 0.02],
+        &[0.0, 0.0, 0.0, 0.0, q_p + q_r + dvdt_extra],
+        &[true],
+        "reservoir",
+    );
+}

@@ -78,3 +78,50 @@ fn cylinder_parameters_are_checked() {
         other => panic!("expected a parameter error, got {:?}", other.err()),
     }
 }
+
+#[test]
+fn double_acting_cylinder_balances_both_chambers() {
+    // A at 2e6 Pa, B at 1e6 Pa: net force p_A·A_A − p_B·A_B against a spring of 1e5 N/m
+    let mut c = Circuit::new();
+    let pa = c.add("pa", Source::new(Signal::Constant(2e6)));
+    let pb = c.add("pb", Source::new(Signal::Constant(1e6)));
+    let sa = c.add("sa", IdealHydraulicPressureSource::default());
+    let sb = c.add("sb", IdealHydraulicPressureSource::default());
+    let la = c.add("la", LinearHydraulicResistance::default().resistance(1e9));
+    let lb = c.add("lb", LinearHydraulicResistance::default().resistance(1e9));
+    let cyl = c.add("cyl", DoubleActingHydraulicCylinder::default().x0(0.05));
+    let spring = c.add("spring", TranslationalSpring::default().k(1e5));
+    let damper = c.add("damper", TranslationalDamper::default().d(5e3));
+    let frame = c.add("frame", MechanicalTranslationalReference);
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", HydraulicFluid::default());
+    c.connect_signal(pa.Y, sa.S);
+    c.connect_signal(pb.Y, sb.S);
+    c.connect(sa.T, tank.A);
+    c.connect(sb.T, tank.A);
+    c.connect(sa.P, la.A);
+    c.connect(sb.P, lb.A);
+    c.connect(la.B, cyl.A);
+    c.connect(lb.B, cyl.B);
+    c.connect(fluid.A, cyl.A);
+    c.connect(cyl.C, frame.R);
+    c.connect(cyl.R, spring.R);
+    c.connect(spring.C, frame.R);
+    c.connect(cyl.R, damper.R);
+    c.connect(damper.C, frame.R);
+    let r = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 5.0,
+            rtol: 1e-7,
+            atol: 1e-10,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
+    let x = *r.get("spring.x").unwrap().last().unwrap();
+    let exact = (2e6 * 1e-3 - 1e6 * 5e-5) / 1e5;
+    assert!((x / exact - 1.0).abs() < 1e-4, "x {x} vs {exact}");
+    // the chambers see their supply pressures at rest
+    assert!((r.get("cyl.chamber_a.p").unwrap().last().unwrap() - 2e6).abs() < 10.0);
+}
