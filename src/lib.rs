@@ -26,6 +26,7 @@ pub mod prelude {
     pub use hydro_lib::simhydraulics::accumulators::*;
     pub use hydro_lib::simhydraulics::hydraulic_cylinders::*;
     pub use hydro_lib::simhydraulics::local_hydraulic_resistances::*;
+    pub use hydro_lib::simhydraulics::pipelines::*;
     pub use hydro_lib::simhydraulics::pumps_and_motors::*;
     pub use hydro_lib::simhydraulics::utilities::*;
     pub use hydro_lib::simhydraulics::valves::{

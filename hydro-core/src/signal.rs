@@ -320,3 +320,79 @@ impl Component for Source {
         }
     }
 }
+
+/// A pass-through: output `O` = input `I`. Composites use it to hand one
+/// signal input to several parts.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Pass;
+
+/// Port handles of a [`Pass`].
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug)]
+pub struct PassPorts {
+    /// The input.
+    pub I: crate::component::Input,
+    /// The output.
+    pub O: Output,
+}
+
+static PASS_INFO: ComponentInfo = ComponentInfo {
+    name: "Pass",
+    doc: "Signal pass-through: O = I.",
+    nodes: &[],
+    inputs: &[SignalInfo {
+        name: "I",
+        unit: "1",
+        var: 0,
+        doc: "Input.",
+    }],
+    outputs: &[SignalInfo {
+        name: "O",
+        unit: "1",
+        var: 0,
+        doc: "Output.",
+    }],
+    variables: &[VarInfo {
+        name: "O",
+        unit: "1",
+        priority: Priority::Low,
+        doc: "Output.",
+    }],
+    branches: &[],
+    parameters: &[],
+    relations: &[],
+    uses_fluid: false,
+    jac_y: &[(0, 0), (0, 1)],
+    jac_yp: &[],
+    equations_text: "r0 = O - I\n  d/d I = -1.0\n  d/d O = 1.0\n",
+};
+
+impl Block for Pass {
+    fn info(&self) -> &'static ComponentInfo {
+        &PASS_INFO
+    }
+    fn prepare(&mut self) -> Result<(), Vec<ParamError>> {
+        Ok(())
+    }
+    fn start(&self, y: &mut [f64]) {
+        y[0] = 0.0;
+    }
+    fn residual(&self, e: &Eval, r: &mut [f64]) {
+        r[0] = e.y[1] - e.y[0];
+    }
+    fn jacobian(&self, _e: &Eval, jy: &mut [f64], _jyp: &mut [f64]) {
+        jy[0] = -1.0;
+        jy[1] = 1.0;
+    }
+    fn zero_crossings(&self, _e: &Eval, _g: &mut [f64]) {}
+}
+
+impl Component for Pass {
+    type Ports = PassPorts;
+    fn ports(block: BlockId) -> PassPorts {
+        PassPorts {
+            I: crate::component::Input { block, index: 0 },
+            O: Output { block, var: 0 },
+        }
+    }
+}

@@ -14,6 +14,7 @@ use crate::foundation::physical_signals::{
 use crate::simhydraulics::accumulators::*;
 use crate::simhydraulics::hydraulic_cylinders::*;
 use crate::simhydraulics::local_hydraulic_resistances::*;
+use crate::simhydraulics::pipelines::*;
 use crate::simhydraulics::pumps_and_motors::*;
 use crate::simhydraulics::utilities::*;
 use crate::simhydraulics::valves::{
@@ -112,17 +113,24 @@ pub fn catalog() -> Vec<Entry> {
         composite "Pipe Bend", "SimHydraulics/Local Hydraulic Resistances", PipeBend::info();
         composite "Sudden Area Change", "SimHydraulics/Local Hydraulic Resistances", SuddenAreaChange::info();
         composite "T-junction", "SimHydraulics/Local Hydraulic Resistances", TJunction::info();
+        composite "Hydraulic Pipeline", "SimHydraulics/Pipelines", HydraulicPipeline::info();
+        composite "Segmented Pipeline", "SimHydraulics/Pipelines", SegmentedPipeline::info();
         block "Fixed-Displacement Pump", "SimHydraulics/Pumps and Motors", FixedDisplacementPump::default();
         block "Hydraulic Motor", "SimHydraulics/Pumps and Motors", HydraulicMotor::default();
         block "Variable-Displacement Motor", "SimHydraulics/Pumps and Motors", VariableDisplacementMotor::default();
         block "Variable-Displacement Pressure-Compensated Pump", "SimHydraulics/Pumps and Motors", VariableDisplacementPressureCompensatedPump::default();
         block "Variable-Displacement Pump", "SimHydraulics/Pumps and Motors", VariableDisplacementPump::default();
+        composite "2-Way Directional Valve", "SimHydraulics/Valves/Directional Valves", TwoWayDirectionalValve::info();
+        composite "3-Way Directional Valve", "SimHydraulics/Valves/Directional Valves", ThreeWayDirectionalValve::info();
+        composite "4-Way Directional Valve", "SimHydraulics/Valves/Directional Valves", FourWayDirectionalValve::info();
         block "Check Valve", "SimHydraulics/Valves/Directional Valves", CheckValve::default();
         block "Pilot-Operated Check Valve", "SimHydraulics/Valves/Directional Valves", PilotOperatedCheckValve::default();
         block "Shuttle Valve", "SimHydraulics/Valves/Directional Valves", ShuttleValve::default();
         block "Ball Valve", "SimHydraulics/Valves/Flow Control Valves", BallValve::default();
         block "Needle Valve", "SimHydraulics/Valves/Flow Control Valves", NeedleValve::default();
         block "Poppet Valve", "SimHydraulics/Valves/Flow Control Valves", PoppetValve::default();
+        composite "Pressure-Compensated Flow Control Valve", "SimHydraulics/Valves/Flow Control Valves", PressureCompensatedFlowControlValve::info();
+        composite "Pressure Reducing Valve", "SimHydraulics/Valves/Pressure Control Valves", PressureReducingValve::info();
         block "Pressure Relief Valve", "SimHydraulics/Valves/Pressure Control Valves", PressureReliefValve::default();
         block "PS-Simulink Converter", "Utilities", PsSimulinkConverter::default();
         block "Simulink-PS Converter", "Utilities", SimulinkPsConverter::default();

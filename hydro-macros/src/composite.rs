@@ -185,6 +185,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
     let mut port_fields = Vec::new();
     let mut port_values = Vec::new();
     let mut names = Vec::new();
+    let mut parts = Vec::new();
     for (port, list) in &partners {
         let Some(kind) = kind_of(def, port) else {
             continue;
@@ -207,14 +208,28 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                 let doc = format!("Conserving port `{port}`.");
                 port_fields.push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::Port<::hydro_core::component::domain::#d>,));
             }
+            Kind::Input if list.len() > 1 => {
+                // one input for several parts: a pass-through hands the signal on
+                let pass = format_ident!("pass_{}", port.to_string().to_lowercase());
+                let label = port.to_string();
+                parts.push(quote! {
+                    let #pass = circuit.add(&format!("{}.{}", name, #label), ::hydro_core::signal::Pass);
+                });
+                for other in list.iter() {
+                    let o = part_port(other);
+                    wires.push(quote!(circuit.wire(#pass.O, #o);));
+                }
+                let doc = format!("Physical-signal input `{port}`.");
+                port_fields.push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::Input,));
+                port_values.push(quote!(#port: #pass.I,));
+                continue;
+            }
             Kind::Input | Kind::Output => {
                 if list.len() > 1 {
                     err(
                         &mut errors,
                         port.span(),
-                        format!(
-                            "signal port `{port}` of a composite connects to exactly one part's port"
-                        ),
+                        format!("signal output `{port}` of a composite is one part's output"),
                     );
                 }
                 let (ty, what) = if matches!(kind, Kind::Input) {
@@ -236,7 +251,6 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             _ => {}
         }
     }
-    let mut parts = Vec::new();
     for part in &def.components {
         let (pn, ty) = (&part.name, &part.ty);
         let var = format_ident!("part_{}", pn);

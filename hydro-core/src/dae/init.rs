@@ -30,9 +30,17 @@ impl<S: DaeSystem> Ida<S> {
         let mut yp = self.phi[1].clone();
         match mode {
             InitMode::Derivatives => {
-                for _pass in 0..2 {
+                let (y0, yp0) = (y.clone(), yp.clone());
+                if self.ic_two_passes(&mut y, &mut yp, tout1).is_err() {
+                    // A differential unknown may be fixed by a constraint (a flow
+                    // source through a fluid inertia, a velocity source on a mass:
+                    // index 2): its start value cannot be kept. Solve for every
+                    // unknown with y' held (IDA's Y_INIT), then for the derivatives.
+                    y.copy_from_slice(&y0);
+                    yp.copy_from_slice(&yp0);
                     self.set_weights(&y)?;
-                    self.ic_derivatives_robust(&mut y, &mut yp, tout1)?;
+                    self.ic_newton(&mut y, &mut yp, 0.0, &vec![true; self.n], 10)?;
+                    self.ic_two_passes(&mut y, &mut yp, tout1)?;
                 }
                 self.algebraic_slopes(&y, &mut yp, tout1)?;
             }
@@ -48,6 +56,19 @@ impl<S: DaeSystem> Ida<S> {
             }
         }
         self.reinit(self.tn, &y, &yp)
+    }
+
+    fn ic_two_passes(
+        &mut self,
+        y: &mut [f64],
+        yp: &mut [f64],
+        tout1: f64,
+    ) -> Result<(), SolveError> {
+        for _pass in 0..2 {
+            self.set_weights(y)?;
+            self.ic_derivatives_robust(y, yp, tout1)?;
+        }
+        Ok(())
     }
 
     /// Derivatives of the algebraic unknowns, which F = 0 fixes only through
@@ -170,7 +191,7 @@ impl<S: DaeSystem> Ida<S> {
             self.eval_res(y, yp, &mut r)?;
             self.lin
                 .solve(&mut r)
-                .map_err(|_| SolveError::Initialization(self.singular_message()))?;
+                .map_err(|_| SolveError::Singular { t: self.tn })?;
             let mut delta = r.clone();
             let mut fnorm = self.ic_norm(&delta, cj, all_diff);
             if fnorm <= EPICCON {
@@ -209,6 +230,12 @@ impl<S: DaeSystem> Ida<S> {
                         return Err(SolveError::Initialization(self.residual_message(y, yp)));
                     }
                 }
+                // piecewise laws: the modes follow the iterate (semi-smooth
+                // Newton), so a valve whose opening depends on the pressure it
+                // sets finds its region instead of flipping between solves
+                if self.sys.refresh_modes(self.tn, y, yp) {
+                    break;
+                }
                 let newnorm = self.ic_norm(&r, cj, all_diff);
                 delta.copy_from_slice(&r);
                 if newnorm <= EPICCON {
@@ -230,10 +257,10 @@ impl<S: DaeSystem> Ida<S> {
     /// already negligible: in a badly conditioned iteration matrix (an
     /// ideal source imposing a state, as an ideal velocity source driving a
     /// mass) the weighted correction stays large. Accept then when the
-    /// residual is at most 1e-8 of what it was at the start.
+    /// residual is at most 1e-8 of what it was at the start (or below 1e-12).
     fn residual_negligible(&mut self, y: &[f64], yp: &[f64], r_start: f64) -> bool {
         let mut r = vec![0.0; self.n];
-        self.eval_res(y, yp, &mut r).is_ok() && max_abs(&r) <= 1e-8 * r_start
+        self.eval_res(y, yp, &mut r).is_ok() && max_abs(&r) <= (1e-8 * r_start).max(1e-12)
     }
 
     fn ic_norm(&self, v: &[f64], cj: f64, all_diff: bool) -> f64 {
@@ -264,10 +291,6 @@ impl<S: DaeSystem> Ida<S> {
             .map(|(i, v)| (i, *v))
             .unwrap_or((0, 0.0));
         format!("largest remaining residual {v:e} in equation {i}")
-    }
-
-    fn singular_message(&self) -> String {
-        "the initial iteration matrix is singular".into()
     }
 
     fn pseudo_transient(&mut self, y: &mut [f64], yp: &mut [f64]) -> Result<(), SolveError> {

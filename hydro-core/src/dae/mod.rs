@@ -55,6 +55,10 @@ pub trait DaeSystem {
     }
     /// Evaluates the root functions into `g`.
     fn roots(&mut self, _t: f64, _y: &[f64], _yp: &[f64], _g: &mut [f64]) {}
+    /// During initialisation: re-evaluates the modes at the iterate; whether any changed.
+    fn refresh_modes(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
+        false
+    }
 }
 
 /// Tolerances and limits of a run.

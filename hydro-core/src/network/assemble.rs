@@ -44,6 +44,9 @@ pub struct Network {
     n_eq: usize,
     n_rel: usize,
     pub(crate) modes: Vec<bool>,
+    /// Modes follow the Newton iterate during initialisation (set when plain
+    /// event iteration does not settle).
+    pub(crate) semi_smooth: bool,
     scratch_y: Vec<f64>,
     scratch_yp: Vec<f64>,
     /// The Jacobian pattern with the source of each value, built once.
@@ -99,6 +102,7 @@ impl Network {
             n_eq,
             n_rel: rel,
             modes: vec![false; rel],
+            semi_smooth: false,
             scratch_y: vec![0.0; max_slots],
             scratch_yp: vec![0.0; max_slots],
             pattern: Vec::new(),
@@ -449,6 +453,10 @@ impl DaeSystem for Network {
 
     fn n_roots(&self) -> usize {
         self.n_rel
+    }
+
+    fn refresh_modes(&mut self, t: f64, y: &[f64], yp: &[f64]) -> bool {
+        self.semi_smooth && self.update_modes(t, y, yp, true)
     }
 
     fn roots(&mut self, t: f64, y: &[f64], yp: &[f64], g: &mut [f64]) {

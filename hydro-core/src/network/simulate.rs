@@ -208,14 +208,29 @@ fn restart(
 fn initialize(ida: &mut Ida<Network>, mode: InitMode, tout1: f64) -> Result<(), SolveError> {
     let n = ida.system().len();
     let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
-    for _ in 0..20 {
-        ida.calc_ic(mode, tout1)?;
-        let t = ida.time();
-        ida.solution_at(t, &mut y, &mut yp);
-        if !ida.system_mut().update_modes(t, &y, &yp, true) {
-            return Ok(());
+    let t = ida.time();
+    ida.solution_at(t, &mut y, &mut yp);
+    let (y0, yp0) = (y.clone(), yp.clone());
+    // event iteration; when it cycles (a valve whose opening depends on the
+    // pressure it sets), once more with the modes following the Newton iterate
+    for semi_smooth in [false, true] {
+        ida.system_mut().semi_smooth = semi_smooth;
+        ida.reinit(t, &y0, &yp0)?;
+        for _ in 0..20 {
+            if ida.calc_ic(mode, tout1).is_err() {
+                break;
+            }
+            ida.solution_at(t, &mut y, &mut yp);
+            if !ida.system_mut().update_modes(t, &y, &yp, true) {
+                ida.system_mut().semi_smooth = false;
+                return Ok(());
+            }
         }
     }
+    ida.system_mut().semi_smooth = false;
+    // report the plain attempt's reason
+    ida.reinit(t, &y0, &yp0)?;
+    ida.calc_ic(mode, tout1)?;
     Err(SolveError::Initialization(
         "modes do not settle: the event iteration did not converge".into(),
     ))

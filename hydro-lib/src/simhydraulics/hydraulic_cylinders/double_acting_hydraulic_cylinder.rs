@@ -12,8 +12,6 @@
 //! c = +1 for "Acts in positive direction". One contact stiffness and
 //! damping serve both caps. Parts are named `name.conv_a`, `name.chamber_a`,
 //! `name.conv_b`, `name.chamber_b`, `name.stop`, `name.sensor`, `name.gain`.
-//! The gain's output feeds both chambers through a second gain `gain_b`
-//! (a signal input takes one source each).
 
 use hydro_macros::component;
 
@@ -95,7 +93,6 @@ component! {
             },
             sensor: IdealTranslationalMotionSensor { x0: 0.0 },
             gain: PsGain { gain: if orientation == "Acts in positive direction" { 1.0 } else { -1.0 } },
-            gain_b: PsGain { gain: 1.0 },
         }
         connections {
             connect(A, conv_a.A);
@@ -112,8 +109,7 @@ component! {
             connect(C, sensor.C);
             connect(sensor.P, gain.I);
             connect(gain.O, chamber_a.P);
-            connect(gain.O, gain_b.I);
-            connect(gain_b.O, chamber_b.P);
+            connect(gain.O, chamber_b.P);
         }
     }
 }

@@ -4,9 +4,10 @@ component! {
     pub Part {
         nodes { A: hydraulic }
         inputs { S: "Pa" }
+        outputs { Q: "m^3/s" }
         variables { q: 0.0 "m^3/s" }
         branches { q: A.q -> *; }
-        equations { A.p == S; }
+        equations { A.p == S; Q == q; }
     }
 }
 
@@ -14,13 +15,14 @@ component! {
     pub Whole {
         nodes { A: hydraulic, B: hydraulic }
         inputs { U: "Pa" }
+        outputs { W: "m^3/s" }
         parameters { gain: 2.0 }
         components {
             first: Part { },
             second: Part { },
         }
         connections {
-            connect(A, first.A); connect(B, second.A); connect(U, first.S); connect(U, second.S);
+            connect(A, first.A); connect(B, second.A); connect(U, first.S); connect(W, first.Q); connect(W, second.Q);
         }
         
     }

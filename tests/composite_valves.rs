@@ -1,0 +1,152 @@
+//! Composite valves and pipelines in circuits, against hand-derived answers.
+
+use hydro::core::results::Results;
+use hydro::prelude::*;
+
+fn last(r: &Results, n: &str) -> f64 {
+    *r.get(n).unwrap().last().unwrap()
+}
+
+fn opts() -> SimOptions {
+    SimOptions {
+        t1: 0.5,
+        rtol: 1e-8,
+        atol: 1e-12,
+        ..SimOptions::default()
+    }
+}
+
+#[test]
+fn pressure_reducing_valve_holds_its_outlet_near_the_setting() {
+    // 10 MPa supply through the valve into a load orifice to tank: the outlet settles
+    // inside the regulation range [p_set, p_set + p_reg] = [5, 5.5] MPa
+    let mut c = Circuit::new();
+    let rise = std::sync::Arc::new(|t: f64| 1e7 * (t / 0.1).min(1.0));
+    let s = c.add("p", Source::new(Signal::Function(rise, vec![0.1])));
+    let src = c.add("src", IdealHydraulicPressureSource::default());
+    let prv = c.add("prv", PressureReducingValve::default());
+    let load = c.add("load", FixedOrifice::default().area(1e-5));
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", CustomHydraulicFluid::default());
+    c.connect_signal(s.Y, src.S);
+    c.connect(src.T, tank.A);
+    c.connect(src.P, prv.A);
+    c.connect(prv.B, load.A);
+    c.connect(load.B, tank.A);
+    c.connect(fluid.A, src.P);
+    let r = simulate(c.build().unwrap(), &opts()).unwrap();
+    let pb = last(&r, "prv.B.p");
+    assert!((5e6..5.5e6).contains(&pb), "outlet {pb}");
+    // at rest the load orifice passes what the valve passes
+    assert!((last(&r, "load.q") - last(&r, "prv.compensator.q")).abs() < 1e-9);
+}
+
+#[test]
+fn flow_control_valve_keeps_the_orifice_drop_at_its_setting() {
+    // flow ≈ C_D·A(h)·√(2/ρ·Δp_set) whatever the supply, within the regulation range
+    let run = |supply: f64| {
+        let mut c = Circuit::new();
+        // the supply rises over 0.1 s: the valve's regulation loop is followed
+        // continuously from rest instead of being solved cold at full pressure
+        let rise = std::sync::Arc::new(move |t: f64| supply * (t / 0.1).min(1.0));
+        let s = c.add("p", Source::new(Signal::Function(rise, vec![0.1])));
+        let x = c.add("x", Source::new(Signal::Constant(2.5e-4)));
+        let src = c.add("src", IdealHydraulicPressureSource::default());
+        let v = c.add("fcv", PressureCompensatedFlowControlValve::default());
+        let tank = c.add("tank", HydraulicReference);
+        let fluid = c.add("fluid", CustomHydraulicFluid::default());
+        c.connect_signal(s.Y, src.S);
+        c.connect_signal(x.Y, v.C);
+        c.connect(src.T, tank.A);
+        c.connect(src.P, v.A);
+        c.connect(v.B, tank.A);
+        c.connect(fluid.A, src.P);
+        let r = simulate(c.build().unwrap(), &opts()).unwrap();
+        last(&r, "fcv.orifice.q")
+    };
+    let (q1, q2) = (run(3e6), run(8e6));
+    let area = 5e-5 / 5e-4 * 2.5e-4 + 1e-12;
+    let bounds = [
+        0.7 * area * (2.0f64 / 850.0 * 6e5).sqrt(),
+        0.7 * area * (2.0f64 / 850.0 * 6.5e5).sqrt(),
+    ];
+    for q in [q1, q2] {
+        assert!(
+            q >= bounds[0] * 0.999 && q <= bounds[1] * 1.001,
+            "{q} outside {bounds:?}"
+        );
+    }
+    assert!((q1 - q2).abs() < 0.05 * q1, "compensated: {q1} vs {q2}");
+}
+
+#[test]
+fn four_way_valve_routes_p_to_a_and_b_to_t() {
+    // spool at +1 mm: P→A and B→T open (1e-5 m² each), P→B and A→T closed
+    let mut c = Circuit::new();
+    let s = c.add("p", Source::new(Signal::Constant(1e7)));
+    let x = c.add("x", Source::new(Signal::Constant(1e-3)));
+    let src = c.add("src", IdealHydraulicPressureSource::default());
+    let v = c.add("v", FourWayDirectionalValve::default());
+    let load = c.add("load", FixedOrifice::default().area(1e-5));
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", CustomHydraulicFluid::default());
+    c.connect_signal(s.Y, src.S);
+    c.connect_signal(x.Y, v.S);
+    c.connect(src.T, tank.A);
+    c.connect(src.P, v.P);
+    c.connect(v.T, tank.A);
+    c.connect(v.A, load.A);
+    c.connect(load.B, v.B);
+    c.connect(fluid.A, src.P);
+    let r = simulate(c.build().unwrap(), &opts()).unwrap();
+    // three equal turbulent orifices in series (P→A, load, B→T): each drops a third
+    let q = 0.7 * 1e-5 * (2.0f64 / 850.0 * 1e7 / 3.0).sqrt();
+    assert!(
+        (last(&r, "load.q") / q - 1.0).abs() < 1e-3,
+        "{} vs {q}",
+        last(&r, "load.q")
+    );
+    assert!(last(&r, "v.orifice_pb.q").abs() < 1e-9 && last(&r, "v.orifice_at.q").abs() < 1e-9);
+}
+
+#[test]
+fn pipelines_pass_steady_flow_with_the_tube_law() {
+    // steady laminar flow: Δp = 128·μ·(L + L_eq)·q/(π·d⁴) through either pipeline
+    let mu = 850.0 * 1.8e-5;
+    let q = 1e-5;
+    let hp = 128.0 * mu * 6.0 * q / (std::f64::consts::PI * 0.01f64.powi(4));
+    for segmented in [false, true] {
+        let mut c = Circuit::new();
+        let qs = c.add("q", Source::new(Signal::Constant(q)));
+        let src = c.add("src", IdealHydraulicFlowRateSource::default());
+        let tank = c.add("tank", HydraulicReference);
+        let fluid = c.add("fluid", CustomHydraulicFluid::default());
+        c.connect_signal(qs.Y, src.S);
+        c.connect(src.T, tank.A);
+        let (a, b) = if segmented {
+            let p = c.add("pipe", SegmentedPipeline::default().segments(3));
+            (p.A, p.B)
+        } else {
+            let p = c.add("pipe", HydraulicPipeline::default());
+            (p.A, p.B)
+        };
+        c.connect(src.P, a);
+        c.connect(b, tank.A);
+        c.connect(fluid.A, a);
+        let r = simulate(
+            c.build().unwrap(),
+            &SimOptions {
+                t1: 2.0,
+                rtol: 1e-8,
+                atol: 1e-12,
+                ..SimOptions::default()
+            },
+        )
+        .unwrap();
+        let dp = last(&r, "pipe.A.p");
+        assert!(
+            (dp / hp - 1.0).abs() < 1e-4,
+            "segmented {segmented}: {dp} vs {hp}"
+        );
+    }
+}
