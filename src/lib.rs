@@ -31,6 +31,7 @@ pub mod prelude {
     pub use hydro_lib::simhydraulics::utilities::*;
     pub use hydro_lib::simhydraulics::valves::{
         directional_valves::*, flow_control_valves::*, pressure_control_valves::*,
+        valve_actuators::*,
     };
     pub use hydro_lib::utilities::*;
 }

@@ -16,6 +16,7 @@ fn residual(b: &mut dyn Block, y: &[f64], yp: &[f64], modes: &[bool]) -> Vec<f64
         y,
         yp,
         modes,
+        discrete: &[],
         fluid: &fluid,
     };
     let mut r = vec![0.0; b.info().variables.len()];
@@ -34,6 +35,7 @@ fn check(b: &mut dyn Block, y: &[f64], yp: &[f64], modes: &[bool], what: &str) {
         y,
         yp,
         modes,
+        discrete: &[],
         fluid: &fluid,
     };
     let (mut jy, mut jyp) = (vec![0.0; info.jac_y.len()], vec![0.0; info.jac_yp.len()]);

@@ -51,6 +51,8 @@ fn every_block_jacobian_matches_finite_differences() {
         let n = info.slots();
         let nv = info.variables.len();
         let nrel = info.relations.len();
+        let mut discrete = vec![0.0; info.discrete.len()];
+        b.discrete_start(&mut discrete);
         let mut checked = 0;
         for mask in 0..(1u32 << nrel) {
             let modes: Vec<bool> = (0..nrel).map(|k| mask & (1 << k) != 0).collect();
@@ -65,6 +67,7 @@ fn every_block_jacobian_matches_finite_differences() {
                     y: &y,
                     yp: &yp,
                     modes: &modes,
+                    discrete: &discrete,
                     fluid: &fluid,
                 };
                 // a mode combination can put the state outside the selected
@@ -102,6 +105,7 @@ fn every_block_jacobian_matches_finite_differences() {
                                 y: &y2,
                                 yp: &yp2,
                                 modes: &modes,
+                                discrete: &discrete,
                                 fluid: &fluid,
                             };
                             let mut r = vec![0.0; nv];

@@ -16,6 +16,7 @@ fn flow(b: &mut dyn Block, y: &mut [f64], q_slot: usize, modes: &[bool]) -> f64 
         y,
         yp: &yp,
         modes,
+        discrete: &[],
         fluid: &fluid,
     };
     let mut r = vec![0.0; b.info().variables.len()];
@@ -138,6 +139,7 @@ fn shuttle_valve_connects_the_higher_inlet() {
         y: &y,
         yp: &yp,
         modes: &modes,
+        discrete: &[],
         fluid: &fluid,
     };
     let mut r = [0.0; 2];

@@ -254,6 +254,8 @@ pub struct ComponentInfo {
     pub parameters: &'static [ParamInfo],
     /// Zero-crossing relations.
     pub relations: &'static [RelOp],
+    /// Discrete variables (values held between events, changed by event actions).
+    pub discrete: &'static [VarInfo],
     /// Whether the block reads the fluid properties of its loop.
     pub uses_fluid: bool,
     /// Non-zeros (equation, slot) of dF/dy.
@@ -282,6 +284,8 @@ pub struct Eval<'a> {
     pub yp: &'a [f64],
     /// Modes (truth value of each relation).
     pub modes: &'a [bool],
+    /// Discrete values (changed only by event actions).
+    pub discrete: &'a [f64],
     /// Fluid properties of the block's hydraulic loop.
     pub fluid: &'a FluidProps,
 }
@@ -323,6 +327,12 @@ pub trait Block: Send + Sync {
     fn jacobian(&self, e: &Eval, jy: &mut [f64], jyp: &mut [f64]);
     /// Zero-crossing functions, one per relation.
     fn zero_crossings(&self, e: &Eval, g: &mut [f64]);
+    /// Start values of the block's discrete variables.
+    fn discrete_start(&self, _d: &mut [f64]) {}
+    /// Event actions: relation `k` of `flipped` switched to the given truth
+    /// value at the event; `d` holds the discrete values, `e` the state (with
+    /// the discrete values before the event).
+    fn on_event(&self, _e: &Eval, _flipped: &[(usize, bool)], _d: &mut [f64]) {}
     /// The block's network role.
     fn role(&self) -> Role {
         Role::Ordinary

@@ -18,7 +18,7 @@ use crate::simhydraulics::pipelines::*;
 use crate::simhydraulics::pumps_and_motors::*;
 use crate::simhydraulics::utilities::*;
 use crate::simhydraulics::valves::{
-    directional_valves::*, flow_control_valves::*, pressure_control_valves::*,
+    directional_valves::*, flow_control_valves::*, pressure_control_valves::*, valve_actuators::*,
 };
 use crate::utilities::*;
 
@@ -132,6 +132,10 @@ pub fn catalog() -> Vec<Entry> {
         composite "Pressure-Compensated Flow Control Valve", "SimHydraulics/Valves/Flow Control Valves", PressureCompensatedFlowControlValve::info();
         composite "Pressure Reducing Valve", "SimHydraulics/Valves/Pressure Control Valves", PressureReducingValve::info();
         block "Pressure Relief Valve", "SimHydraulics/Valves/Pressure Control Valves", PressureReliefValve::default();
+        block "2-Position Valve Actuator", "SimHydraulics/Valves/Valve Actuators", TwoPositionValveActuator::default();
+        composite "3-Position Valve Actuator", "SimHydraulics/Valves/Valve Actuators", ThreePositionValveActuator::info();
+        block "Proportional and Servo-Valve Actuator", "SimHydraulics/Valves/Valve Actuators", ProportionalAndServoValveActuator::default();
+        composite "Connection Port", "Utilities", ConnectionPort::info();
         block "PS-Simulink Converter", "Utilities", PsSimulinkConverter::default();
         block "Simulink-PS Converter", "Utilities", SimulinkPsConverter::default();
         block "Solver Configuration", "Utilities", SolverConfiguration::default();

@@ -40,6 +40,7 @@ macro_rules! network_block {
                         branches: &[],
                         parameters: $params,
                         relations: &[],
+                        discrete: &[],
                         uses_fluid: false,
                         jac_y: &[],
                         jac_yp: &[],

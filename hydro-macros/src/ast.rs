@@ -19,10 +19,21 @@ pub(crate) struct ComponentDef {
     pub branches: Vec<BranchDecl>,
     pub intermediates: Vec<(Ident, Expr)>,
     pub equations: Vec<Equation>,
+    /// Discrete variables (changed only by event actions).
+    pub discrete: Vec<VarDecl>,
+    /// Event actions: `when relation { assignments } else { assignments }`.
+    pub events: Vec<EventDecl>,
     /// Sub-components of a composite.
     pub components: Vec<SubDecl>,
     /// Connections of a composite.
     pub connections: Vec<(ConnEnd, ConnEnd)>,
+}
+
+/// `when cond { d = expr; } else { d = expr; }`
+pub(crate) struct EventDecl {
+    pub cond: Expr,
+    pub then: Vec<(Ident, Expr)>,
+    pub otherwise: Vec<(Ident, Expr)>,
 }
 
 /// `chamber: VariableVolumeChamber { area: area, x0: x0 }`

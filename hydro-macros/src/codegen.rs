@@ -56,6 +56,10 @@ impl Gen<'_> {
                 quote!(e.fluid.#f)
             }
             Node::Time => quote!(e.t),
+            Node::Discrete(i) => {
+                let i = *i as usize;
+                quote!(e.discrete[#i])
+            }
             Node::Y(i) => {
                 let i = *i as usize;
                 quote!(e.y[#i])
@@ -747,6 +751,49 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         let v = g.operand(a, *id);
         quote!(g[#k] = #v;)
     });
+    // discrete variables and event actions
+    let discrete_infos = def.discrete.iter().map(|d| {
+        let (n, u, doc) = (d.name.to_string(), unit_of(&d.unit), doc_text(&d.docs));
+        quote!(::hydro_core::component::VarInfo { name: #n, unit: #u, priority: ::hydro_core::component::Priority::High, doc: #doc })
+    });
+    let d_lets = g.lets(a, &m.discrete_starts);
+    let d_assign = m.discrete_starts.iter().enumerate().map(|(k, id)| {
+        let v = g.operand(a, *id);
+        quote!(d[#k] = #v;)
+    });
+    let event_arms = m.events.iter().map(|ev| {
+        let (rel, then, otherwise) = (ev.relation as usize, &ev.then, &ev.otherwise);
+        let arm = |list: &crate::lower::Assignments| {
+            let roots: Vec<Id> = list.iter().map(|(_, id)| *id).collect();
+            let lets = g.lets(a, &roots);
+            let sets = list.iter().map(|(k, id)| {
+                let (k, v) = (*k as usize, g.operand(a, *id));
+                quote!(d[#k] = #v;)
+            });
+            quote!({ #lets #(#sets)* })
+        };
+        let (t, o) = (arm(then), arm(otherwise));
+        quote! {
+            if let Some(&(_, now)) = flipped.iter().find(|(k, _)| *k == #rel) {
+                if now #t else #o
+            }
+        }
+    });
+    let discrete_fns = if def.discrete.is_empty() {
+        quote!()
+    } else {
+        quote! {
+            fn discrete_start(&self, d: &mut [f64]) {
+                #d_lets
+                #(#d_assign)*
+            }
+
+            fn on_event(&self, e: &::hydro_core::component::Eval, flipped: &[(usize, bool)], d: &mut [f64]) {
+                let _ = (&e, &d);
+                #(#event_arms)*
+            }
+        }
+    };
     let s_lets = g.lets(a, &m.starts);
     let s_assign = m.starts.iter().enumerate().map(|(k, id)| {
         let v = g.operand(a, *id);
@@ -842,6 +889,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                     branches: &[#(#branches),*],
                     parameters: &[#(#infos),*],
                     relations: &[#(::hydro_core::component::RelOp::#rels),*],
+                    discrete: &[#(#discrete_infos),*],
                     uses_fluid: #uses_fluid,
                     jac_y: &[#(#jy_pat),*],
                     jac_yp: &[#(#jyp_pat),*],
@@ -883,6 +931,8 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                 #g_lets
                 #(#g_assign)*
             }
+
+            #discrete_fns
 
             fn parameter_values(&self) -> ::std::vec::Vec<(&'static str, ::std::string::String)> {
                 vec![#(#values),*]

@@ -332,6 +332,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                     branches: &[],
                     parameters: &[#(#infos),*],
                     relations: &[],
+                    discrete: &[],
                     uses_fluid: false,
                     jac_y: &[],
                     jac_yp: &[],

@@ -51,7 +51,9 @@ impl Differ {
     fn rule(&mut self, a: &mut Arena, id: Id, v: Var) -> Id {
         let node = a.get(id).clone();
         match node {
-            Node::Num(_) | Node::Param(_) | Node::Fluid(_) | Node::Time => a.num(0.0),
+            Node::Num(_) | Node::Param(_) | Node::Fluid(_) | Node::Time | Node::Discrete(_) => {
+                a.num(0.0)
+            }
             Node::Y(i) => a.num(if v == Var::Y(i) { 1.0 } else { 0.0 }),
             Node::Yp(i) => a.num(if v == Var::Yp(i) { 1.0 } else { 0.0 }),
             Node::Neg(x) => {

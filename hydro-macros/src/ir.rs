@@ -154,6 +154,8 @@ pub(crate) enum Node {
     Y(u32),
     /// Slot derivative.
     Yp(u32),
+    /// Discrete variable (constant between events).
+    Discrete(u32),
     Neg(Id),
     Add(Id, Id),
     Mul(Id, Id),
@@ -179,6 +181,7 @@ pub(crate) struct Names {
     pub slots: Vec<String>,
     pub tables: Vec<String>,
     pub enums: Vec<(String, Vec<String>)>,
+    pub discrete: Vec<String>,
 }
 
 /// The interning arena.
@@ -251,7 +254,7 @@ impl Arena {
     pub fn is_dynamic(&self, id: Id) -> bool {
         match self.get(id) {
             Node::Num(_) | Node::Param(_) | Node::Fluid(_) => false,
-            Node::Time | Node::Y(_) | Node::Yp(_) => true,
+            Node::Time | Node::Y(_) | Node::Yp(_) | Node::Discrete(_) => true,
             n => children(n).into_iter().any(|c| self.is_dynamic(c)),
         }
     }
@@ -260,7 +263,13 @@ impl Arena {
 /// Children of a node (condition operands included).
 pub(crate) fn children(n: &Node) -> Vec<Id> {
     match n {
-        Node::Num(_) | Node::Param(_) | Node::Fluid(_) | Node::Time | Node::Y(_) | Node::Yp(_) => {
+        Node::Num(_)
+        | Node::Param(_)
+        | Node::Fluid(_)
+        | Node::Time
+        | Node::Y(_)
+        | Node::Yp(_)
+        | Node::Discrete(_) => {
             vec![]
         }
         Node::Neg(a) | Node::F1(_, a) | Node::Table1(_, a, _) => vec![*a],
@@ -336,7 +345,7 @@ pub(crate) fn eval(a: &Arena, id: Id, env: &Env) -> f64 {
                 e(*y)
             }
         }
-        Node::Table1(..) | Node::Table2(..) => f64::NAN,
+        Node::Table1(..) | Node::Table2(..) | Node::Discrete(_) => f64::NAN,
     }
 }
 
@@ -391,6 +400,7 @@ fn write_node(a: &Arena, id: Id, names: &Names, outer: u8, s: &mut String) {
         Node::Param(i) => s.push_str(&names.params[*i as usize]),
         Node::Fluid(i) => s.push_str(FLUID_NAMES[*i as usize]),
         Node::Time => s.push_str("time"),
+        Node::Discrete(i) => s.push_str(&names.discrete[*i as usize]),
         Node::Y(i) => s.push_str(&names.slots[*i as usize]),
         Node::Yp(i) => {
             let _ = write!(s, "der({})", names.slots[*i as usize]);

@@ -72,6 +72,20 @@ pub(crate) struct Model {
     /// SI unit of each declared parameter.
     pub param_units: Vec<Unit>,
     pub uses_fluid: bool,
+    /// Start values of the discrete variables (parameter expressions).
+    pub discrete_starts: Vec<Id>,
+    /// Event actions.
+    pub events: Vec<EventAction>,
+}
+
+/// Assignments `discrete[k] = value` of an event action.
+pub(crate) type Assignments = Vec<(u32, Id)>;
+
+/// What a `when` does: on relation `relation` becoming true (`then`) or false (`otherwise`).
+pub(crate) struct EventAction {
+    pub relation: u32,
+    pub then: Assignments,
+    pub otherwise: Assignments,
 }
 
 #[derive(Clone)]
@@ -82,6 +96,7 @@ enum Sym {
     Fluid(u8),
     Slot(u32),
     Value(Id, Dim),
+    Discrete(u32, Dim),
 }
 
 pub(crate) struct Lowerer<'a> {
@@ -288,6 +303,23 @@ impl<'a> Lowerer<'a> {
             self.declare(&s.name, Sym::Slot(slot));
         }
         self.names.slots = self.slots.iter().map(|s| s.name.clone()).collect();
+        let mut discrete_starts = Vec::new();
+        for (k, d) in def.discrete.iter().enumerate() {
+            let u = self.unit(&d.unit);
+            let (id, dim) = self.expr(&d.start);
+            if self.arena.is_dynamic(id) {
+                self.err(d.start.span(), "a start value may use parameters only");
+            }
+            self.same_dim(
+                d.start.span(),
+                dim,
+                Some(u.dim),
+                "start value and discrete variable",
+            );
+            discrete_starts.push(id);
+            self.names.discrete.push(d.name.to_string());
+            self.declare(&d.name, Sym::Discrete(k as u32, Some(u.dim)));
+        }
         let n_vars = self.slots.len() - var_base;
         // start values: parameter expressions
         let mut starts = Vec::new();
@@ -374,6 +406,46 @@ impl<'a> Lowerer<'a> {
         for eq in &def.equations {
             residuals.extend(self.equation(eq));
         }
+        let mut events = Vec::new();
+        for ev in &def.events {
+            let rel = match self.cond(&ev.cond) {
+                Cond::Mode(i) => i,
+                _ => {
+                    self.err(
+                        ev.cond.span(),
+                        "a `when` condition is one comparison of time-varying quantities",
+                    );
+                    continue;
+                }
+            };
+            let mut arms = Vec::new();
+            for list in [&ev.then, &ev.otherwise] {
+                let mut out = Vec::new();
+                for (name, e) in list {
+                    let (id, d) = self.expr(e);
+                    match self.syms.get(&name.to_string()).cloned() {
+                        Some(Sym::Discrete(k, dk)) => {
+                            self.same_dim(
+                                e.span(),
+                                d,
+                                dk,
+                                "the assigned value and the discrete variable",
+                            );
+                            out.push((k, id));
+                        }
+                        _ => self.err(name.span(), format!("`{name}` is not a discrete variable")),
+                    }
+                }
+                arms.push(out);
+            }
+            let otherwise = arms.pop().unwrap_or_default();
+            let then = arms.pop().unwrap_or_default();
+            events.push(EventAction {
+                relation: rel,
+                then,
+                otherwise,
+            });
+        }
         if residuals.len() != n_vars && self.errors.is_empty() && def.components.is_empty() {
             let vars: Vec<String> = self.slots[var_base..]
                 .iter()
@@ -409,6 +481,8 @@ impl<'a> Lowerer<'a> {
             enum_params,
             param_units: self.param_units,
             uses_fluid: self.fluid_used,
+            discrete_starts,
+            events,
         })
     }
 
@@ -822,6 +896,7 @@ impl<'a> Lowerer<'a> {
                 Some(self.slots[s as usize].dim),
             ),
             Some(Sym::Value(id, d)) => (id, d),
+            Some(Sym::Discrete(i, d)) => (self.arena.intern(Node::Discrete(i)), d),
             Some(Sym::Enum(_)) => {
                 self.err(
                     n.span(),

@@ -147,44 +147,34 @@ impl Parse for SignalDecl {
     }
 }
 
-/// A start value: an expression of parameters, up to the unit string.
-fn start_expr(input: ParseStream) -> syn::Result<syn::Expr> {
-    let mut tokens = proc_macro2::TokenStream::new();
-    while !input.is_empty()
-        && !input.peek(LitStr)
-        && !input.peek(Token![,])
-        && !peek_priority(input)
-    {
-        let tt: proc_macro2::TokenTree = input.parse()?;
-        tokens.extend([tt]);
-    }
-    syn::parse2(tokens)
-}
-
-fn peek_priority(input: ParseStream) -> bool {
-    input.peek(Ident)
-        && input
-            .fork()
-            .parse::<Ident>()
-            .is_ok_and(|i| i == "high" || i == "low")
-        && (input.peek2(Token![,]) || {
-            let f = input.fork();
-            let _ = f.parse::<Ident>();
-            f.is_empty()
-        })
-}
-
+/// `start "unit" [high|low]` up to the next top-level comma: the unit is the
+/// last string literal, so a start value may itself compare an option string.
 impl Parse for VarDecl {
     fn parse(input: ParseStream) -> syn::Result<Self> {
         let docs = docs(&input.call(Attribute::parse_outer)?)?;
         let name = input.parse()?;
         input.parse::<Token![:]>()?;
-        let start = convert(&start_expr(input)?)?;
-        let unit = opt_unit(input)?;
-        let mut high = false;
-        if peek_priority(input) {
-            high = input.parse::<Ident>()? == "high";
+        let mut tokens: Vec<proc_macro2::TokenTree> = Vec::new();
+        while !input.is_empty() && !input.peek(Token![,]) {
+            tokens.push(input.parse()?);
         }
+        let mut high = false;
+        if let Some(proc_macro2::TokenTree::Ident(i)) = tokens.last()
+            && (i == "high" || i == "low")
+        {
+            high = i == "high";
+            tokens.pop();
+        }
+        let mut unit = None;
+        if let Some(last) = tokens.last()
+            && let Ok(lit) = syn::parse2::<LitStr>(quote::quote!(#last))
+        {
+            // a literal, possibly in the invisible group a macro_rules fragment makes
+            unit = Some(lit);
+            tokens.pop();
+        }
+        let stream: proc_macro2::TokenStream = tokens.into_iter().collect();
+        let start = convert(&syn::parse2::<syn::Expr>(stream)?)?;
         Ok(VarDecl {
             docs,
             name,
@@ -304,7 +294,54 @@ fn section_semi<T: Parse>(input: ParseStream) -> syn::Result<Vec<T>> {
     Ok(out)
 }
 
-const SECTIONS: &str = "nodes, inputs, outputs, parameters, checks, fluid, variables, branches, intermediates, equations, components, connections";
+const SECTIONS: &str = "nodes, inputs, outputs, parameters, checks, fluid, variables, discrete, branches, intermediates, equations, events, components, connections";
+
+fn assignments(input: ParseStream) -> syn::Result<Vec<(Ident, Expr)>> {
+    let mut out = Vec::new();
+    for s in stmts(input)? {
+        match &s {
+            syn::Stmt::Expr(syn::Expr::Assign(a), _) => match &*a.left {
+                syn::Expr::Path(p) if p.path.get_ident().is_some() => out.push((
+                    p.path.get_ident().cloned().expect("checked"),
+                    convert(&a.right)?,
+                )),
+                l => return Err(syn::Error::new_spanned(l, "expected a discrete variable")),
+            },
+            other => {
+                return Err(syn::Error::new_spanned(
+                    other,
+                    "expected `name = expression;`",
+                ));
+            }
+        }
+    }
+    Ok(out)
+}
+
+impl Parse for EventDecl {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let kw: Ident = input.parse()?;
+        if kw != "when" {
+            return Err(syn::Error::new(
+                kw.span(),
+                "expected `when condition { ... } else { ... }`",
+            ));
+        }
+        let cond = convert(&input.call(syn::Expr::parse_without_eager_brace)?)?;
+        let then = assignments(input)?;
+        let otherwise = if input.peek(Token![else]) {
+            input.parse::<Token![else]>()?;
+            assignments(input)?
+        } else {
+            Vec::new()
+        };
+        Ok(EventDecl {
+            cond,
+            then,
+            otherwise,
+        })
+    }
+}
 
 impl Parse for SubDecl {
     fn parse(input: ParseStream) -> syn::Result<Self> {
@@ -383,6 +420,8 @@ impl Parse for ComponentDef {
             equations: Vec::new(),
             components: Vec::new(),
             connections: Vec::new(),
+            discrete: Vec::new(),
+            events: Vec::new(),
         };
         let mut errors: Vec<syn::Error> = Vec::new();
         let mut seen: Vec<String> = Vec::new();
@@ -446,6 +485,14 @@ impl Parse for ComponentDef {
                     def.equations = equations(&s, &mut errors);
                 }
                 "components" => def.components = section(&body)?,
+                "discrete" => def.discrete = section(&body)?,
+                "events" => {
+                    let content;
+                    braced!(content in body);
+                    while !content.is_empty() {
+                        def.events.push(content.parse()?);
+                    }
+                }
                 "connections" => {
                     for s in stmts(&body)? {
                         match connection(&s) {

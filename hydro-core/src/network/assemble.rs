@@ -26,6 +26,7 @@ struct Entry {
     block: usize,
     eq_offset: usize,
     relation_offset: usize,
+    discrete_offset: usize,
 }
 
 /// The assembled network, ready to simulate.
@@ -47,6 +48,8 @@ pub struct Network {
     /// Modes follow the Newton iterate during initialisation (set when plain
     /// event iteration does not settle).
     pub(crate) semi_smooth: bool,
+    /// Discrete values of all blocks (changed only by event actions).
+    discrete: Vec<f64>,
     scratch_y: Vec<f64>,
     scratch_yp: Vec<f64>,
     /// The Jacobian pattern with the source of each value, built once.
@@ -72,14 +75,19 @@ impl Network {
         let mut entries = Vec::new();
         let mut eq = 0;
         let mut rel = 0;
+        let mut disc = Vec::new();
         for (bi, (_, b)) in blocks.iter().enumerate() {
             entries.push(Entry {
                 block: bi,
                 eq_offset: eq,
                 relation_offset: rel,
+                discrete_offset: disc.len(),
             });
             eq += b.info().variables.len();
             rel += b.info().relations.len();
+            let k = disc.len();
+            disc.resize(k + b.info().discrete.len(), 0.0);
+            b.discrete_start(&mut disc[k..]);
         }
         let n_eq = eq + balances.len();
         let max_slots = blocks
@@ -103,6 +111,7 @@ impl Network {
             n_rel: rel,
             modes: vec![false; rel],
             semi_smooth: false,
+            discrete: disc,
             scratch_y: vec![0.0; max_slots],
             scratch_yp: vec![0.0; max_slots],
             pattern: Vec::new(),
@@ -234,6 +243,59 @@ impl Network {
                 k += 1;
             }
         }
+    }
+
+    /// Runs the event actions of every block whose relations flipped at an
+    /// event (modes `before` → the current ones), updating its discrete values.
+    pub(crate) fn run_event_actions(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        before: &[bool],
+    ) -> bool {
+        let mut ran = false;
+        for k in 0..self.entries.len() {
+            let (bi, roff, doff) = (
+                self.entries[k].block,
+                self.entries[k].relation_offset,
+                self.entries[k].discrete_offset,
+            );
+            let info = self.blocks[bi].1.info();
+            if info.discrete.is_empty() {
+                continue;
+            }
+            let nr = info.relations.len();
+            let flipped: Vec<(usize, bool)> = (0..nr)
+                .filter(|r| before[roff + r] != self.modes[roff + r])
+                .map(|r| (r, self.modes[roff + r]))
+                .collect();
+            if flipped.is_empty() {
+                continue;
+            }
+            self.gather(bi, y, yp);
+            let ns = info.slots();
+            let nd = info.discrete.len();
+            let old: Vec<f64> = self.discrete[doff..doff + nd].to_vec();
+            let mut new = old.clone();
+            let e = Eval {
+                t,
+                y: &self.scratch_y[..ns],
+                yp: &self.scratch_yp[..ns],
+                modes: &self.modes[roff..roff + nr],
+                discrete: &old,
+                fluid: &self.fluids[bi],
+            };
+            self.blocks[bi].1.on_event(&e, &flipped, &mut new);
+            ran |= new != old;
+            self.discrete[doff..doff + nd].copy_from_slice(&new);
+        }
+        ran
+    }
+
+    /// The current modes (for event actions).
+    pub(crate) fn modes(&self) -> Vec<bool> {
+        self.modes.clone()
     }
 
     /// Sets every mode from the sign of its zero-crossing function at (t, y, y').
@@ -398,6 +460,8 @@ impl DaeSystem for Network {
                 y: &self.scratch_y[..ns],
                 yp: &self.scratch_yp[..ns],
                 modes: &self.modes[roff..roff + info.relations.len()],
+                discrete: &self.discrete[self.entries[k].discrete_offset
+                    ..self.entries[k].discrete_offset + info.discrete.len()],
                 fluid: &self.fluids[bi],
             };
             b.residual(&e, &mut r[off..off + nv]);
@@ -428,6 +492,8 @@ impl DaeSystem for Network {
                 y: &self.scratch_y[..ns],
                 yp: &self.scratch_yp[..ns],
                 modes: &self.modes[roff..roff + info.relations.len()],
+                discrete: &self.discrete[self.entries[k].discrete_offset
+                    ..self.entries[k].discrete_offset + info.discrete.len()],
                 fluid: &self.fluids[bi],
             };
             b.jacobian(&e, &mut self.jy[bi], &mut self.jyp[bi]);
@@ -475,6 +541,8 @@ impl DaeSystem for Network {
                 y: &self.scratch_y[..ns],
                 yp: &self.scratch_yp[..ns],
                 modes: &self.modes[roff..roff + nr],
+                discrete: &self.discrete[self.entries[k].discrete_offset
+                    ..self.entries[k].discrete_offset + info.discrete.len()],
                 fluid: &self.fluids[bi],
             };
             b.zero_crossings(&e, &mut g[roff..roff + nr]);

@@ -162,7 +162,9 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                 }
                 ida.solution_at(t, &mut y, &mut yp);
                 let (yy, yyp) = (y.clone(), yp.clone());
+                let before = ida.system().modes();
                 ida.system_mut().set_modes_at_event(t, &yy, &yyp, &dirs);
+                ida.system_mut().run_event_actions(t, &yy, &yyp, &before);
                 if let Err(e) = restart(&mut ida, t, &yy, &yyp, t + first_out) {
                     return Err(fail(results, t, describe(&ida, e)));
                 }
@@ -197,9 +199,23 @@ fn restart(
     yp: &[f64],
     tout1: f64,
 ) -> Result<(), SolveError> {
+    let mut before = ida.system().modes();
     ida.reinit(t, y, yp)?;
-    if initialize(ida, InitMode::Derivatives, tout1).is_err() {
-        ida.reinit(t, y, yp)?;
+    for _ in 0..10 {
+        if initialize(ida, InitMode::Derivatives, tout1).is_err() {
+            ida.reinit(t, y, yp)?;
+            return Ok(());
+        }
+        // relations that flipped while settling (a source's step seen by a
+        // `when`) run their event actions; changed discrete values re-settle
+        let now = ida.system().modes();
+        let (mut ys, mut yps) = (vec![0.0; y.len()], vec![0.0; y.len()]);
+        ida.solution_at(t, &mut ys, &mut yps);
+        if !ida.system_mut().run_event_actions(t, &ys, &yps, &before) {
+            return Ok(());
+        }
+        before = now;
+        ida.reinit(t, &ys, &yps)?;
     }
     Ok(())
 }

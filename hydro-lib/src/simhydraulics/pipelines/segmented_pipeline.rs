@@ -218,6 +218,7 @@ impl SegmentedPipeline {
                 },
             ],
             relations: &[],
+            discrete: &[],
             uses_fluid: false,
             jac_y: &[],
             jac_yp: &[],
