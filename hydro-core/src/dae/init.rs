@@ -194,7 +194,8 @@ impl<S: DaeSystem> Ida<S> {
                 .map_err(|_| SolveError::Singular { t: self.tn })?;
             let mut delta = r.clone();
             let mut fnorm = self.ic_norm(&delta, cj, all_diff);
-            if fnorm <= EPICCON {
+            // IDA: the start point is accepted only when 100 times better than the tolerance
+            if fnorm <= 0.01 * EPICCON {
                 return Ok(());
             }
             for _it in 0..maxit_per_jac {
