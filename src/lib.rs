@@ -35,3 +35,8 @@ pub mod prelude {
     };
     pub use hydro_lib::utilities::*;
 }
+
+/// The README's code blocks, compiled and run as doctests so that they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -42,6 +42,8 @@ impl<S: DaeSystem> Ida<S> {
                     self.ic_newton(&mut y, &mut yp, 0.0, &vec![true; self.n], 10)?;
                     self.ic_two_passes(&mut y, &mut yp, tout1)?;
                 }
+                let alg: Vec<bool> = self.differential.iter().map(|d| !d).collect();
+                self.meet_constraint_tolerance(&mut y, &mut yp, &alg)?;
                 self.algebraic_slopes(&y, &mut yp, tout1)?;
             }
             InitMode::SteadyState => {
@@ -53,6 +55,7 @@ impl<S: DaeSystem> Ida<S> {
                 {
                     self.pseudo_transient(&mut y, &mut yp)?;
                 }
+                self.meet_constraint_tolerance(&mut y, &mut yp, &vec![true; self.n])?;
             }
         }
         self.reinit(self.tn, &y, &yp)
@@ -97,7 +100,11 @@ impl<S: DaeSystem> Ida<S> {
             .collect();
         let mut yp1 = yp.to_vec();
         self.tn = t0 + delta;
-        let solved = self.ic_derivatives(&mut y1, &mut yp1, t0 + delta + (tout1 - t0));
+        let alg: Vec<bool> = self.differential.iter().map(|d| !d).collect();
+        // both ends solved to the same accuracy, or the difference is noise over δ
+        let solved = self
+            .ic_derivatives(&mut y1, &mut yp1, t0 + delta + (tout1 - t0))
+            .and_then(|()| self.meet_constraint_tolerance(&mut y1, &mut yp1, &alg));
         self.tn = t0;
         if solved.is_err() {
             return Ok(()); // keep zero slopes: the step-size control still copes
@@ -254,6 +261,87 @@ impl<S: DaeSystem> Ida<S> {
         Err(SolveError::Initialization(self.residual_message(y, yp)))
     }
 
+    /// IDA stops the initial-condition Newton iteration on the size of the
+    /// correction; Simscape also asks every equation's residual to meet the
+    /// Constraint Residual Tolerance. Equation i passes when
+    /// |F_i| ≤ tol · s_i, where s_i = Σ_j |∂F_i/∂y_j|·max(|y_j|, 1/w_j) +
+    /// |∂F_i/∂y'_j|·|y'_j| is the linearised size of its terms (w the error
+    /// weights) and, without automatic function scaling, s_i ≥ 1 in SI units.
+    /// Full Newton iterations on the unknowns of the solve that came before
+    /// (`solve_y[i]`: y_i, else y'_i) continue until every equation passes.
+    fn meet_constraint_tolerance(
+        &mut self,
+        y: &mut [f64],
+        yp: &mut [f64],
+        solve_y: &[bool],
+    ) -> Result<(), SolveError> {
+        let tol = self.opts.constraint_tol;
+        let pattern = self.sys.pattern();
+        let (mut dy, mut dyp) = (vec![0.0; pattern.len()], vec![0.0; pattern.len()]);
+        let mut r = vec![0.0; self.n];
+        let mut worst = (0, 0.0);
+        for _ in 0..8 {
+            self.eval_res(y, yp, &mut r)?;
+            self.sys.jacobian(self.tn, y, yp, 0.0, &mut dy);
+            self.sys.jacobian(self.tn, y, yp, 1.0, &mut dyp);
+            let floor = if self.opts.function_scaling {
+                f64::MIN_POSITIVE
+            } else {
+                1.0
+            };
+            let mut size = vec![floor; self.n];
+            for (k, &(i, j)) in pattern.iter().enumerate() {
+                let ypart = (dyp[k] - dy[k]).abs() * yp[j].abs();
+                size[i] += dy[k].abs() * y[j].abs().max(1.0 / self.ewt[j]) + ypart;
+            }
+            worst = (0, 0.0);
+            for i in 0..self.n {
+                let rel = r[i].abs() / (tol * size[i]);
+                if rel > worst.1 {
+                    worst = (i, rel);
+                }
+            }
+            if worst.1 <= 1.0 {
+                return Ok(());
+            }
+            // the exact Newton matrix: ∂F/∂y for the columns solved as y, ∂F/∂y'
+            // else; a derivative that drops out here (a rigid wall's
+            // deformation) leaves its unknown to be solved as y
+            let mut as_y = solve_y.to_vec();
+            let mut has_yp = vec![false; self.n];
+            for (k, &(_, j)) in pattern.iter().enumerate() {
+                has_yp[j] |= dyp[k] != dy[k];
+            }
+            for j in 0..self.n {
+                as_y[j] |= !has_yp[j];
+            }
+            for (k, &(_, j)) in pattern.iter().enumerate() {
+                if !as_y[j] {
+                    dy[k] = dyp[k] - dy[k];
+                }
+            }
+            self.stats.jacobian_evals += 1;
+            self.lin
+                .factor(&dy)
+                .map_err(|_| SolveError::Singular { t: self.tn })?;
+            self.lin
+                .solve(&mut r)
+                .map_err(|_| SolveError::Singular { t: self.tn })?;
+            for i in 0..self.n {
+                if as_y[i] {
+                    y[i] -= r[i];
+                } else {
+                    yp[i] -= r[i];
+                }
+            }
+        }
+        Err(SolveError::Initialization(format!(
+            "the residual of {} stays {:.1e} times the Constraint Residual Tolerance {tol:e}",
+            self.sys.equation_name(worst.0),
+            worst.1
+        )))
+    }
+
     /// The Newton correction can stall at round-off while the residual is
     /// already negligible: in a badly conditioned iteration matrix (an
     /// ideal source imposing a state, as an ideal velocity source driving a
@@ -291,7 +379,10 @@ impl<S: DaeSystem> Ida<S> {
             .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
             .map(|(i, v)| (i, *v))
             .unwrap_or((0, 0.0));
-        format!("largest remaining residual {v:e} in equation {i}")
+        format!(
+            "largest remaining residual {v:e} in {}",
+            self.sys.equation_name(i)
+        )
     }
 
     fn pseudo_transient(&mut self, y: &mut [f64], yp: &mut [f64]) -> Result<(), SolveError> {

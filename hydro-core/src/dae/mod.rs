@@ -59,6 +59,10 @@ pub trait DaeSystem {
     fn refresh_modes(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false
     }
+    /// A readable name of equation `i`, for error messages.
+    fn equation_name(&self, i: usize) -> String {
+        format!("equation {i}")
+    }
 }
 
 /// Tolerances and limits of a run.
@@ -76,8 +80,13 @@ pub struct Options {
     pub suppress_alg: bool,
     /// Maximum number of steps per call to the integrator.
     pub max_steps: usize,
-    /// Unknowns constrained to stay non-negative (IDA's constraints = 1).
-    pub nonnegative: Vec<bool>,
+    /// Relative tolerance on the residual of every equation once the initial
+    /// conditions are consistent (Solver Configuration's Constraint Residual
+    /// Tolerance); see [`Ida::calc_ic`](bdf::Ida::calc_ic).
+    pub constraint_tol: f64,
+    /// Measure each equation's residual relative to its own size, not to at
+    /// least 1 in SI units (Solver Configuration's automatic function scaling).
+    pub function_scaling: bool,
     /// Linear solver choice.
     pub linear_solver: linalg::Choice,
 }
@@ -91,7 +100,8 @@ impl Default for Options {
             max_order: 5,
             suppress_alg: false,
             max_steps: 500_000,
-            nonnegative: Vec::new(),
+            constraint_tol: 1e-9,
+            function_scaling: false,
             linear_solver: linalg::Choice::Auto,
         }
     }

@@ -437,6 +437,10 @@ impl DaeSystem for Network {
         self.names.len()
     }
 
+    fn equation_name(&self, i: usize) -> String {
+        Network::equation_name(self, i)
+    }
+
     fn residual(
         &mut self,
         t: f64,

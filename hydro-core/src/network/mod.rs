@@ -21,6 +21,9 @@ pub struct SolverSettings {
     pub constraint_tolerance: f64,
     /// Start the simulation from steady state.
     pub steady_state: bool,
+    /// Enable automatic function scaling: each equation's residual is
+    /// measured against its own size at initialisation.
+    pub function_scaling: bool,
 }
 
 impl Default for SolverSettings {
@@ -28,6 +31,7 @@ impl Default for SolverSettings {
         SolverSettings {
             constraint_tolerance: 1e-9,
             steady_state: false,
+            function_scaling: false,
         }
     }
 }

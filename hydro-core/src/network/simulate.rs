@@ -86,6 +86,8 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         // algebraic unknowns of an index-2 circuit have O(1) local errors that
         // would stall the step control; leave them out of the error test then
         suppress_alg: net.high_index(),
+        constraint_tol: net.settings().constraint_tolerance,
+        function_scaling: net.settings().function_scaling,
         ..Options::default()
     };
     let fail = |results: Results, t: f64, reason: String| SimError {

@@ -33,7 +33,7 @@ impl Heat2d {
             up[k] = if self.boundary(k % m, k / m) {
                 0.0
             } else {
-                r[k]
+                -r[k]
             };
         }
         (u, up)

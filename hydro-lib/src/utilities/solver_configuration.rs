@@ -1,11 +1,23 @@
 //! Solver Configuration (Utilities).
 //!
-//! The network's solver settings: constraint residual tolerance and
-//! "Start simulation from steady state". At most one per network; a network
-//! without one runs with the defaults (an architecture decision: the manual
-//! requires the block, we do not make its absence an error). The manual's
-//! port domain is unspecified; the port is hydraulic here. "Enable automatic
-//! function scaling" is not implemented yet.
+//! The network's solver settings. At most one per network; a network without
+//! one runs with the defaults (an architecture decision: the manual requires
+//! the block, we do not make its absence an error). The manual's port domain
+//! is unspecified; the port is hydraulic here.
+//!
+//! - Constraint Residual Tolerance (relative, default 1e-9): once the initial
+//!   conditions (and every restart after an event) are consistent, each
+//!   equation's residual must be at most this times the size of its terms
+//!   (the linearised Σ|∂F/∂y|·|y| + |∂F/∂y'|·|y'|, at least 1 in SI units);
+//!   full Newton iterations continue until it is, or the run fails naming
+//!   the equation.
+//! - Enable automatic function scaling (default off; the manual states no
+//!   default, errata: proposed, unverified): the size of an equation is not
+//!   floored at 1, so equations in small units (flow balances in m^3/s) are
+//!   held to the same relative tolerance as the others.
+//! - Start simulation from steady state (default off, errata: proposed,
+//!   unverified): the initial state solves F(t0, y, 0) = 0, with
+//!   pseudo-transient continuation when plain Newton fails.
 
 use hydro_core::component::{ParamDefault, ParamError, ParamInfo, Role};
 use hydro_core::network::SolverSettings;
@@ -22,6 +34,12 @@ impl SolverConfiguration {
     /// Constraint Residual Tolerance (default 1e-9).
     pub fn constraint_tolerance(mut self, v: f64) -> Self {
         self.settings.constraint_tolerance = v;
+        self
+    }
+
+    /// Enable automatic function scaling (default off).
+    pub fn function_scaling(mut self, on: bool) -> Self {
+        self.settings.function_scaling = on;
         self
     }
 
@@ -54,11 +72,27 @@ network_block!(
     "Solver Configuration: network solver settings.",
     Hydraulic,
     A,
-    &[ParamInfo {
-        name: "constraint_tolerance",
-        unit: "1",
-        default: ParamDefault::Scalar(1e-9),
-        options: &[],
-        doc: "Constraint Residual Tolerance."
-    }]
+    &[
+        ParamInfo {
+            name: "constraint_tolerance",
+            unit: "1",
+            default: ParamDefault::Scalar(1e-9),
+            options: &[],
+            doc: "Constraint Residual Tolerance."
+        },
+        ParamInfo {
+            name: "function_scaling",
+            unit: "1",
+            default: ParamDefault::Option("off"),
+            options: &["off", "on"],
+            doc: "Enable automatic function scaling."
+        },
+        ParamInfo {
+            name: "steady_state",
+            unit: "1",
+            default: ParamDefault::Option("off"),
+            options: &["off", "on"],
+            doc: "Start simulation from steady state."
+        }
+    ]
 );

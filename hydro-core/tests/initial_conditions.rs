@@ -1,0 +1,69 @@
+//! Consistent initial conditions against the Constraint Residual Tolerance.
+
+use hydro_core::dae::{DaeSystem, Ida, InitMode, Options, ResidualError};
+
+/// y0' = −y0 with the constraint y1² = 1 + y0: at y0 = 1, y1 = √2, which no
+/// double meets exactly (1.4142135623730951² − 2 = 4.4e−16).
+struct Root2;
+
+impl DaeSystem for Root2 {
+    fn len(&self) -> usize {
+        2
+    }
+    fn residual(
+        &mut self,
+        _t: f64,
+        y: &[f64],
+        yp: &[f64],
+        r: &mut [f64],
+    ) -> Result<(), ResidualError> {
+        r[0] = yp[0] + y[0];
+        r[1] = y[1] * y[1] - 1.0 - y[0];
+        Ok(())
+    }
+    fn pattern(&self) -> Vec<(usize, usize)> {
+        vec![(0, 0), (1, 0), (1, 1)]
+    }
+    fn jacobian(&mut self, _t: f64, y: &[f64], _yp: &[f64], cj: f64, v: &mut [f64]) {
+        v[0] = 1.0 + cj;
+        v[1] = -1.0;
+        v[2] = 2.0 * y[1];
+    }
+    fn differential(&self) -> Vec<bool> {
+        vec![true, false]
+    }
+}
+
+fn consistent(tol: f64, scaling: bool) -> Result<[f64; 3], String> {
+    let opts = Options {
+        constraint_tol: tol,
+        function_scaling: scaling,
+        ..Options::default()
+    };
+    let mut ida =
+        Ida::new(Root2, 0.0, &[1.0, 1.0], &[0.0, 0.0], opts).map_err(|e| e.to_string())?;
+    ida.calc_ic(InitMode::Derivatives, 0.1)
+        .map_err(|e| e.to_string())?;
+    let (mut y, mut yp) = ([0.0; 2], [0.0; 2]);
+    ida.solution_at(0.0, &mut y, &mut yp);
+    Ok([y[0], y[1], yp[0]])
+}
+
+#[test]
+fn the_constraint_is_met_to_the_tolerance() {
+    for scaling in [false, true] {
+        let [y0, y1, yp0] = consistent(1e-12, scaling).unwrap();
+        assert_eq!(y0, 1.0, "the differential unknown keeps its start value");
+        assert!((y1 - 2f64.sqrt()).abs() <= 4.0 * f64::EPSILON, "{y1}");
+        assert!((yp0 + 1.0).abs() <= 1e-12, "{yp0}");
+    }
+}
+
+#[test]
+fn a_tolerance_below_round_off_fails_naming_the_equation() {
+    let err = consistent(1e-30, true).unwrap_err();
+    assert!(
+        err.contains("equation 1") && err.contains("Constraint Residual Tolerance"),
+        "{err}"
+    );
+}
