@@ -1084,7 +1084,7 @@ impl<'a> Lowerer<'a> {
                 self.err(
                     f.span(),
                     format!(
-                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2, mixture_bulk_modulus, orifice_flow, ramp, ramp"
+                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2, mixture_bulk_modulus, orifice_flow, ramp"
                     ),
                 );
                 zero

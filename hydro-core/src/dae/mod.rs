@@ -59,6 +59,12 @@ pub trait DaeSystem {
     fn refresh_modes(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false
     }
+    /// Whether the mode held for relation `k` contradicts the sign of its
+    /// function `g` (a relation that sat at zero and moved off it to the
+    /// other side: the root finder then reports an event where it left zero).
+    fn mode_contradicts(&self, _k: usize, _g: f64) -> bool {
+        false
+    }
     /// A readable name of equation `i`, for error messages.
     fn equation_name(&self, i: usize) -> String {
         format!("equation {i}")

@@ -6,7 +6,9 @@
 //! `ttol = 100·U·(|t_n| + |h|)`; the reported root is the upper end of the
 //! final bracket, so the functions there already have their new sign.
 //! Functions exactly zero at the start of an interval are left out until
-//! they move off zero.
+//! they move off zero; if one moves off to the side its mode does not hold
+//! ([`DaeSystem::mode_contradicts`]), an event is reported at the start of
+//! the interval, where it left.
 
 use super::bdf::Ida;
 use super::{DaeSystem, SolveError, StepOutcome};
@@ -80,6 +82,26 @@ impl<S: DaeSystem> Ida<S> {
             .zip(&ghi)
             .any(|(l, h)| changed(*l, *h));
         if !any {
+            // a function that sat at zero (a command at a table breakpoint, a
+            // stop at its bound) and left it to the side its mode does not
+            // hold: an event where it left, the start of the step
+            let left: Vec<i32> = (0..ghi.len())
+                .map(|k| {
+                    let (l, h) = (self.roots.glo[k], ghi[k]);
+                    if l == 0.0 && h != 0.0 && self.sys.mode_contradicts(k, h) {
+                        if h > 0.0 { 1 } else { -1 }
+                    } else {
+                        0
+                    }
+                })
+                .collect();
+            if left.iter().any(|d| *d != 0) {
+                let tlo = self.roots.tlo;
+                self.stats.roots += 1;
+                self.roots.glo = self.g_at(tlo);
+                self.roots.recheck = true;
+                return Ok(Some(StepOutcome::Root(tlo, left)));
+            }
             self.roots.tlo = thi;
             self.roots.glo = ghi;
             return Ok(None);

@@ -441,6 +441,15 @@ impl DaeSystem for Network {
         Network::equation_name(self, i)
     }
 
+    fn mode_contradicts(&self, k: usize, g: f64) -> bool {
+        let op = self
+            .blocks
+            .iter()
+            .flat_map(|(_, b)| b.info().relations.iter())
+            .nth(k);
+        op.is_some_and(|op| op.holds(g) != self.modes[k])
+    }
+
     fn residual(
         &mut self,
         t: f64,
