@@ -76,13 +76,17 @@ impl Results {
         if let Some(i) = self.names.iter().position(|n| n == name) {
             return Some(&self.units[i]);
         }
-        self.aliases.iter().find(|(n, _)| n == name).map(|(n, _)| {
-            let across = n.rsplit('.').next().unwrap_or("");
-            match across {
-                "p" => "Pa",
-                "v" => "m/s",
-                _ => "rad/s",
-            }
+        // an alias shares its unknown's unit; one without an unknown is a
+        // grounded node's across variable
+        let (n, target) = self.aliases.iter().find(|(n, _)| n == name)?;
+        if let Some(i) = target {
+            return Some(&self.units[*i]);
+        }
+        Some(match n.rsplit('.').next().unwrap_or("") {
+            "p" => "Pa",
+            "v" => "m/s",
+            "w" => "rad/s",
+            _ => "1",
         })
     }
 
