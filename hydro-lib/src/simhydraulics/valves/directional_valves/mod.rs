@@ -4,6 +4,7 @@ mod check_valve;
 mod four_way_directional_valve;
 mod pilot_operated_check_valve;
 mod shuttle_valve;
+mod spool_valve;
 mod three_way_directional_valve;
 mod two_way_directional_valve;
 
