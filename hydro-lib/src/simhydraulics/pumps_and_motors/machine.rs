@@ -87,3 +87,61 @@ macro_rules! machine {
 }
 
 pub(crate) use machine;
+
+/// A variable-displacement machine (the Variable-Displacement Pump and
+/// Motor): the displacement set by the control member C, either
+/// D_max/x_max·sat(x, −x_max, x_max) or a table D(x); `pressure` is the
+/// manual's pressure differential of the machine.
+macro_rules! variable_machine {
+    ($doc:literal, $ty:ident, $inlet:ident, $outlet:ident, leak $leak:tt, torque $torque:tt, pressure $p:tt) => {
+        $crate::simhydraulics::pumps_and_motors::machine::machine! {
+            $doc,
+            $ty, $inlet, $outlet, leak $leak, torque $torque,
+            eta_v 0.85, eta_total 0.75,
+            inputs {
+                /// Control member position x.
+                C: "m",
+            }
+            parameters {
+                /// Model parameterization.
+                parameterization: "By maximum displacement and control member stroke" in [
+                    "By maximum displacement and control member stroke",
+                    "By displacement vs. control member position table",
+                ],
+                /// Maximum displacement.
+                d_max: 5e-6 "m^3/rad",
+                /// Maximum stroke.
+                x_max: 0.005 "m",
+                /// Control member positions table.
+                positions: [-0.0075, -0.0025, 0.0, 0.0025, 0.0075] "m",
+                /// Pump displacements table.
+                displacements: [-5e-6, -3e-6, 0.0, 3e-6, 5e-6] "m^3/rad",
+                /// Interpolation method.
+                method: "Linear" in ["Linear", "Cubic", "Spline"],
+                /// Extrapolation method.
+                extrapolation: "From last 2 points" in ["From last 2 points", "From last point"],
+                /// Largest |displacement| of the table (sizes the leakage in the table parameterisation).
+                d_tab_max: 5e-6 "m^3/rad",
+            }
+            checks {
+                d_max > 0.0;
+                x_max > 0.0;
+                d_tab_max > 0.0;
+                increasing(positions);
+                len(positions) == len(displacements);
+            }
+            intermediates {
+                p = $p;
+                x_sat = if C > x_max { x_max } else if C < -x_max { -x_max } else { C };
+                displacement = if parameterization == "By maximum displacement and control member stroke" {
+                    d_max / x_max * x_sat
+                } else {
+                    interp1(positions, displacements, C, method, extrapolation)
+                };
+                d_nom = if parameterization == "By maximum displacement and control member stroke" { d_max } else { d_tab_max };
+            }
+        }
+    };
+}
+
+pub(crate) use variable_machine;
