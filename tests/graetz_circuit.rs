@@ -1,0 +1,57 @@
+//! The Graetz circuit demo: the bridge rectifies the flow through the flow
+//! control valve, whose pressure compensation holds the flow where the
+//! manual's equations put it, evaluated by hand.
+
+#[allow(dead_code)]
+#[path = "../examples/graetz_circuit.rs"]
+mod demo;
+
+use hydro::core::results::Results;
+use hydro::prelude::*;
+
+fn at(r: &Results, name: &str, t: f64) -> f64 {
+    let k = r
+        .time
+        .iter()
+        .position(|ti| (ti - t).abs() < 1e-9)
+        .unwrap_or_else(|| panic!("no output at {t}"));
+    r.get(name).unwrap()[k]
+}
+
+#[test]
+fn bridge_rectifies_and_the_valve_compensates() {
+    let r = demo::run(2.0).unwrap();
+    let q_valve = r.get("valve.orifice.q").unwrap();
+    let q_line = r.get("line.q").unwrap();
+    assert!(
+        q_valve.iter().all(|q| *q > -1e-9),
+        "one direction through the valve"
+    );
+    assert!(q_line.iter().any(|q| *q > 1e-4) && q_line.iter().any(|q| *q < -1e-4));
+    // the source imposes the line pressure (outputs interpolate the steps)
+    let p = r.get("line.P.p").unwrap();
+    for (k, t) in r.time.iter().enumerate() {
+        assert!((demo::line_pressure(*t) - p[k]).abs() < 1e-3 * demo::LINE_AMPLITUDE);
+    }
+    // the same flow in both half-cycles
+    let (fwd, back) = (
+        at(&r, "valve.orifice.q", 0.5),
+        at(&r, "valve.orifice.q", 1.5),
+    );
+    assert!((fwd / back - 1.0).abs() < 1e-6, "{fwd} vs {back}");
+    // compensated: the control orifice's drop sits in the compensator's
+    // band Δp_set … Δp_set + p_reg (0.6 … 0.65 MPa), so by hand
+    let rho = HydraulicFluid::default().properties().unwrap().rho;
+    let area = 1e-12 + 5e-5 / 5e-4 * demo::OPENING;
+    let q = |dp: f64| 0.7 * area * (2.0 * dp / rho).sqrt();
+    assert!(
+        fwd > q(6e5) && fwd < q(6.5e5),
+        "{} < {fwd} < {}",
+        q(6e5),
+        q(6.5e5)
+    );
+    // and nearly independent of the line pressure: 4.05 MPa against 5 MPa
+    // would change an uncompensated orifice's flow by 11 %
+    let lower = at(&r, "valve.orifice.q", 0.3);
+    assert!((lower / fwd - 1.0).abs() < 0.01, "{lower} vs {fwd}");
+}
