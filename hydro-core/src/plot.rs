@@ -84,9 +84,11 @@ where
         for (k, s) in p.series.iter().enumerate() {
             let c = colors[k % colors.len()];
             chart
+                // one pixel: plotters' thick lines draw spikes past the chart
+                // on near-vertical segments (a friction torque's jumps)
                 .draw_series(LineSeries::new(
                     s.x.iter().copied().zip(s.y.iter().copied()),
-                    c.stroke_width(2),
+                    c.stroke_width(1),
                 ))
                 .map_err(|e| e.to_string())?
                 .label(s.label)
