@@ -2,21 +2,14 @@
 //! the actuator's motion profile, the valve's orifice law, the static
 //! balance at the cylinder's stroke and the spring return.
 
+mod common;
 #[allow(dead_code)]
 #[path = "../examples/circuit_single_acting_cylinder.rs"]
 mod demo;
 
-use hydro::core::results::Results;
-use hydro::prelude::*;
+use common::at;
 
-fn at(r: &Results, name: &str, t: f64) -> f64 {
-    let k = r
-        .time
-        .iter()
-        .position(|ti| (ti - t).abs() < 1e-9)
-        .unwrap_or_else(|| panic!("no output at {t}"));
-    r.get(name).unwrap()[k]
-}
+use hydro::prelude::*;
 
 #[test]
 fn cylinder_extends_to_its_stroke_and_returns() {

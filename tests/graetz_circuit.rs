@@ -2,21 +2,14 @@
 //! control valve, whose pressure compensation holds the flow where the
 //! manual's equations put it, evaluated by hand.
 
+mod common;
 #[allow(dead_code)]
 #[path = "../examples/graetz_circuit.rs"]
 mod demo;
 
-use hydro::core::results::Results;
-use hydro::prelude::*;
+use common::at;
 
-fn at(r: &Results, name: &str, t: f64) -> f64 {
-    let k = r
-        .time
-        .iter()
-        .position(|ti| (ti - t).abs() < 1e-9)
-        .unwrap_or_else(|| panic!("no output at {t}"));
-    r.get(name).unwrap()[k]
-}
+use hydro::prelude::*;
 
 #[test]
 fn bridge_rectifies_and_the_valve_compensates() {

@@ -3,21 +3,14 @@
 //! motor's speed droop, the flow balance at the pump outlet, the relief band
 //! and the return to the initial state once the consumer reopens.
 
+mod common;
 #[allow(dead_code)]
 #[path = "../examples/power_unit_fixed_displacement_pump.rs"]
 mod demo;
 
-use hydro::core::results::Results;
-use hydro::prelude::*;
+use common::at;
 
-fn at(r: &Results, name: &str, t: f64) -> f64 {
-    let k = r
-        .time
-        .iter()
-        .position(|ti| (ti - t).abs() < 1e-9)
-        .unwrap_or_else(|| panic!("no output at {t}"));
-    r.get(name).unwrap()[k]
-}
+use hydro::prelude::*;
 
 #[test]
 fn power_unit_follows_the_manual_laws() {

@@ -246,8 +246,17 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         match kind_of(def, port) {
             Some(Kind::Node(_)) => names
                 .push(quote!(circuit.name_port(&format!("{}.{}", name, #label), #first_tokens);)),
-            Some(Kind::Output) => names
-                .push(quote!(circuit.name_output(&format!("{}.{}", name, #label), #first_tokens);)),
+            Some(Kind::Output) => {
+                let unit = def
+                    .outputs
+                    .iter()
+                    .find(|o| o.name == *port)
+                    .and_then(|o| o.unit.as_ref().map(|u| u.value()))
+                    .unwrap_or_else(|| "1".into());
+                names.push(quote!(
+                    circuit.name_output(&format!("{}.{}", name, #label), #first_tokens, #unit);
+                ))
+            }
             _ => {}
         }
     }

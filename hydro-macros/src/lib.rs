@@ -38,9 +38,22 @@
 //!             y == if spec == "By volume" { a } else { b };       // static: parameter-only condition
 //!             z == interp1(xs, ys, u, "Linear", "From last 2 points");
 //!         }
+//!         discrete { t0: -1e9 "s", x_from: 0.0 "m" }     // held values, start from parameters
+//!         events {                                        // actions when a relation flips
+//!             when I >= 0.5 * u_nom { t0 = time; x_from = x; } else { t0 = time; x_from = x; }
+//!         }
 //!     }
 //! }
+//! // a composite lists parts and wiring instead of variables and equations:
+//! //     components { orifice: VariableOrifice { x0: x0, orientation: "Opens in positive direction" } }
+//! //     connections { connect(A, orifice.A); connect(S, orifice.S); }
 //! ```
+//! Discrete variables are constants to the residual and change only in
+//! `events`: `when rel { ... } else { ... }` runs its first list when the
+//! relation becomes true and the `else` list when it becomes false, with
+//! the values just before the event on the right-hand sides. The actions
+//! also run once at the start time, for the side the relation is on there
+//! (a block acts on its inputs from the start).
 //! `^` is power and binds tighter than `*`, `/` and unary minus. Functions:
 //! der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan,
 //! asin, acos, atan, atan2, sinh, cosh, tanh, interp1 (xs, ys, x, method,

@@ -63,7 +63,7 @@ pub struct Circuit {
     pub(crate) signals: Vec<(Output, Input)>,
     deferred: Vec<(String, Vec<ParamError>)>,
     port_names: Vec<(String, (BlockId, usize))>,
-    output_names: Vec<(String, Output)>,
+    output_names: Vec<(String, Output, &'static str)>,
 }
 
 /// Anything a circuit holds under a name: a block, or a composite that adds its parts.
@@ -124,9 +124,11 @@ impl Circuit {
             .push((name.to_string(), (port.block, port.index)));
     }
 
-    /// Names a composite's signal output (`cyl.P`), so results can address it.
-    pub fn name_output(&mut self, name: &str, output: Output) {
-        self.output_names.push((name.to_string(), output));
+    /// Names a composite's signal output (`cyl.P`), declared in `unit`, so
+    /// results can address it. A part's unit-agnostic output (a PS Add
+    /// inside) takes the declared unit.
+    pub fn name_output(&mut self, name: &str, output: Output, unit: &'static str) {
+        self.output_names.push((name.to_string(), output, unit));
     }
 
     /// Records parameter errors of a composite, reported by [`Circuit::build`].
@@ -374,8 +376,12 @@ impl Circuit {
             let (across, _, _, _) = self.blocks[b.0].1.info().nodes[*n].domain.variables();
             aliases.push((format!("{alias}.{across}"), slot));
         }
-        for (alias, o) in &self.output_names {
-            aliases.push((alias.clone(), Slot::Unknown(var_base[o.block.0] + o.var)));
+        for (alias, o, unit) in &self.output_names {
+            let u = var_base[o.block.0] + o.var;
+            if units[u] == "1" {
+                units[u] = *unit;
+            }
+            aliases.push((alias.clone(), Slot::Unknown(u)));
         }
         // node balances: one per free node set, in unknown order
         let mut sets: Vec<(usize, usize)> = (0..total)

@@ -116,6 +116,22 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     let mut y = vec![0.0; n];
     let mut yp = vec![0.0; n];
     ida.solution_at(opts.t0, &mut y, &mut yp);
+    // blocks act on their inputs from the start: every event action runs
+    // once at t0, for the branch whose relation holds there (an actuator
+    // started extended with no signal retracts, as the manual's demo says)
+    let not_yet: Vec<bool> = ida.system().modes().iter().map(|m| !m).collect();
+    if ida
+        .system_mut()
+        .run_event_actions(opts.t0, &y, &yp, &not_yet)
+    {
+        let settled = ida
+            .reinit(opts.t0, &y, &yp)
+            .and_then(|()| initialize(&mut ida, mode, opts.t0 + first_out));
+        if let Err(e) = settled {
+            return Err(fail(results, opts.t0, e.to_string()));
+        }
+        ida.solution_at(opts.t0, &mut y, &mut yp);
+    }
     results.push(opts.t0, &y);
     let mut stops = ida.system().time_events(opts.t0, opts.t1);
     stops.push(opts.t1);

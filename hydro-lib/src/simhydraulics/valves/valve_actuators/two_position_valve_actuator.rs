@@ -14,8 +14,10 @@
 //! decreased"). The switch time, the start point, the target and the
 //! duration are discrete variables set by the event action; the phase
 //! boundaries are zero-crossing events in time. Initial position
-//! "Retracted" (0, default) or "Extended" (x_s); the input is not acted on
-//! at the start time, only when it crosses the threshold.
+//! "Retracted" (0, default) or "Extended" (x_s). The input is acted on from
+//! the start: the event action runs at t0 for the side the input is on, so
+//! an actuator started extended with no signal retracts over t_off (the
+//! manual's 2-Position Valve Actuator demo).
 
 use hydro_macros::component;
 
