@@ -105,37 +105,21 @@ fn main() -> Result<(), Box<dyn Error>> {
                 title: "Rod position",
                 x_label: "time [s]",
                 y_label: "x [mm]",
-                series: vec![Series {
-                    label: "rod",
-                    x: t,
-                    y: &x,
-                }],
+                series: vec![Series::new("rod", t, &x)],
             },
             Panel {
                 title: "Rod speed (conventional, then differential)",
                 x_label: "time [s]",
                 y_label: "v [m/s]",
-                series: vec![Series {
-                    label: "rod",
-                    x: t,
-                    y: &v,
-                }],
+                series: vec![Series::new("rod", t, &v)],
             },
             Panel {
                 title: "Chamber pressures",
                 x_label: "time [s]",
                 y_label: "p [MPa]",
                 series: vec![
-                    Series {
-                        label: "A (cap)",
-                        x: t,
-                        y: &p_a,
-                    },
-                    Series {
-                        label: "B (rod side)",
-                        x: t,
-                        y: &p_b,
-                    },
+                    Series::new("A (cap)", t, &p_a),
+                    Series::new("B (rod side)", t, &p_b),
                 ],
             },
         ],

@@ -105,47 +105,27 @@ fn main() -> Result<(), Box<dyn Error>> {
                 title: "Valve spool (actuator push-pin)",
                 x_label: "time [s]",
                 y_label: "x [mm]",
-                series: vec![Series {
-                    label: "spool",
-                    x: t,
-                    y: &spool,
-                }],
+                series: vec![Series::new("spool", t, &spool)],
             },
             Panel {
                 title: "Cylinder rod",
                 x_label: "time [s]",
                 y_label: "x [mm]",
-                series: vec![Series {
-                    label: "rod",
-                    x: t,
-                    y: &x,
-                }],
+                series: vec![Series::new("rod", t, &x)],
             },
             Panel {
                 title: "Cylinder pressure",
                 x_label: "time [s]",
                 y_label: "p [MPa]",
-                series: vec![Series {
-                    label: "chamber",
-                    x: t,
-                    y: &p,
-                }],
+                series: vec![Series::new("chamber", t, &p)],
             },
             Panel {
                 title: "Valve flows",
                 x_label: "time [s]",
                 y_label: "q [lpm]",
                 series: vec![
-                    Series {
-                        label: "P -> A",
-                        x: t,
-                        y: &q_pa,
-                    },
-                    Series {
-                        label: "A -> T",
-                        x: t,
-                        y: &q_at,
-                    },
+                    Series::new("P -> A", t, &q_pa),
+                    Series::new("A -> T", t, &q_at),
                 ],
             },
         ],

@@ -128,48 +128,24 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "x [mm]",
                 series: vec![
-                    Series {
-                        label: "reference",
-                        x: t,
-                        y: &reference,
-                    },
-                    Series {
-                        label: "rod",
-                        x: t,
-                        y: &x,
-                    },
+                    Series::new("reference", t, &reference),
+                    Series::new("rod", t, &x),
                 ],
             },
             Panel {
                 title: "Valve spool",
                 x_label: "time [s]",
                 y_label: "x [mm]",
-                series: vec![Series {
-                    label: "spool",
-                    x: t,
-                    y: &spool,
-                }],
+                series: vec![Series::new("spool", t, &spool)],
             },
             Panel {
                 title: "Pressures",
                 x_label: "time [s]",
                 y_label: "p [MPa]",
                 series: vec![
-                    Series {
-                        label: "pump",
-                        x: t,
-                        y: &p_pump,
-                    },
-                    Series {
-                        label: "chamber A",
-                        x: t,
-                        y: &p_a,
-                    },
-                    Series {
-                        label: "chamber B",
-                        x: t,
-                        y: &p_b,
-                    },
+                    Series::new("pump", t, &p_pump),
+                    Series::new("chamber A", t, &p_a),
+                    Series::new("chamber B", t, &p_b),
                 ],
             },
         ],

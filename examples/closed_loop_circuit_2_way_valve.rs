@@ -116,27 +116,15 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "x [mm]",
                 series: vec![
-                    Series {
-                        label: "reference",
-                        x: t,
-                        y: &reference,
-                    },
-                    Series {
-                        label: "rod",
-                        x: t,
-                        y: &x,
-                    },
+                    Series::new("reference", t, &reference),
+                    Series::new("rod", t, &x),
                 ],
             },
             Panel {
                 title: "Cap-side pressure",
                 x_label: "time [s]",
                 y_label: "p [MPa]",
-                series: vec![Series {
-                    label: "chamber A",
-                    x: t,
-                    y: &p_a,
-                }],
+                series: vec![Series::new("chamber A", t, &p_a)],
             },
         ],
     )?;

@@ -148,34 +148,15 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "x [mm]",
                 series: vec![
-                    Series {
-                        label: "reference",
-                        x: t,
-                        y: &reference,
-                    },
-                    Series {
-                        label: "rod",
-                        x: t,
-                        y: &x,
-                    },
+                    Series::new("reference", t, &reference),
+                    Series::new("rod", t, &x),
                 ],
             },
             Panel {
                 title: "Cylinder port pressures",
                 x_label: "time [s]",
                 y_label: "p [MPa]",
-                series: vec![
-                    Series {
-                        label: "A",
-                        x: t,
-                        y: &p_a,
-                    },
-                    Series {
-                        label: "B",
-                        x: t,
-                        y: &p_b,
-                    },
-                ],
+                series: vec![Series::new("A", t, &p_a), Series::new("B", t, &p_b)],
             },
         ],
     )?;

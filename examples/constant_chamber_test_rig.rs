@@ -125,17 +125,9 @@ fn main() -> Result<(), Box<dyn Error>> {
     }
     std::fs::create_dir_all("out")?;
     std::fs::write("out/constant_chamber_test_rig.csv", csv)?;
-    let mut curves = vec![Series {
-        label: "analytic (rigid, no air)",
-        x: &time,
-        y: &exact,
-    }];
+    let mut curves = vec![Series::new("analytic (rigid, no air)", &time, &exact)];
     for ((label, _), s) in runs.iter().zip(&series) {
-        curves.push(Series {
-            label,
-            x: &time,
-            y: s,
-        });
+        curves.push(Series::new(label, &time, s));
     }
     plot(
         Path::new("out/constant_chamber_test_rig.png"),

@@ -119,16 +119,8 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "x [mm]",
                 series: vec![
-                    Series {
-                        label: "rod (absolute)",
-                        x: t,
-                        y: &rod,
-                    },
-                    Series {
-                        label: "case (clamping deflection)",
-                        x: t,
-                        y: &case,
-                    },
+                    Series::new("rod (absolute)", t, &rod),
+                    Series::new("case (clamping deflection)", t, &case),
                 ],
             },
             Panel {
@@ -136,16 +128,8 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "p [MPa]",
                 series: vec![
-                    Series {
-                        label: "A (cap)",
-                        x: t,
-                        y: &p_a,
-                    },
-                    Series {
-                        label: "B (rod side)",
-                        x: t,
-                        y: &p_b,
-                    },
+                    Series::new("A (cap)", t, &p_a),
+                    Series::new("B (rod side)", t, &p_b),
                 ],
             },
         ],

@@ -98,27 +98,15 @@ fn main() -> Result<(), Box<dyn Error>> {
                 title: "Line pressure",
                 x_label: "time [s]",
                 y_label: "p [MPa]",
-                series: vec![Series {
-                    label: "line",
-                    x: t,
-                    y: &p,
-                }],
+                series: vec![Series::new("line", t, &p)],
             },
             Panel {
                 title: "Flow rates",
                 x_label: "time [s]",
                 y_label: "q [lpm]",
                 series: vec![
-                    Series {
-                        label: "line (source)",
-                        x: t,
-                        y: &q_line,
-                    },
-                    Series {
-                        label: "flow control valve",
-                        x: t,
-                        y: &q_valve,
-                    },
+                    Series::new("line (source)", t, &q_line),
+                    Series::new("flow control valve", t, &q_valve),
                 ],
             },
         ],

@@ -139,38 +139,22 @@ fn main() -> Result<(), Box<dyn Error>> {
                 title: "Flapper",
                 x_label: "time [s]",
                 y_label: "x [mm]",
-                series: vec![Series {
-                    label: "flapper",
-                    x: t,
-                    y: &flapper,
-                }],
+                series: vec![Series::new("flapper", t, &flapper)],
             },
             Panel {
                 title: "Control pressures",
                 x_label: "time [s]",
                 y_label: "p [MPa]",
                 series: vec![
-                    Series {
-                        label: "chamber 1",
-                        x: t,
-                        y: &p1,
-                    },
-                    Series {
-                        label: "chamber 2",
-                        x: t,
-                        y: &p2,
-                    },
+                    Series::new("chamber 1", t, &p1),
+                    Series::new("chamber 2", t, &p2),
                 ],
             },
             Panel {
                 title: "Spool",
                 x_label: "time [s]",
                 y_label: "x [mm]",
-                series: vec![Series {
-                    label: "spool",
-                    x: t,
-                    y: &x,
-                }],
+                series: vec![Series::new("spool", t, &x)],
             },
         ],
     )?;

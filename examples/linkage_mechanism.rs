@@ -106,32 +106,16 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "v [m/s]",
                 series: vec![
-                    Series {
-                        label: "input 1",
-                        x: t,
-                        y: &v1,
-                    },
-                    Series {
-                        label: "input 2",
-                        x: t,
-                        y: &v2,
-                    },
-                    Series {
-                        label: "output (L_4.C)",
-                        x: t,
-                        y: &v,
-                    },
+                    Series::new("input 1", t, &v1),
+                    Series::new("input 2", t, &v2),
+                    Series::new("output (L_4.C)", t, &v),
                 ],
             },
             Panel {
                 title: "Output position",
                 x_label: "time [s]",
                 y_label: "x [mm]",
-                series: vec![Series {
-                    label: "L_4.C",
-                    x: t,
-                    y: &x,
-                }],
+                series: vec![Series::new("L_4.C", t, &x)],
             },
         ],
     )?;

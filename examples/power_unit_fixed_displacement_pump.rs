@@ -116,43 +116,23 @@ fn main() -> Result<(), Box<dyn Error>> {
                 title: "Pump pressure",
                 x_label: "time [s]",
                 y_label: "p [MPa]",
-                series: vec![Series {
-                    label: "pump outlet",
-                    x: t,
-                    y: &p,
-                }],
+                series: vec![Series::new("pump outlet", t, &p)],
             },
             Panel {
                 title: "Flow rates",
                 x_label: "time [s]",
                 y_label: "q [lpm]",
                 series: vec![
-                    Series {
-                        label: "pump delivery",
-                        x: t,
-                        y: &q_pump,
-                    },
-                    Series {
-                        label: "relief valve",
-                        x: t,
-                        y: &q_relief,
-                    },
-                    Series {
-                        label: "consumer (orifice)",
-                        x: t,
-                        y: &q_consumer,
-                    },
+                    Series::new("pump delivery", t, &q_pump),
+                    Series::new("relief valve", t, &q_relief),
+                    Series::new("consumer (orifice)", t, &q_consumer),
                 ],
             },
             Panel {
                 title: "Pump shaft speed",
                 x_label: "time [s]",
                 y_label: "n [rpm]",
-                series: vec![Series {
-                    label: "pump shaft",
-                    x: t,
-                    y: &w,
-                }],
+                series: vec![Series::new("pump shaft", t, &w)],
             },
         ],
     )?;

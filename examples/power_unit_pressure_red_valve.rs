@@ -78,27 +78,15 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "p [MPa]",
                 series: vec![
-                    Series {
-                        label: "power unit (upstream)",
-                        x: t,
-                        y: &p_up,
-                    },
-                    Series {
-                        label: "reduced branch",
-                        x: t,
-                        y: &p_down,
-                    },
+                    Series::new("power unit (upstream)", t, &p_up),
+                    Series::new("reduced branch", t, &p_down),
                 ],
             },
             Panel {
                 title: "Consumer flow",
                 x_label: "time [s]",
                 y_label: "q [lpm]",
-                series: vec![Series {
-                    label: "consumer",
-                    x: t,
-                    y: &q,
-                }],
+                series: vec![Series::new("consumer", t, &q)],
             },
         ],
     )?;

@@ -92,16 +92,8 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "w [rad/s]",
                 series: vec![
-                    Series {
-                        label: "source",
-                        x: t,
-                        y: &w_drive,
-                    },
-                    Series {
-                        label: "load",
-                        x: t,
-                        y: &w_load,
-                    },
+                    Series::new("source", t, &w_drive),
+                    Series::new("load", t, &w_load),
                 ],
             },
             Panel {
@@ -109,16 +101,8 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "T [N*m]",
                 series: vec![
-                    Series {
-                        label: "friction",
-                        x: t,
-                        y: &t_friction,
-                    },
-                    Series {
-                        label: "spring",
-                        x: t,
-                        y: &t_spring,
-                    },
+                    Series::new("friction", t, &t_friction),
+                    Series::new("spring", t, &t_spring),
                 ],
             },
         ],

@@ -60,16 +60,8 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "signal [1]",
                 series: vec![
-                    Series {
-                        label: "sine",
-                        x: &r.time,
-                        y: &s,
-                    },
-                    Series {
-                        label: "gain output",
-                        x: &r.time,
-                        y: &gs,
-                    },
+                    Series::new("sine", &r.time, &s),
+                    Series::new("gain output", &r.time, &gs),
                 ],
             },
             Panel {
@@ -77,16 +69,8 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "signal [1]",
                 series: vec![
-                    Series {
-                        label: "pulse",
-                        x: &r.time,
-                        y: &p,
-                    },
-                    Series {
-                        label: "gain output",
-                        x: &r.time,
-                        y: &gp,
-                    },
+                    Series::new("pulse", &r.time, &p),
+                    Series::new("gain output", &r.time, &gp),
                 ],
             },
         ],

@@ -95,21 +95,13 @@ fn main() -> Result<(), Box<dyn Error>> {
                 title: "Load position",
                 x_label: "time [s]",
                 y_label: "x [mm]",
-                series: vec![Series {
-                    label: "load",
-                    x: t,
-                    y: &x,
-                }],
+                series: vec![Series::new("load", t, &x)],
             },
             Panel {
                 title: "Shaft speed",
                 x_label: "time [s]",
                 y_label: "w [rad/s]",
-                series: vec![Series {
-                    label: "shaft",
-                    x: t,
-                    y: &w,
-                }],
+                series: vec![Series::new("shaft", t, &w)],
             },
         ],
     )?;

@@ -90,16 +90,8 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "u [V]",
                 series: vec![
-                    Series {
-                        label: "input A",
-                        x: t,
-                        y: &ua,
-                    },
-                    Series {
-                        label: "input B",
-                        x: t,
-                        y: &ub,
-                    },
+                    Series::new("input A", t, &ua),
+                    Series::new("input B", t, &ub),
                 ],
             },
             Panel {
@@ -109,11 +101,7 @@ fn main() -> Result<(), Box<dyn Error>> {
                 series: ACTUATORS
                     .iter()
                     .zip(&xs)
-                    .map(|((name, ..), x)| Series {
-                        label: name,
-                        x: t,
-                        y: x,
-                    })
+                    .map(|((name, ..), x)| Series::new(name, t, x))
                     .collect(),
             },
         ],

@@ -78,27 +78,15 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "x [mm]",
                 series: vec![
-                    Series {
-                        label: "x1 (driven mass)",
-                        x: &r.time,
-                        y: &x1,
-                    },
-                    Series {
-                        label: "x2 (second mass)",
-                        x: &r.time,
-                        y: &x2,
-                    },
+                    Series::new("x1 (driven mass)", &r.time, &x1),
+                    Series::new("x2 (second mass)", &r.time, &x2),
                 ],
             },
             Panel {
                 title: "Hysteresis: x2 against x1",
                 x_label: "x1 [mm]",
                 y_label: "x2 [mm]",
-                series: vec![Series {
-                    label: "x2(x1)",
-                    x: &x1,
-                    y: &x2,
-                }],
+                series: vec![Series::new("x2(x1)", &x1, &x2)],
             },
         ],
     )?;

@@ -70,27 +70,15 @@ fn main() -> Result<(), Box<dyn Error>> {
                 title: "Command",
                 x_label: "time [s]",
                 y_label: "u [V]",
-                series: vec![Series {
-                    label: "pulse",
-                    x: t,
-                    y: &command,
-                }],
+                series: vec![Series::new("pulse", t, &command)],
             },
             Panel {
                 title: "Push-pin displacements",
                 x_label: "time [s]",
                 y_label: "x [mm]",
                 series: vec![
-                    Series {
-                        label: "started retracted",
-                        x: t,
-                        y: &first,
-                    },
-                    Series {
-                        label: "started extended",
-                        x: t,
-                        y: &second,
-                    },
+                    Series::new("started retracted", t, &first),
+                    Series::new("started extended", t, &second),
                 ],
             },
         ],

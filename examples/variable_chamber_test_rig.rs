@@ -145,27 +145,15 @@ fn main() -> Result<(), Box<dyn Error>> {
                 x_label: "time [s]",
                 y_label: "p [MPa]",
                 series: vec![
-                    Series {
-                        label: "growing chamber (top)",
-                        x: &r.time,
-                        y: &top,
-                    },
-                    Series {
-                        label: "shrinking chamber (bottom)",
-                        x: &r.time,
-                        y: &bottom,
-                    },
+                    Series::new("growing chamber (top)", &r.time, &top),
+                    Series::new("shrinking chamber (bottom)", &r.time, &bottom),
                 ],
             },
             Panel {
                 title: "Piston displacement",
                 x_label: "time [s]",
                 y_label: "x [mm]",
-                series: vec![Series {
-                    label: "x",
-                    x: &r.time,
-                    y: &x,
-                }],
+                series: vec![Series::new("x", &r.time, &x)],
             },
         ],
     )?;

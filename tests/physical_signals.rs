@@ -262,11 +262,7 @@ fn results_write_csv_with_units_and_plots_as_png_and_svg() {
                 title: "gain",
                 x_label: "time [s]",
                 y_label: "y [1]",
-                series: vec![hydro::core::plot::Series {
-                    label: "y",
-                    x: &r.time,
-                    y: &y,
-                }],
+                series: vec![hydro::core::plot::Series::new("y", &r.time, &y)],
             }],
         )
         .unwrap();

@@ -26,6 +26,13 @@ pub struct Series<'a> {
     pub y: &'a [f64],
 }
 
+impl<'a> Series<'a> {
+    /// A curve `label` through the points (x, y).
+    pub fn new(label: &'a str, x: &'a [f64], y: &'a [f64]) -> Self {
+        Series { label, x, y }
+    }
+}
+
 /// A plot panel.
 pub struct Panel<'a> {
     /// Title.
