@@ -355,6 +355,30 @@ impl Network {
     /// differential ones (the unknowns of a consistent initialisation). An
     /// ideal velocity source driving a mass is such a circuit.
     pub fn high_index(&self) -> bool {
+        !self.index_deficient_unknowns().is_empty()
+    }
+
+    /// For a circuit of index two or more, a diagnostic naming the unknowns
+    /// that a maximum matching leaves without an equation: states that
+    /// constraints fix (an ideal source imposing a chamber's pressure or a
+    /// mass's velocity). None for an index-1 circuit.
+    pub fn index_diagnostic(&self) -> Option<String> {
+        let left = self.index_deficient_unknowns();
+        if left.is_empty() {
+            return None;
+        }
+        let names: Vec<&str> = left.iter().map(|&u| self.names[u].as_str()).collect();
+        Some(format!(
+            "the circuit is of index two or more: {} cannot be solved for at initialisation, \
+             being fixed by constraints (an ideal source imposing a state); hydro does not \
+             reduce the index yet: put a compliance or a resistance between the source and the state",
+            names.join(", ")
+        ))
+    }
+
+    /// Unknowns left unmatched when the equations are matched to the
+    /// algebraic unknowns and the derivatives of the differential ones.
+    fn index_deficient_unknowns(&self) -> Vec<usize> {
         let d = DaeSystem::differential(self);
         let n = self.names.len();
         let mut adj = vec![Vec::new(); self.n_eq];
@@ -368,14 +392,11 @@ impl Network {
             }
         }
         let mut match_col = vec![usize::MAX; n];
-        let mut matched = 0;
         for r in 0..self.n_eq {
             let mut seen = vec![false; n];
-            if augment(r, &adj, &mut match_col, &mut seen) {
-                matched += 1;
-            }
+            augment(r, &adj, &mut match_col, &mut seen);
         }
-        matched < n
+        (0..n).filter(|&c| match_col[c] == usize::MAX).collect()
     }
 
     /// Maximum matching of equations to unknowns on the structure of dF/dy + dF/dy'.

@@ -95,6 +95,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         reason,
         partial: Box::new(results),
     };
+    let index_note = net.index_diagnostic();
     let mut net = net;
     net.set_modes(opts.t0, &y0, &yp0);
     let mut ida = match Ida::new(net, opts.t0, &y0, &yp0, solver_opts) {
@@ -111,7 +112,11 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         InitMode::Derivatives
     };
     if let Err(e) = initialize(&mut ida, mode, opts.t0 + first_out) {
-        return Err(fail(results, opts.t0, e.to_string()));
+        let reason = match &index_note {
+            Some(note) => format!("{e}; {note}"),
+            None => e.to_string(),
+        };
+        return Err(fail(results, opts.t0, reason));
     }
     let mut y = vec![0.0; n];
     let mut yp = vec![0.0; n];
