@@ -2,6 +2,8 @@
 //! parameters, structural errors, and every block's Jacobian against finite
 //! differences of its residual, in every mode.
 
+mod common;
+
 use hydro::core::component::{Block, Eval};
 use hydro::core::fluid::FluidProps;
 use hydro::core::network::BuildError;
@@ -184,14 +186,7 @@ fn orifice_circuit(dp: f64) -> f64 {
     c.connect(o.B, g.A);
     c.connect(src.T, g.A);
     c.connect(f.A, o.A);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 1e-3,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 1e-3);
     *r.get("orifice.q").unwrap().last().unwrap()
 }
 

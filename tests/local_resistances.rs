@@ -1,6 +1,8 @@
 //! Local hydraulic resistances in circuits: q = √(2A²·p/(K·ρ)) for the loss
 //! coefficient each block's formula gives, evaluated by hand.
 
+mod common;
+
 use hydro::prelude::*;
 
 fn flow_through<A: hydro::core::network::Addable>(
@@ -26,14 +28,7 @@ fn flow_through<A: hydro::core::network::Addable>(
     c.connect(src.P, a);
     c.connect(bb, tank.A);
     c.connect(fluid.A, src.P);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 1e-3,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 1e-3);
     *r.get(flow).unwrap().last().unwrap()
 }
 
@@ -117,14 +112,7 @@ fn pipe_bend_adds_the_arc_friction_in_series() {
     c.connect(src.P, bend.A);
     c.connect(bend.B, tank.A);
     c.connect(fluid.A, bend.A);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 1e-3,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 1e-3);
     let last = |n: &str| *r.get(n).unwrap().last().unwrap();
     let a = std::f64::consts::PI * 0.01f64.powi(2) / 4.0;
     let k = 0.029 * 14.0 * (90.0 * (0.0142 - 3.703e-5 * 90.0));

@@ -1,5 +1,7 @@
 //! Mechanisms and rotational blocks in circuits, against hand-derived answers.
 
+mod common;
+
 use hydro::prelude::*;
 
 #[test]
@@ -18,14 +20,7 @@ fn gear_box_scales_speed_and_torque() {
     c.connect(sensor.C, gear.S);
     c.connect(gear.O, damper.R);
     c.connect(damper.C, frame.R);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.1,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 0.1);
     let last = |n: &str| *r.get(n).unwrap().last().unwrap();
     assert!((last("gear.O.w") - 2.0).abs() < 1e-9, "output speed ω_S/N");
     // load torque D·ω_O = 0.4 N·m at the output is 0.4/N = 0.08 N·m at the input
@@ -55,14 +50,7 @@ fn wheel_and_lever_transmit_power_without_loss() {
     c.connect(lever.B, frame.R);
     c.connect(lever.C, d.R);
     c.connect(d.C, frame.R);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.1,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 0.1);
     let last = |n: &str| *r.get(n).unwrap().last().unwrap();
     // v_A = r·ω = 0.2 m/s; v_C = K_AC·v_A with K_AC = 0.3/0.4
     assert!((last("wheel.P.v") - 0.2).abs() < 1e-12);

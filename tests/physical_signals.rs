@@ -1,5 +1,7 @@
 //! Physical-signal blocks against their definitions, evaluated by hand.
 
+mod common;
+
 use hydro::core::results::Results;
 use hydro::prelude::*;
 
@@ -155,14 +157,7 @@ fn ps_arithmetic_blocks_combine_two_inputs() {
     c.connect_signal(b.Y, mul.I2);
     c.connect_signal(a.Y, div.I1);
     c.connect_signal(b.Y, div.I2);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.1,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 0.1);
     let last = |n: &str| *r.get(n).unwrap().last().unwrap();
     assert_eq!(
         (last("add.O"), last("sub.O"), last("mul.O"), last("div.O")),
@@ -287,14 +282,7 @@ fn simulink_ps_converters_convert_units_both_ways() {
     c.connect_signal(s.Y, to_ps.I);
     c.connect_signal(to_ps.O, back.I);
     c.connect_signal(temp.Y, kelvin.I);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.1,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 0.1);
     let last = |n: &str| *r.get(n).unwrap().last().unwrap();
     assert!((last("to_ps.O") - 2.0 * std::f64::consts::PI).abs() < 1e-12);
     assert!((last("back.O") - 1.0).abs() < 1e-12);

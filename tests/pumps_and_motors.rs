@@ -2,6 +2,8 @@
 //! by hand: at ν = ν_nom, ω = ω_nom and p = p_nom the leakage is exactly
 //! (1 − η_V) of the displacement flow.
 
+mod common;
+
 use hydro::core::results::Results;
 use hydro::prelude::*;
 
@@ -34,14 +36,7 @@ fn run<C: hydro::core::component::Component>(
     c.connect(fluid.A, src.P);
     c.connect(drive.C, frame.R);
     wire(&mut c, &m, tank.A, src.P, drive.R);
-    simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.01,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap()
+    common::run(c, 0.01)
 }
 
 fn last(r: &Results, n: &str) -> f64 {
@@ -111,14 +106,7 @@ fn variable_pump_scales_with_its_control_and_compensator_cuts_off() {
         c.connect(p, src.P);
         c.connect(s, drive.R);
     }
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.01,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 0.01);
     // half stroke: D = D_max/2; leakage sized with D_max (errata) at p = 1.03e7
     let k_leak = 5e-6 * 188.0 * 0.15 / 1e7;
     assert!((last(&r, "pump.q") - (2.5e-6 * 188.0 - k_leak * 1.03e7)).abs() < 1e-12);

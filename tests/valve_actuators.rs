@@ -2,6 +2,8 @@
 //! interruption rule, the 3-position composite and the servo actuator's
 //! first-order-plus-integrator response, against hand-derived values.
 
+mod common;
+
 use hydro::core::results::Results;
 use hydro::prelude::*;
 
@@ -130,14 +132,7 @@ fn three_position_actuator_adds_its_halves() {
     );
     c.connect_signal(a.Y, act.A);
     c.connect_signal(b.Y, act.B);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.01,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 0.01);
     assert!((r.get("act.O").unwrap()[0] + 0.01).abs() < 1e-12);
 }
 

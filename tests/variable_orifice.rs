@@ -1,6 +1,8 @@
 //! Variable Orifice in all three parameterisations, against the manual's
 //! equations (with the errata's saturation and floor) evaluated by hand.
 
+mod common;
+
 use hydro::prelude::*;
 
 fn flow(orifice: VariableOrifice, x: f64, dp: f64) -> f64 {
@@ -17,14 +19,7 @@ fn flow(orifice: VariableOrifice, x: f64, dp: f64) -> f64 {
     c.connect(o.B, g.A);
     c.connect(src.T, g.A);
     c.connect(f.A, o.A);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 1e-3,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = common::run(c, 1e-3);
     *r.get("orifice.q").unwrap().last().unwrap()
 }
 

@@ -1,8 +1,20 @@
 //! Helpers shared by the demo tests.
 
 use hydro::core::results::Results;
+use hydro::prelude::*;
+
+/// Builds `c` and simulates it from 0 to `t1` with the default options.
+#[allow(dead_code)] // each test crate uses some of the helpers
+pub fn run(c: Circuit, t1: f64) -> Results {
+    let opts = SimOptions {
+        t1,
+        ..SimOptions::default()
+    };
+    simulate(c.build().unwrap(), &opts).unwrap()
+}
 
 /// The value of `name` at the output time `t` (which must be one).
+#[allow(dead_code)]
 pub fn at(r: &Results, name: &str, t: f64) -> f64 {
     let k = r
         .time
