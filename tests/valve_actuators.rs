@@ -167,3 +167,25 @@ fn servo_actuator_rate_is_limited_by_the_saturation() {
     // it settles on the command
     assert!((r.get("act.O").unwrap().last().unwrap() - 1.0).abs() < 1e-3);
 }
+
+#[test]
+fn a_command_rising_within_a_nanosecond_is_followed() {
+    // a time table with a near-vertical segment: after the restart at its
+    // first breakpoint y' is 2.4e10, and the first step must still advance t
+    use hydro::core::table::{Curve, Extrapolation, Method};
+    let eps = 1e-9;
+    let curve = Curve::new(
+        &[0.0, 1.0, 1.0 + eps],
+        &[0.0, 0.0, 24.0],
+        Method::Linear,
+        Extrapolation::FromLastPoint,
+    )
+    .unwrap();
+    let mut c = Circuit::new();
+    let a = c.add("a", Source::new(Signal::Table(curve)));
+    let act = c.add("act", TwoPositionValveActuator::default());
+    c.connect_signal(a.Y, act.I);
+    let r = common::run(c, 1.5);
+    let x = r.get("act.O").unwrap();
+    assert!((x[x.len() - 1] - 0.01).abs() < 1e-12, "extended");
+}

@@ -253,6 +253,9 @@ impl<S: DaeSystem> Ida<S> {
         if ypnorm > 0.5 / h {
             h = 0.5 / ypnorm;
         }
+        // a step below the resolution of t would not advance it (a source
+        // ramping by 24 in 1e-9 s gives y' = 2.4e10 after a restart there)
+        h = h.max(100.0 * U * self.tn.abs());
         h = h.min(self.opts.hmax);
         if let Some(ts) = tstop {
             let left = (ts - self.tn) * (1.0 - 4.0 * U);
