@@ -20,11 +20,11 @@ use crate::fluid::FluidProps;
 /// Physical domains of conserving ports.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Domain {
-    /// Across p [Pa], through q [m^3/s].
+    /// Across p \[Pa\], through q \[m^3/s\].
     Hydraulic,
-    /// Across v [m/s], through f [N].
+    /// Across v \[m/s\], through f \[N\].
     Translational,
-    /// Across w [rad/s], through t [N*m].
+    /// Across w \[rad/s\], through t \[N*m\].
     Rotational,
 }
 

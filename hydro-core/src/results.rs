@@ -8,7 +8,7 @@ use crate::network::Network;
 /// Time series of every unknown, and every port's across variable by alias.
 #[derive(Clone, Debug, Default)]
 pub struct Results {
-    /// Output times [s].
+    /// Output times \[s\].
     pub time: Vec<f64>,
     names: Vec<String>,
     units: Vec<String>,
@@ -90,7 +90,7 @@ impl Results {
         })
     }
 
-    /// CSV of the chosen signals (time first), header `name [unit]`.
+    /// CSV of the chosen signals (time first), header `name \[unit\]`.
     pub fn to_csv(&self, signals: &[&str]) -> Result<String, String> {
         let cols: Vec<Vec<f64>> = signals
             .iter()

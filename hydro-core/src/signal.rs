@@ -20,7 +20,7 @@ pub enum Signal {
     Constant(f64),
     /// `before` until `time`, then `after`.
     Step {
-        /// Step time [s].
+        /// Step time \[s\].
         time: f64,
         /// Initial value.
         before: f64,
@@ -31,7 +31,7 @@ pub enum Signal {
     Ramp {
         /// Slope.
         slope: f64,
-        /// Start time [s].
+        /// Start time \[s\].
         start: f64,
         /// Initial output.
         offset: f64,
@@ -40,9 +40,9 @@ pub enum Signal {
     Sine {
         /// Amplitude.
         amplitude: f64,
-        /// Frequency [Hz].
+        /// Frequency \[Hz\].
         frequency: f64,
-        /// Phase [rad].
+        /// Phase \[rad\].
         phase: f64,
         /// Bias.
         bias: f64,
@@ -51,17 +51,17 @@ pub enum Signal {
     Pulse {
         /// Amplitude.
         amplitude: f64,
-        /// Period [s].
+        /// Period \[s\].
         period: f64,
         /// Pulse width [% of period].
         width: f64,
-        /// Phase delay [s].
+        /// Phase delay \[s\].
         delay: f64,
     },
     /// Simulink's Repeating Sequence: (time, value) pairs, linear in between,
     /// repeated with the period of the last time (times start at 0, increasing).
     Repeating {
-        /// Breakpoint times [s].
+        /// Breakpoint times \[s\].
         times: Vec<f64>,
         /// Values at the breakpoints.
         values: Vec<f64>,

@@ -267,7 +267,7 @@ impl Table {
         )?))
     }
 
-    /// A 2D table: `z[i][j]` is the value at (x[i], y[j]).
+    /// A 2D table: `z[i][j]` is the value at (x\[i\], y\[j\]).
     pub fn new2(
         x: &[f64],
         y: &[f64],

@@ -1,5 +1,5 @@
 //! Fluid properties handed to every block of a hydraulic loop: the 18
-//! predefined fluids ([`stock`]), and the mixture bulk modulus with
+//! predefined fluids (`stock`), and the mixture bulk modulus with
 //! entrained gas ([`mixture_bulk_modulus`]).
 
 mod stock;
@@ -36,19 +36,19 @@ pub fn mixture_bulk_modulus(e_l: f64, alpha: f64, p: f64, n: f64) -> (f64, f64) 
     (num / den, (dnum * den - num * dden) / (den * den))
 }
 
-/// Atmospheric pressure used by the gas-mixture bulk modulus [Pa].
+/// Atmospheric pressure used by the gas-mixture bulk modulus \[Pa\].
 pub const P_ATM: f64 = 101_325.0;
 
 /// Properties of the working fluid of one hydraulic loop (SI units).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FluidProps {
-    /// Density [kg/m^3].
+    /// Density \[kg/m^3\].
     pub rho: f64,
-    /// Kinematic viscosity [m^2/s].
+    /// Kinematic viscosity \[m^2/s\].
     pub nu: f64,
-    /// Bulk modulus of the pure liquid [Pa].
+    /// Bulk modulus of the pure liquid \[Pa\].
     pub beta: f64,
-    /// Relative amount of entrained (nondissolved) gas, at atmospheric pressure [1].
+    /// Relative amount of entrained (nondissolved) gas, at atmospheric pressure \[1\].
     pub alpha: f64,
 }
 

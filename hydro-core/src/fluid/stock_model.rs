@@ -1,8 +1,8 @@
 //! Property correlations of the predefined fluids (temperature in °C).
 //!
 //! ```text
-//! Walther (oils, synthetics):  ν = 10^(10^(a − b·log10(T + 273.15))) − c  [cSt]
-//!                              K = (K_ref − k_a·ln ν)·10^(k_b·(T_ref − T))   [bar]
+//! Walther (oils, synthetics):  ν = 10^(10^(a − b·log10(T + 273.15))) − c  \[cSt\]
+//!                              K = (K_ref − k_a·ln ν)·10^(k_b·(T_ref − T))   \[bar\]
 //!                              ρ = ρ_ref + ρ_a·(T − T_ref)
 //! Vogel (fuels):               ν = a·exp(b/(T + 273.15 − c))
 //!                              K = (K_ref + k_a·ln ν)·10^(k_b·(T_ref − T)),  ρ = ρ_ref − ρ_a·(T − T_ref)
@@ -24,45 +24,45 @@ pub enum Correlation {
         visc_a: f64,
         /// Viscosity coefficient b.
         visc_b: f64,
-        /// Viscosity offset c [cSt].
+        /// Viscosity offset c \[cSt\].
         visc_c: f64,
-        /// Bulk modulus at the reference temperature [bar].
+        /// Bulk modulus at the reference temperature \[bar\].
         bulk_ref: f64,
-        /// Bulk modulus viscosity coefficient [bar].
+        /// Bulk modulus viscosity coefficient \[bar\].
         bulk_a: f64,
         /// Bulk modulus temperature exponent [1/K].
         bulk_b: f64,
-        /// Density slope [kg/m^3/K].
+        /// Density slope \[kg/m^3/K\].
         density_a: f64,
     },
     /// Fuels.
     VogelFuel {
-        /// Viscosity factor [cSt].
+        /// Viscosity factor \[cSt\].
         visc_a: f64,
-        /// Viscosity temperature b [K].
+        /// Viscosity temperature b \[K\].
         visc_b: f64,
-        /// Viscosity temperature c [K].
+        /// Viscosity temperature c \[K\].
         visc_c: f64,
-        /// Bulk modulus at the reference temperature [bar].
+        /// Bulk modulus at the reference temperature \[bar\].
         bulk_ref: f64,
-        /// Bulk modulus viscosity coefficient [bar].
+        /// Bulk modulus viscosity coefficient \[bar\].
         bulk_a: f64,
         /// Bulk modulus temperature exponent [1/K].
         bulk_b: f64,
-        /// Density slope [kg/m^3/K].
+        /// Density slope \[kg/m^3/K\].
         density_a: f64,
     },
     /// Water-glycol.
     VogelWater {
-        /// Viscosity factor [cSt].
+        /// Viscosity factor \[cSt\].
         visc_a: f64,
-        /// Viscosity temperature b [K].
+        /// Viscosity temperature b \[K\].
         visc_b: f64,
-        /// Viscosity temperature c [K].
+        /// Viscosity temperature c \[K\].
         visc_c: f64,
         /// Bulk modulus polynomial in ΔT [bar, bar/K, bar/K², bar/K³].
         bulk: [f64; 4],
-        /// Density slope [kg/m^3/K].
+        /// Density slope \[kg/m^3/K\].
         density_a: f64,
         /// Density curvature [kg/m^3/K²].
         density_b: f64,
@@ -76,7 +76,7 @@ pub struct StockFluid {
     pub name: &'static str,
     /// Reference temperature [°C].
     pub temp_ref: f64,
-    /// Density at the reference temperature [kg/m^3].
+    /// Density at the reference temperature \[kg/m^3\].
     pub density_ref: f64,
     /// Pour point [°C] (exclusive lower bound of validity).
     pub pour_point: f64,

@@ -15,21 +15,21 @@ use super::Network;
 /// Options of a simulation run.
 #[derive(Clone, Debug)]
 pub struct SimOptions {
-    /// Start time [s].
+    /// Start time \[s\].
     pub t0: f64,
-    /// Stop time [s].
+    /// Stop time \[s\].
     pub t1: f64,
     /// Relative tolerance.
     pub rtol: f64,
     /// Absolute tolerance.
     pub atol: f64,
-    /// Largest step [s].
+    /// Largest step \[s\].
     pub max_step: f64,
-    /// Output interval [s]; `None` records every step.
+    /// Output interval \[s\]; `None` records every step.
     pub output_step: Option<f64>,
     /// Most events allowed within one `chatter_window` before the run is stopped as chattering.
     pub chatter_events: usize,
-    /// Window for chattering detection [s].
+    /// Window for chattering detection \[s\].
     pub chatter_window: f64,
 }
 

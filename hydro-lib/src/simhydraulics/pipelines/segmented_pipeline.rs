@@ -25,15 +25,15 @@ use crate::foundation::hydraulic::elements::{ConstantVolumeChamber, FluidInertia
 /// Segmented Pipeline: friction, inertia and compressibility in N segments.
 #[derive(Clone, Debug)]
 pub struct SegmentedPipeline {
-    /// Pipe internal diameter [m].
+    /// Pipe internal diameter \[m\].
     pub diameter: f64,
-    /// Pipe length [m].
+    /// Pipe length \[m\].
     pub length: f64,
     /// Number of segments N.
     pub segments: i64,
-    /// Aggregate equivalent length of local resistances [m].
+    /// Aggregate equivalent length of local resistances \[m\].
     pub length_eq: f64,
-    /// Internal surface roughness height [m].
+    /// Internal surface roughness height \[m\].
     pub roughness: f64,
     /// Laminar flow upper margin.
     pub re_l: f64,
@@ -41,9 +41,9 @@ pub struct SegmentedPipeline {
     pub re_t: f64,
     /// Pipe wall type: "Rigid" or "Compliant".
     pub wall: String,
-    /// Static pressure-diameter coefficient [m/Pa].
+    /// Static pressure-diameter coefficient \[m/Pa\].
     pub kp: f64,
-    /// Viscoelastic process time constant [s].
+    /// Viscoelastic process time constant \[s\].
     pub tau: f64,
     /// Specific heat ratio.
     pub n: f64,
@@ -84,7 +84,7 @@ impl SegmentedPipeline {
         self
     }
 
-    /// Sets the pipe length [m].
+    /// Sets the pipe length \[m\].
     pub fn length(mut self, l: f64) -> Self {
         self.length = l;
         self
