@@ -337,28 +337,37 @@ pub struct PassPorts {
     pub O: Output,
 }
 
+/// The input `I` of a one-in, one-out signal block (a [`Pass`], a unit converter).
+pub const SISO_INPUTS: &[SignalInfo] = &[SignalInfo {
+    name: "I",
+    unit: "1",
+    var: 0,
+    doc: "Input.",
+}];
+
+/// The output `O` of a one-in, one-out signal block: its only variable.
+pub const SISO_OUTPUTS: &[SignalInfo] = &[SignalInfo {
+    name: "O",
+    unit: "1",
+    var: 0,
+    doc: "Output.",
+}];
+
+/// The variable behind [`SISO_OUTPUTS`].
+pub const SISO_VARIABLES: &[VarInfo] = &[VarInfo {
+    name: "O",
+    unit: "1",
+    priority: Priority::Low,
+    doc: "Output.",
+}];
+
 static PASS_INFO: ComponentInfo = ComponentInfo {
     name: "Pass",
     doc: "Signal pass-through: O = I.",
     nodes: &[],
-    inputs: &[SignalInfo {
-        name: "I",
-        unit: "1",
-        var: 0,
-        doc: "Input.",
-    }],
-    outputs: &[SignalInfo {
-        name: "O",
-        unit: "1",
-        var: 0,
-        doc: "Output.",
-    }],
-    variables: &[VarInfo {
-        name: "O",
-        unit: "1",
-        priority: Priority::Low,
-        doc: "Output.",
-    }],
+    inputs: SISO_INPUTS,
+    outputs: SISO_OUTPUTS,
+    variables: SISO_VARIABLES,
     branches: &[],
     parameters: &[],
     relations: &[],
@@ -389,12 +398,19 @@ impl Block for Pass {
     fn zero_crossings(&self, _e: &Eval, _g: &mut [f64]) {}
 }
 
-impl Component for Pass {
-    type Ports = PassPorts;
-    fn ports(block: BlockId) -> PassPorts {
+impl PassPorts {
+    /// The handles of the one-in, one-out signal block `block`.
+    pub fn of(block: BlockId) -> PassPorts {
         PassPorts {
             I: crate::component::Input { block, index: 0 },
             O: Output { block, var: 0 },
         }
+    }
+}
+
+impl Component for Pass {
+    type Ports = PassPorts;
+    fn ports(block: BlockId) -> PassPorts {
+        PassPorts::of(block)
     }
 }

@@ -82,25 +82,12 @@ impl<S: DaeSystem> Ida<S> {
             .zip(&ghi)
             .any(|(l, h)| changed(*l, *h));
         if !any {
-            // a function that sat at zero (a command at a table breakpoint, a
-            // stop at its bound) and left it to the side its mode does not
-            // hold: an event where it left, the start of the step
-            let left: Vec<i32> = (0..ghi.len())
-                .map(|k| {
-                    let (l, h) = (self.roots.glo[k], ghi[k]);
-                    if l == 0.0 && h != 0.0 && self.sys.mode_contradicts(k, h) {
-                        if h > 0.0 { 1 } else { -1 }
-                    } else {
-                        0
-                    }
-                })
-                .collect();
-            if left.iter().any(|d| *d != 0) {
+            if let Some(dirs) = self.left_zero_against_mode(&ghi) {
                 let tlo = self.roots.tlo;
                 self.stats.roots += 1;
                 self.roots.glo = self.g_at(tlo);
                 self.roots.recheck = true;
-                return Ok(Some(StepOutcome::Root(tlo, left)));
+                return Ok(Some(StepOutcome::Root(tlo, dirs)));
             }
             self.roots.tlo = thi;
             self.roots.glo = ghi;
@@ -125,6 +112,27 @@ impl<S: DaeSystem> Ida<S> {
         self.roots.glo = groot;
         self.roots.recheck = true;
         Ok(Some(StepOutcome::Root(troot, dirs)))
+    }
+
+    /// A function that sat at zero at the step's start (a command at a table
+    /// breakpoint, a stop at its bound) and left it to the side its mode does
+    /// not hold: an event where it left. The directions, if any did.
+    fn left_zero_against_mode(&self, ghi: &[f64]) -> Option<Vec<i32>> {
+        let glo = &self.roots.glo;
+        let contradicts =
+            |k: usize| glo[k] == 0.0 && ghi[k] != 0.0 && self.sys.mode_contradicts(k, ghi[k]);
+        if !(0..ghi.len()).any(contradicts) {
+            return None;
+        }
+        Some(
+            (0..ghi.len())
+                .map(|k| match (contradicts(k), ghi[k] > 0.0) {
+                    (false, _) => 0,
+                    (true, true) => 1,
+                    (true, false) => -1,
+                })
+                .collect(),
+        )
     }
 
     fn illinois(

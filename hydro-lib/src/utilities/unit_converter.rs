@@ -4,9 +4,8 @@
 //! `degC`, `1` for none). These blocks carry no physics, so they implement
 //! hydro-core's `Block` directly rather than through the DSL.
 
-use hydro_core::component::{
-    BlockId, ComponentInfo, Eval, Input, Output, ParamError, Priority, SignalInfo, VarInfo,
-};
+use hydro_core::component::{ComponentInfo, Eval, ParamError};
+use hydro_core::signal::{SISO_INPUTS, SISO_OUTPUTS, SISO_VARIABLES};
 use hydro_units::default_registry;
 
 /// Which way a converter converts.
@@ -58,15 +57,8 @@ impl UnitConverter {
     }
 }
 
-/// Port handles of a unit converter.
-#[allow(non_snake_case)]
-#[derive(Clone, Copy, Debug)]
-pub struct ConverterPorts {
-    /// Input.
-    pub I: Input,
-    /// Output.
-    pub O: Output,
-}
+/// Port handles of a unit converter: those of any one-in, one-out signal block.
+pub type ConverterPorts = hydro_core::signal::PassPorts;
 
 /// Implements the converter blocks around a `UnitConverter` field `conv`.
 macro_rules! converter_block {
@@ -98,7 +90,7 @@ macro_rules! converter_block {
         impl hydro_core::component::Component for $ty {
             type Ports = $crate::utilities::unit_converter::ConverterPorts;
             fn ports(block: hydro_core::component::BlockId) -> Self::Ports {
-                $crate::utilities::unit_converter::ports(block)
+                hydro_core::signal::PassPorts::of(block)
             }
         }
     };
@@ -136,36 +128,14 @@ impl UnitConverter {
     }
 }
 
-pub(crate) fn ports(block: BlockId) -> ConverterPorts {
-    ConverterPorts {
-        I: Input { block, index: 0 },
-        O: Output { block, var: 0 },
-    }
-}
-
 pub(crate) const fn info(name: &'static str, doc: &'static str) -> ComponentInfo {
     ComponentInfo {
         name,
         doc,
         nodes: &[],
-        inputs: &[SignalInfo {
-            name: "I",
-            unit: "1",
-            var: 0,
-            doc: "Input.",
-        }],
-        outputs: &[SignalInfo {
-            name: "O",
-            unit: "1",
-            var: 0,
-            doc: "Output.",
-        }],
-        variables: &[VarInfo {
-            name: "O",
-            unit: "1",
-            priority: Priority::Low,
-            doc: "Output.",
-        }],
+        inputs: SISO_INPUTS,
+        outputs: SISO_OUTPUTS,
+        variables: SISO_VARIABLES,
         branches: &[],
         parameters: &[hydro_core::component::ParamInfo {
             name: "unit",
