@@ -43,15 +43,78 @@ fn rand(seed: &mut u64) -> f64 {
     (*seed % 1_000_000) as f64 / 1_000_000.0
 }
 
-#[test]
-fn every_block_jacobian_matches_finite_differences() {
+/// A vector function of (y, y').
+type VectorFn<'a> = &'a dyn Fn(&[f64], &[f64]) -> Vec<f64>;
+
+/// A block's Jacobian values over its patterns checked against central
+/// differences of `eval` (rows `rows` of a vector function of y and y'),
+/// relative to each row's largest exact entry; a Richardson-extrapolated
+/// difference is accepted too, and one-sided differences where a table
+/// breakpoint (not an event) sits within the step.
+#[allow(clippy::too_many_arguments)]
+fn check_jacobian(
+    what: &str,
+    y: &[f64],
+    yp: &[f64],
+    eval: VectorFn,
+    rows: &[usize],
+    (jac_y, jy): (&[(u32, u32)], &[f64]),
+    (jac_yp, jyp): (&[(u32, u32)], &[f64]),
+) {
+    let r0 = eval(y, yp);
+    let mut row_max = vec![0.0f64; r0.len()];
+    for (pat, vals) in [(jac_y, jy), (jac_yp, jyp)] {
+        for ((i, _), v) in pat.iter().zip(vals.iter()) {
+            row_max[*i as usize] = row_max[*i as usize].max(v.abs());
+        }
+    }
+    for (prime, pattern, vals) in [(false, jac_y, jy), (true, jac_yp, jyp)] {
+        for j in 0..y.len() {
+            let h = 1e-6 * (1.0 + if prime { yp[j] } else { y[j] }.abs());
+            let moved = |delta: f64| {
+                let (mut y2, mut yp2) = (y.to_vec(), yp.to_vec());
+                if prime {
+                    yp2[j] += delta
+                } else {
+                    y2[j] += delta
+                }
+                eval(&y2, &yp2)
+            };
+            let (rp, rm) = (moved(h), moved(-h));
+            let (rp2, rm2) = (moved(h / 2.0), moved(-h / 2.0));
+            for &i in rows {
+                let fd = (rp[i] - rm[i]) / (2.0 * h);
+                // Richardson's extrapolation, for steep laws (sqrt near zero)
+                let fd4 = (4.0 * (rp2[i] - rm2[i]) / h - fd) / 3.0;
+                let one_sided = [fd4, (rp[i] - r0[i]) / h, (r0[i] - rm[i]) / h];
+                let exact: f64 = pattern
+                    .iter()
+                    .zip(vals.iter())
+                    .filter(|((pi, pj), _)| *pi as usize == i && *pj as usize == j)
+                    .map(|(_, v)| *v)
+                    .sum();
+                let tol = 1e-6 * (1.0 + row_max[i]);
+                assert!(
+                    (fd - exact).abs() <= tol || one_sided.iter().any(|d| (d - exact).abs() <= tol),
+                    "{what}{i}/d {}{j} = {exact}, finite difference {fd} at y {y:?}",
+                    if prime { "der " } else { "" },
+                );
+            }
+        }
+    }
+}
+
+/// Calls `check` at three random points of every block in every mode
+/// combination whose residual is finite there (a mode combination can put
+/// the state outside the selected branch's domain, as acos beyond ±1);
+/// `check` gets the block, the point and the modes.
+fn at_every_block_point(check: impl Fn(&dyn Block, &Eval)) {
     let fluid = FluidProps::default();
     let mut seed = 0x9e3779b97f4a7c15;
     for mut b in blocks() {
         b.prepare().unwrap();
         let info = b.info();
         let n = info.slots();
-        let nv = info.variables.len();
         let nrel = info.relations.len();
         let mut discrete = vec![0.0; info.discrete.len()];
         b.discrete_start(&mut discrete);
@@ -72,71 +135,13 @@ fn every_block_jacobian_matches_finite_differences() {
                     discrete: &discrete,
                     fluid: &fluid,
                 };
-                // a mode combination can put the state outside the selected
-                // branch's domain (acos beyond ±1): such points are skipped
-                let mut r0 = vec![0.0; nv];
+                let mut r0 = vec![0.0; info.variables.len()];
                 b.residual(&e, &mut r0);
                 if r0.iter().any(|v| !v.is_finite()) {
                     continue;
                 }
                 checked += 1;
-                let mut jy = vec![0.0; info.jac_y.len()];
-                let mut jyp = vec![0.0; info.jac_yp.len()];
-                b.jacobian(&e, &mut jy, &mut jyp);
-                // scale of each row: its largest exact entry (relative check per equation)
-                let mut row_max = vec![0.0f64; nv];
-                for (pat, vals) in [(info.jac_y, &jy), (info.jac_yp, &jyp)] {
-                    for ((i, _), v) in pat.iter().zip(vals.iter()) {
-                        row_max[*i as usize] = row_max[*i as usize].max(v.abs());
-                    }
-                }
-                for (prime, pattern, vals) in [(false, info.jac_y, &jy), (true, info.jac_yp, &jyp)]
-                {
-                    for j in 0..n {
-                        let h = 1e-6 * (1.0 + y[j].abs());
-                        let eval = |delta: f64| {
-                            let mut y2 = y.clone();
-                            let mut yp2 = yp.clone();
-                            if prime {
-                                yp2[j] += delta
-                            } else {
-                                y2[j] += delta
-                            }
-                            let e2 = Eval {
-                                t: 0.3,
-                                y: &y2,
-                                yp: &yp2,
-                                modes: &modes,
-                                discrete: &discrete,
-                                fluid: &fluid,
-                            };
-                            let mut r = vec![0.0; nv];
-                            b.residual(&e2, &mut r);
-                            r
-                        };
-                        let (rp, rm) = (eval(h), eval(-h));
-                        for i in 0..nv {
-                            let fd = (rp[i] - rm[i]) / (2.0 * h);
-                            // at a table breakpoint (not an event) the derivative is one-sided
-                            let one_sided = [(rp[i] - r0[i]) / h, (r0[i] - rm[i]) / h];
-                            let exact: f64 = pattern
-                                .iter()
-                                .zip(vals.iter())
-                                .filter(|((pi, pj), _)| *pi as usize == i && *pj as usize == j)
-                                .map(|(_, v)| *v)
-                                .sum();
-                            let tol = 1e-6 * (1.0 + row_max[i]);
-                            assert!(
-                                (fd - exact).abs() <= tol
-                                    || one_sided.iter().any(|d| (d - exact).abs() <= tol),
-                                "{}: d r{i}/d {}{} = {exact}, finite difference {fd} at y {y:?} modes {modes:?}",
-                                info.name,
-                                if prime { "der " } else { "" },
-                                j
-                            );
-                        }
-                    }
-                }
+                check(b.as_ref(), &e);
             }
         }
         assert!(
@@ -145,6 +150,90 @@ fn every_block_jacobian_matches_finite_differences() {
             info.name
         );
     }
+}
+
+/// The residual of `b` at (t, y, y') with the modes and discrete values of `e`.
+fn residual_at(b: &dyn Block, e: &Eval, t: f64, y: &[f64], yp: &[f64]) -> Vec<f64> {
+    let mut r = vec![0.0; b.info().variables.len()];
+    b.residual(&Eval { t, y, yp, ..*e }, &mut r);
+    r
+}
+
+#[test]
+fn every_block_jacobian_matches_finite_differences() {
+    at_every_block_point(|b, e| {
+        let info = b.info();
+        let mut jy = vec![0.0; info.jac_y.len()];
+        let mut jyp = vec![0.0; info.jac_yp.len()];
+        b.jacobian(e, &mut jy, &mut jyp);
+        let rows: Vec<usize> = (0..info.variables.len()).collect();
+        check_jacobian(
+            &format!("{}: d r", info.name),
+            e.y,
+            e.yp,
+            &|y, yp| residual_at(b, e, e.t, y, yp),
+            &rows,
+            (info.jac_y, &jy),
+            (info.jac_yp, &jyp),
+        );
+    });
+}
+
+#[test]
+fn every_block_time_derivative_matches_finite_differences_along_the_trajectory() {
+    at_every_block_point(|b, e| {
+        let info = b.info();
+        let nv = info.variables.len();
+        let rows: Vec<usize> = info.dt.equations.iter().map(|i| *i as usize).collect();
+        // every equation free of slot derivatives has its time derivative
+        for i in 0..nv {
+            let has_yp = info.jac_yp.iter().any(|(r, _)| *r as usize == i);
+            assert_eq!(
+                rows.contains(&i),
+                !has_yp,
+                "{}: equation {i} is listed for index reduction: {}",
+                info.name,
+                !has_yp
+            );
+        }
+        let time_derivative = |y: &[f64], yp: &[f64]| {
+            let mut d = vec![0.0; nv];
+            b.time_derivative(&Eval { y, yp, ..*e }, &mut d);
+            d
+        };
+        // dF/dt = (F(t + h, y + h·y') − F(t − h, y − h·y')) / 2h
+        let d = time_derivative(e.y, e.yp);
+        let h = 1e-6;
+        let along = |s: f64| {
+            let y: Vec<f64> = e.y.iter().zip(e.yp).map(|(y, v)| y + s * v).collect();
+            residual_at(b, e, e.t + s, &y, e.yp)
+        };
+        let (rp, r0, rm) = (along(h), along(0.0), along(-h));
+        for &i in &rows {
+            let fd = (rp[i] - rm[i]) / (2.0 * h);
+            let one_sided = [(rp[i] - r0[i]) / h, (r0[i] - rm[i]) / h];
+            let tol = 1e-6 * (1.0 + d[i].abs() + r0[i].abs());
+            assert!(
+                (fd - d[i]).abs() <= tol || one_sided.iter().any(|s| (s - d[i]).abs() <= tol),
+                "{}: dt r{i} = {}, finite difference {fd} at y {:?}",
+                info.name,
+                d[i],
+                e.y
+            );
+        }
+        let mut jy = vec![0.0; info.dt.jac_y.len()];
+        let mut jyp = vec![0.0; info.dt.jac_yp.len()];
+        b.time_derivative_jacobian(e, &mut jy, &mut jyp);
+        check_jacobian(
+            &format!("{}: d dt r", info.name),
+            e.y,
+            e.yp,
+            &time_derivative,
+            &rows,
+            (info.dt.jac_y, &jy),
+            (info.dt.jac_yp, &jyp),
+        );
+    });
 }
 
 /// The orifice law by hand (errata §0), default parameters and fluid.

@@ -264,6 +264,38 @@ pub struct ComponentInfo {
     pub jac_yp: &'static [(u32, u32)],
     /// The equations and their non-zero derivatives, printed as mathematics.
     pub equations_text: &'static str,
+    /// The time derivatives of the block's algebraic equations (for index reduction).
+    pub dt: TimeDerivatives,
+}
+
+/// Which equations of a block come with their total time derivative
+///
+/// dF_i/dt = Σ_j ∂F_i/∂y_j · y'_j + ∂F_i/∂t,
+///
+/// and the static patterns of that derivative's Jacobian. Only equations in
+/// which no slot derivative appears are listed (their time derivative needs
+/// first derivatives of the slots only). The network's index reduction
+/// differentiates these equations; the velocities y'_j are read from
+/// [`Eval::yp`], so the derivative's Jacobian with respect to `yp` is the
+/// equation's own dF/dy and its Jacobian with respect to `y` holds the
+/// second derivatives.
+#[derive(Clone, Copy, Debug)]
+pub struct TimeDerivatives {
+    /// Block equations that have a time derivative, increasing.
+    pub equations: &'static [u32],
+    /// Non-zeros (equation, slot) of d(dF/dt)/dy.
+    pub jac_y: &'static [(u32, u32)],
+    /// Non-zeros (equation, slot) of d(dF/dt)/dy'.
+    pub jac_yp: &'static [(u32, u32)],
+}
+
+impl TimeDerivatives {
+    /// No equation is differentiable (equation-free blocks).
+    pub const NONE: TimeDerivatives = TimeDerivatives {
+        equations: &[],
+        jac_y: &[],
+        jac_yp: &[],
+    };
 }
 
 impl ComponentInfo {
@@ -327,6 +359,12 @@ pub trait Block: Send + Sync {
     fn jacobian(&self, e: &Eval, jy: &mut [f64], jyp: &mut [f64]);
     /// Zero-crossing functions, one per relation.
     fn zero_crossings(&self, e: &Eval, g: &mut [f64]);
+    /// Total time derivatives of the equations in `info().dt.equations`,
+    /// written at their equation index in `r` (the others are left as they
+    /// are); `e.yp` holds the slots' time derivatives.
+    fn time_derivative(&self, _e: &Eval, _r: &mut [f64]) {}
+    /// Jacobian values of the time derivatives over `info().dt.jac_y` and `info().dt.jac_yp`.
+    fn time_derivative_jacobian(&self, _e: &Eval, _jy: &mut [f64], _jyp: &mut [f64]) {}
     /// Start values of the block's discrete variables.
     fn discrete_start(&self, _d: &mut [f64]) {}
     /// Event actions: relation `k` of `flipped` switched to the given truth

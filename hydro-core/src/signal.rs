@@ -10,7 +10,7 @@ use crate::table::{Curve, Extrapolation, Method};
 
 use crate::component::{
     Block, BlockId, Component, ComponentInfo, Eval, Output, ParamError, Priority, SignalInfo,
-    VarInfo,
+    TimeDerivatives, VarInfo,
 };
 
 /// A time function.
@@ -165,6 +165,48 @@ impl Signal {
         }
     }
 
+    /// The time derivative at `t` (what index reduction differentiates a
+    /// source with). Steps and pulses are flat between their edges; a ramp
+    /// has its slope from its start on; tables and repeating sequences give
+    /// the slope of the segment in force (the one after a breakpoint, since
+    /// the solver restarts there and integrates forward); a closure is
+    /// differentiated by a second-order forward difference (step ∛ε·max(1, |t|)),
+    /// forward so that it never straddles a declared discontinuity at t.
+    pub fn derivative(&self, t: f64) -> f64 {
+        match self {
+            Signal::Constant(_) | Signal::Step { .. } | Signal::Pulse { .. } => 0.0,
+            Signal::Ramp { slope, start, .. } => {
+                if t >= *start {
+                    *slope
+                } else {
+                    0.0
+                }
+            }
+            Signal::Sine {
+                amplitude,
+                frequency,
+                phase,
+                ..
+            } => {
+                let w = 2.0 * std::f64::consts::PI * frequency;
+                amplitude * w * (w * t + phase).cos()
+            }
+            Signal::Repeating { times, values } => {
+                let period = times[times.len() - 1];
+                let tau = t.rem_euclid(period);
+                match Curve::new(times, values, Method::Linear, Extrapolation::FromLastPoint) {
+                    Ok(c) => c.eval(tau, 1),
+                    Err(_) => f64::NAN,
+                }
+            }
+            Signal::Table(c) => c.eval(t, 1),
+            Signal::Function(f, _) => {
+                let h = f64::EPSILON.cbrt() * t.abs().max(1.0);
+                (-3.0 * f(t) + 4.0 * f(t + h) - f(t + 2.0 * h)) / (2.0 * h)
+            }
+        }
+    }
+
     /// Checks the signal's own parameters.
     pub fn validate(&self) -> Result<(), String> {
         match self {
@@ -278,7 +320,12 @@ static SOURCE_INFO: ComponentInfo = ComponentInfo {
     uses_fluid: false,
     jac_y: &[(0, 0)],
     jac_yp: &[],
-    equations_text: "r0 = Y - f(time)\n  d/d Y = 1.0\n",
+    equations_text: "r0 = Y - f(time)\n  d/d Y = 1.0\ndt r0 = der(Y) - f'(time)\n  d/d der(Y) = 1.0\n",
+    dt: TimeDerivatives {
+        equations: &[0],
+        jac_y: &[],
+        jac_yp: &[(0, 0)],
+    },
 };
 
 impl Block for Source {
@@ -308,6 +355,12 @@ impl Block for Source {
         jy[0] = 1.0;
     }
     fn zero_crossings(&self, _e: &Eval, _g: &mut [f64]) {}
+    fn time_derivative(&self, e: &Eval, r: &mut [f64]) {
+        r[0] = e.yp[0] - self.signal.derivative(e.t);
+    }
+    fn time_derivative_jacobian(&self, _e: &Eval, _jy: &mut [f64], jyp: &mut [f64]) {
+        jyp[0] = 1.0;
+    }
     fn time_events(&self, t0: f64, t1: f64) -> Vec<f64> {
         self.signal.discontinuities(t0, t1)
     }
@@ -353,6 +406,14 @@ pub const SISO_OUTPUTS: &[SignalInfo] = &[SignalInfo {
     doc: "Output.",
 }];
 
+/// The time derivative of a one-in, one-out block's affine law O = a·I + b:
+/// O' − a·I' (its Jacobian over dy' is the law's own over dy).
+pub const SISO_DT: TimeDerivatives = TimeDerivatives {
+    equations: &[0],
+    jac_y: &[],
+    jac_yp: &[(0, 0), (0, 1)],
+};
+
 /// The variable behind [`SISO_OUTPUTS`].
 pub const SISO_VARIABLES: &[VarInfo] = &[VarInfo {
     name: "O",
@@ -375,7 +436,8 @@ static PASS_INFO: ComponentInfo = ComponentInfo {
     uses_fluid: false,
     jac_y: &[(0, 0), (0, 1)],
     jac_yp: &[],
-    equations_text: "r0 = O - I\n  d/d I = -1.0\n  d/d O = 1.0\n",
+    equations_text: "r0 = O - I\n  d/d I = -1.0\n  d/d O = 1.0\ndt r0 = der(O) - der(I)\n  d/d der(I) = -1.0\n  d/d der(O) = 1.0\n",
+    dt: SISO_DT,
 };
 
 impl Block for Pass {
@@ -396,6 +458,12 @@ impl Block for Pass {
         jy[1] = 1.0;
     }
     fn zero_crossings(&self, _e: &Eval, _g: &mut [f64]) {}
+    fn time_derivative(&self, e: &Eval, r: &mut [f64]) {
+        r[0] = e.yp[1] - e.yp[0];
+    }
+    fn time_derivative_jacobian(&self, e: &Eval, jy: &mut [f64], jyp: &mut [f64]) {
+        self.jacobian(e, jyp, jy);
+    }
 }
 
 impl PassPorts {

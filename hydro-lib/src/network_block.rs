@@ -45,6 +45,7 @@ macro_rules! network_block {
                         jac_y: &[],
                         jac_yp: &[],
                         equations_text: "",
+                        dt: hydro_core::component::TimeDerivatives::NONE,
                     };
                 &INFO
             }

@@ -397,6 +397,8 @@ fn choice_tokens(def: &ComponentDef, c: &Choice) -> TokenStream {
 }
 
 /// The printout of the equations and their non-zero derivatives, for snapshots.
+/// The slots, the modes, then the residuals `r0, r1, ...` and their
+/// non-zero derivatives.
 fn equations_text(m: &Model, arena: &Arena, jac: &[(usize, usize, bool, Id)]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "slots: {}", m.names.slots.join(", "));
@@ -408,8 +410,23 @@ fn equations_text(m: &Model, arena: &Arena, jac: &[(usize, usize, bool, Id)]) ->
             rel.symbol()
         );
     }
-    for (i, r) in m.residuals.iter().enumerate() {
-        let _ = writeln!(s, "r{i} = {}", print(arena, *r, &m.names));
+    let rows: Vec<(usize, Id)> = m.residuals.iter().copied().enumerate().collect();
+    s.push_str(&rows_text(m, arena, &rows, "r", jac));
+    s
+}
+
+/// Rows (equation index, expression) labelled `{label}{index}`, each with
+/// its non-zero derivatives.
+fn rows_text(
+    m: &Model,
+    arena: &Arena,
+    rows: &[(usize, Id)],
+    label: &str,
+    jac: &[(usize, usize, bool, Id)],
+) -> String {
+    let mut s = String::new();
+    for &(i, r) in rows {
+        let _ = writeln!(s, "{label}{i} = {}", print(arena, r, &m.names));
         for (eq, slot, prime, d) in jac {
             if *eq == i {
                 let v = &m.names.slots[*slot];
@@ -623,7 +640,32 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
             }
         }
     }
-    let text = equations_text(&model, &model.arena, &jac);
+    // time derivatives of the equations in which no slot derivative appears
+    let mut dt = Vec::new();
+    for (i, r) in model.residuals.clone().into_iter().enumerate() {
+        if jac.iter().any(|(eq, _, prime, _)| *eq == i && *prime) {
+            continue;
+        }
+        dt.push((i, differ.time_derivative(&mut model.arena, r, n_slots)));
+    }
+    let mut dt_jac = Vec::new();
+    for (i, d) in &dt {
+        for j in 0..n_slots {
+            for prime in [false, true] {
+                let v = if prime {
+                    Var::Yp(j as u32)
+                } else {
+                    Var::Y(j as u32)
+                };
+                let dd = differ.d(&mut model.arena, *d, v);
+                if !model.arena.is_zero(dd) {
+                    dt_jac.push((*i, j, prime, dd));
+                }
+            }
+        }
+    }
+    let mut text = equations_text(&model, &model.arena, &jac);
+    text.push_str(&rows_text(&model, &model.arena, &dt, "dt r", &dt_jac));
     let m = &model;
     let g = Gen { def, m };
     let a = &m.arena;
@@ -745,6 +787,62 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         let v = g.operand(a, j.3);
         quote!(jyp[#k] = #v;)
     });
+    // time derivatives (index reduction)
+    let dt_eqs = dt.iter().map(|(i, _)| *i as u32);
+    let dt_pattern = |prime: bool| {
+        let entries: Vec<TokenStream> = dt_jac
+            .iter()
+            .filter(|j| j.2 == prime)
+            .map(|(i, j, _, _)| {
+                let (i, j) = (*i as u32, *j as u32);
+                quote!((#i, #j))
+            })
+            .collect();
+        entries
+    };
+    let (dt_jy_pat, dt_jyp_pat) = (dt_pattern(false), dt_pattern(true));
+    let dt_roots: Vec<Id> = dt.iter().map(|d| d.1).collect();
+    let dt_lets = g.lets(a, &dt_roots);
+    let dt_assign = dt.iter().map(|(i, d)| {
+        let v = g.operand(a, *d);
+        quote!(r[#i] = #v;)
+    });
+    let dt_jac_roots: Vec<Id> = dt_jac.iter().map(|j| j.3).collect();
+    let dt_jac_lets = g.lets(a, &dt_jac_roots);
+    let dt_jac_assign = |prime: bool| {
+        let sets: Vec<TokenStream> = dt_jac
+            .iter()
+            .filter(|j| j.2 == prime)
+            .enumerate()
+            .map(|(k, j)| {
+                let v = g.operand(a, j.3);
+                if prime {
+                    quote!(jyp[#k] = #v;)
+                } else {
+                    quote!(jy[#k] = #v;)
+                }
+            })
+            .collect();
+        sets
+    };
+    let (dt_jy_assign, dt_jyp_assign) = (dt_jac_assign(false), dt_jac_assign(true));
+    let dt_fns = if dt.is_empty() {
+        quote!()
+    } else {
+        quote! {
+            fn time_derivative(&self, e: &::hydro_core::component::Eval, r: &mut [f64]) {
+                #dt_lets
+                #(#dt_assign)*
+            }
+
+            fn time_derivative_jacobian(&self, e: &::hydro_core::component::Eval, jy: &mut [f64], jyp: &mut [f64]) {
+                let _ = (&e, &jy, &jyp);
+                #dt_jac_lets
+                #(#dt_jy_assign)*
+                #(#dt_jyp_assign)*
+            }
+        }
+    };
     let g_roots: Vec<Id> = m.relations.iter().map(|r| r.0).collect();
     let g_lets = g.lets(a, &g_roots);
     let g_assign = g_roots.iter().enumerate().map(|(k, id)| {
@@ -894,6 +992,11 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                     jac_y: &[#(#jy_pat),*],
                     jac_yp: &[#(#jyp_pat),*],
                     equations_text: #text,
+                    dt: ::hydro_core::component::TimeDerivatives {
+                        equations: &[#(#dt_eqs),*],
+                        jac_y: &[#(#dt_jy_pat),*],
+                        jac_yp: &[#(#dt_jyp_pat),*],
+                    },
                 };
                 &INFO
             }
@@ -931,6 +1034,8 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                 #g_lets
                 #(#g_assign)*
             }
+
+            #dt_fns
 
             #discrete_fns
 

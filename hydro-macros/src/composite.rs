@@ -346,6 +346,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                     jac_y: &[],
                     jac_yp: &[],
                     equations_text: #text,
+                    dt: ::hydro_core::component::TimeDerivatives::NONE,
                 };
                 &INFO
             }

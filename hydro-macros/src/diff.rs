@@ -19,7 +19,14 @@
 //! d table(a) = table'(a)*da   (one-sided at breakpoints: the segment in force)
 //! ```
 //! Results are memoised per (node, variable), so shared subexpressions are
-//! differentiated once.
+//! differentiated once. The variables are the slots, their derivatives and
+//! explicit time (discrete values and modes are constants between events).
+//!
+//! Time derivatives for index reduction: an equation F(t, y) = 0 in which no
+//! slot derivative appears has the total derivative
+//! `dF/dt = Σ_j ∂F/∂y_j · der(y_j) + ∂F/∂t`, built from these rules with the
+//! slots' derivatives as the velocities; its Jacobian is taken by the same
+//! rules (its y-part holds the second derivatives of F).
 
 use std::collections::HashMap;
 
@@ -30,6 +37,8 @@ use crate::ir::{Arena, Func, Id, Node};
 pub(crate) enum Var {
     Y(u32),
     Yp(u32),
+    /// Explicit time (`time`): the partial ∂/∂t.
+    T,
 }
 
 /// Differentiates nodes of one arena, memoising.
@@ -48,12 +57,26 @@ impl Differ {
         r
     }
 
+    /// The total time derivative Σ_j ∂f/∂y_j·der(y_j) + ∂f/∂t of an `f` over
+    /// `n_slots` slots in which no slot derivative appears.
+    pub fn time_derivative(&mut self, a: &mut Arena, f: Id, n_slots: usize) -> Id {
+        let mut total = self.d(a, f, Var::T);
+        for j in 0..n_slots as u32 {
+            let dj = self.d(a, f, Var::Y(j));
+            if !a.is_zero(dj) {
+                let velocity = a.intern(Node::Yp(j));
+                let term = a.mul(dj, velocity);
+                total = a.sum(total, term);
+            }
+        }
+        total
+    }
+
     fn rule(&mut self, a: &mut Arena, id: Id, v: Var) -> Id {
         let node = a.get(id).clone();
         match node {
-            Node::Num(_) | Node::Param(_) | Node::Fluid(_) | Node::Time | Node::Discrete(_) => {
-                a.num(0.0)
-            }
+            Node::Num(_) | Node::Param(_) | Node::Fluid(_) | Node::Discrete(_) => a.num(0.0),
+            Node::Time => a.num(if v == Var::T { 1.0 } else { 0.0 }),
             Node::Y(i) => a.num(if v == Var::Y(i) { 1.0 } else { 0.0 }),
             Node::Yp(i) => a.num(if v == Var::Yp(i) { 1.0 } else { 0.0 }),
             Node::Neg(x) => {

@@ -18,14 +18,15 @@ impl Rng {
     }
 }
 
-/// A random tree over y0, y1, yp0, whose values stay in the functions' domains
+/// A random tree over y0, y1, yp0 and time, whose values stay in the functions' domains
 /// (arguments of log and sqrt are kept positive with exp and squares).
 fn tree(a: &mut Arena, r: &mut Rng, depth: u32) -> Id {
     if depth == 0 || r.next().is_multiple_of(4) {
-        return match r.next() % 4 {
+        return match r.next() % 5 {
             0 => a.intern(Node::Y(0)),
             1 => a.intern(Node::Y(1)),
             2 => a.intern(Node::Yp(0)),
+            3 => a.intern(Node::Time),
             _ => a.num(0.5 + r.unit()),
         };
     }
@@ -65,6 +66,31 @@ fn tree(a: &mut Arena, r: &mut Rng, depth: u32) -> Id {
     }
 }
 
+/// Evaluates `f` at time `t`, slots `y` and derivatives `yp`.
+fn eval_at(a: &Arena, f: Id, modes: &[bool], t: f64, y: &[f64], yp: &[f64]) -> f64 {
+    let e = Env {
+        params: &[],
+        fluid: [0.0; 4],
+        t,
+        y,
+        yp,
+        modes,
+        enums: &[],
+    };
+    eval(a, f, &e)
+}
+
+/// A point (t, y0, y1, yp0) moved by `h` along the variable `v`.
+fn moved(p: [f64; 4], v: Var, h: f64) -> [f64; 4] {
+    let mut q = p;
+    match v {
+        Var::T => q[0] += h,
+        Var::Y(i) => q[1 + i as usize] += h,
+        Var::Yp(_) => q[3] += h,
+    }
+    q
+}
+
 #[test]
 fn derivatives_of_random_trees_match_finite_differences() {
     let mut r = Rng(0x2545f4914f6cdd1d);
@@ -72,73 +98,61 @@ fn derivatives_of_random_trees_match_finite_differences() {
         let mut a = Arena::default();
         let f = tree(&mut a, &mut r, 4);
         let mut d = Differ::default();
-        let vars = [Var::Y(0), Var::Y(1), Var::Yp(0)];
+        let vars = [Var::Y(0), Var::Y(1), Var::Yp(0), Var::T];
         let ders: Vec<Id> = vars.iter().map(|v| d.d(&mut a, f, *v)).collect();
         for mode in [false, true] {
-            let y = [r.unit() - 0.5, r.unit() - 0.5];
-            let yp = [r.unit() - 0.5];
+            let p = [r.unit(), r.unit() - 0.5, r.unit() - 0.5, r.unit() - 0.5];
             let modes = [mode];
-            let env = |y: &[f64], yp: &[f64]| {
-                let e = Env {
-                    params: &[],
-                    fluid: [0.0; 4],
-                    t: 0.0,
-                    y,
-                    yp,
-                    modes: &modes,
-                    enums: &[],
-                };
-                eval(&a, f, &e)
-            };
+            let at = |f: Id, p: [f64; 4]| eval_at(&a, f, &modes, p[0], &p[1..3], &p[3..]);
             for (k, v) in vars.iter().enumerate() {
                 let h = 1e-6;
-                let (mut y1, mut y2, mut p1, mut p2) = (y, y, yp, yp);
-                match v {
-                    Var::Y(i) => {
-                        y1[*i as usize] += h;
-                        y2[*i as usize] -= h;
-                    }
-                    Var::Yp(i) => {
-                        p1[*i as usize] += h;
-                        p2[*i as usize] -= h;
-                    }
-                }
-                let fd = (env(&y1, &p1) - env(&y2, &p2)) / (2.0 * h);
-                let e = Env {
-                    params: &[],
-                    fluid: [0.0; 4],
-                    t: 0.0,
-                    y: &y,
-                    yp: &yp,
-                    modes: &modes,
-                    enums: &[],
-                };
-                let exact = eval(&a, ders[k], &e);
+                let (p1, p2) = (moved(p, *v, h), moved(p, *v, -h));
+                let fd = (at(f, p1) - at(f, p2)) / (2.0 * h);
+                let exact = at(ders[k], p);
                 // skip points within h of a min/max kink
                 if (fd - exact).abs() > 1e-5 * (1.0 + exact.abs()) {
-                    let e2 = Env {
-                        params: &[],
-                        fluid: [0.0; 4],
-                        t: 0.0,
-                        y: &y1,
-                        yp: &p1,
-                        modes: &modes,
-                        enums: &[],
-                    };
-                    let e3 = Env {
-                        params: &[],
-                        fluid: [0.0; 4],
-                        t: 0.0,
-                        y: &y2,
-                        yp: &p2,
-                        modes: &modes,
-                        enums: &[],
-                    };
-                    let kink = (eval(&a, ders[k], &e2) - eval(&a, ders[k], &e3)).abs() > 1e-3;
+                    let kink = (at(ders[k], p1) - at(ders[k], p2)).abs() > 1e-3;
                     assert!(kink, "d/d{v:?} = {exact}, finite difference {fd}");
                 }
             }
         }
+    }
+}
+
+#[test]
+fn time_derivatives_of_random_trees_follow_the_trajectory() {
+    // d/dt f(t, y(t)) along y(t) = y + t·v equals Σ ∂f/∂y_j·v_j + ∂f/∂t,
+    // with the velocities v in the derivative slots
+    let mut r = Rng(0x9e3779b97f4a7c15);
+    let mut checked = 0;
+    while checked < 200 {
+        let mut a = Arena::default();
+        let f = tree(&mut a, &mut r, 4);
+        let mut d = Differ::default();
+        let dyp = d.d(&mut a, f, Var::Yp(0));
+        if !a.is_zero(dyp) {
+            continue;
+        }
+        checked += 1;
+        let dt = d.time_derivative(&mut a, f, 2);
+        let modes = [r.next().is_multiple_of(2)];
+        let (t, y, v) = (
+            r.unit(),
+            [r.unit() - 0.5, r.unit() - 0.5],
+            [r.unit() - 0.5, r.unit() - 0.5],
+        );
+        let along = |s: f64| {
+            let ys = [y[0] + s * v[0], y[1] + s * v[1]];
+            eval_at(&a, f, &modes, t + s, &ys, &[0.0])
+        };
+        let h = 1e-6;
+        let fd = (along(h) - along(-h)) / (2.0 * h);
+        let exact = eval_at(&a, dt, &modes, t, &y, &v);
+        let kink = (along(2.0 * h) - 2.0 * along(0.0) + along(-2.0 * h)).abs() > 1e-9;
+        assert!(
+            kink || (fd - exact).abs() <= 1e-5 * (1.0 + exact.abs()),
+            "dt = {exact}, finite difference {fd}"
+        );
     }
 }
 

@@ -64,6 +64,7 @@ impl ConnectionPort {
             jac_y: &[],
             jac_yp: &[],
             equations_text: "",
+            dt: hydro_core::component::TimeDerivatives::NONE,
         };
         &INFO
     }

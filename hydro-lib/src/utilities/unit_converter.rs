@@ -82,6 +82,17 @@ macro_rules! converter_block {
                 self.conv.jacobian(jy)
             }
             fn zero_crossings(&self, _e: &hydro_core::component::Eval, _g: &mut [f64]) {}
+            fn time_derivative(&self, e: &hydro_core::component::Eval, r: &mut [f64]) {
+                self.conv.time_derivative(e, r)
+            }
+            fn time_derivative_jacobian(
+                &self,
+                _e: &hydro_core::component::Eval,
+                _jy: &mut [f64],
+                jyp: &mut [f64],
+            ) {
+                self.conv.jacobian(jyp)
+            }
             fn parameter_values(&self) -> Vec<(&'static str, String)> {
                 vec![("unit", self.conv.unit_name().to_string())]
             }
@@ -118,6 +129,11 @@ impl UnitConverter {
         r[0] = e.y[1] - self.map(e.y[0]);
     }
 
+    /// d/dt of the residual: O' − slope·I' (the map is affine).
+    pub(crate) fn time_derivative(&self, e: &Eval, r: &mut [f64]) {
+        r[0] = e.yp[1] - self.slope() * e.yp[0];
+    }
+
     pub(crate) fn jacobian(&self, jy: &mut [f64]) {
         jy[0] = -self.slope();
         jy[1] = 1.0;
@@ -149,6 +165,7 @@ pub(crate) const fn info(name: &'static str, doc: &'static str) -> ComponentInfo
         uses_fluid: false,
         jac_y: &[(0, 0), (0, 1)],
         jac_yp: &[],
-        equations_text: "r0 = O - convert(I)\n  d/d I = -slope\n  d/d O = 1.0\n",
+        equations_text: "r0 = O - convert(I)\n  d/d I = -slope\n  d/d O = 1.0\ndt r0 = der(O) - slope*der(I)\n  d/d der(I) = -slope\n  d/d der(O) = 1.0\n",
+        dt: hydro_core::signal::SISO_DT,
     }
 }

@@ -223,6 +223,7 @@ impl SegmentedPipeline {
             jac_y: &[],
             jac_yp: &[],
             equations_text: "composite of: tube0..tubeN, inertia0..inertiaN, chamber1..chamberN\n",
+            dt: hydro_core::component::TimeDerivatives::NONE,
         };
         &INFO
     }
