@@ -111,7 +111,10 @@ fn four_way_valve_routes_p_to_a_and_b_to_t() {
 
 #[test]
 fn pipelines_pass_steady_flow_with_the_tube_law() {
-    // steady laminar flow: Δp = 128·μ·(L + L_eq)·q/(π·d⁴) through either pipeline
+    // steady laminar flow: Δp = 128·μ·(L + L_eq)·q/(π·d⁴) through either
+    // pipeline, started from steady state (the segmented line's fluid
+    // inertia would otherwise ring for seconds: the source imposes the first
+    // segment's flow, the others start at rest)
     let mu = 850.0 * 1.8e-5;
     let q = 1e-5;
     let hp = 128.0 * mu * 6.0 * q / (std::f64::consts::PI * 0.01f64.powi(4));
@@ -133,6 +136,8 @@ fn pipelines_pass_steady_flow_with_the_tube_law() {
         c.connect(src.P, a);
         c.connect(b, tank.A);
         c.connect(fluid.A, a);
+        let config = c.add("config", SolverConfiguration::default().steady_state(true));
+        c.connect(config.A, a);
         let r = simulate(
             c.build().unwrap(),
             &SimOptions {

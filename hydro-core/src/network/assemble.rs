@@ -5,6 +5,12 @@
 //! free node set (the sum of through variables leaving the node is zero).
 //! Invariant: the Jacobian pattern is fixed at assembly; values are written
 //! in that order on every evaluation, duplicates add.
+//!
+//! A circuit of index two is reduced at assembly (see [`super::index`]):
+//! the equations Pantelides' algorithm selects are appended differentiated
+//! once (rows after the balances), and each dummy derivative is an unknown
+//! of its own after the block variables; wherever a block reads the
+//! derivative of a dummy's unknown, it reads that unknown instead.
 
 use crate::component::{Block, Eval, Priority};
 use crate::dae::{DaeSystem, ResidualError};
@@ -12,6 +18,7 @@ use crate::fluid::FluidProps;
 
 use super::SolverSettings;
 use super::circuit::BuildError;
+use super::index::{self, Incidence, IndexReduction};
 
 /// Where a block's slot lives in the network.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,7 +45,7 @@ pub struct Network {
     balances: Vec<Vec<(usize, f64)>>,
     balance_names: Vec<String>,
     names: Vec<String>,
-    units: Vec<&'static str>,
+    units: Vec<String>,
     fluids: Vec<FluidProps>,
     settings: SolverSettings,
     aliases: Vec<(String, Slot)>,
@@ -52,10 +59,38 @@ pub struct Network {
     discrete: Vec<f64>,
     scratch_y: Vec<f64>,
     scratch_yp: Vec<f64>,
-    /// The Jacobian pattern with the source of each value, built once.
-    pattern: Vec<(usize, usize, Source)>,
+    /// The Jacobian pattern with the source of each value, built once
+    /// (of the reduced system if the index was reduced).
+    pattern: Vec<Nonzero>,
+    /// The pattern of the circuit as built (before index reduction).
+    base_pattern: Vec<Nonzero>,
     jy: Vec<Vec<f64>>,
     jyp: Vec<Vec<f64>>,
+    /// Unknowns of the circuit as built (the dummy derivatives follow).
+    n_base: usize,
+    reduction: Option<Reduction>,
+    /// Why a circuit of index two or more was not reduced.
+    unreduced: Option<String>,
+    /// The slot derivatives blocks see: y' with the dummy derivatives in place.
+    yhat: Vec<f64>,
+}
+
+/// The index-reduced form: differentiated equations and dummy derivatives.
+struct Reduction {
+    /// Network equations differentiated once; equation `n_eq + d` is the
+    /// derivative of `differentiated[d]`.
+    differentiated: Vec<usize>,
+    /// Unknowns whose derivative is a dummy; dummy `k` is unknown `n_base + k`.
+    dummies: Vec<usize>,
+    /// Blocks with differentiated equations: (block, [(block equation, row)]).
+    blocks: Vec<(usize, Vec<(usize, usize)>)>,
+    /// Differentiated balances: (balance, row).
+    balances: Vec<(usize, usize)>,
+    /// Values of the time derivatives' Jacobians per block.
+    jy: Vec<Vec<f64>>,
+    jyp: Vec<Vec<f64>>,
+    /// Scratch for a block's time derivatives.
+    r: Vec<f64>,
 }
 
 impl Network {
@@ -67,7 +102,7 @@ impl Network {
         balances: Vec<Vec<(usize, f64)>>,
         balance_names: Vec<String>,
         names: Vec<String>,
-        units: Vec<&'static str>,
+        units: Vec<String>,
         fluids: Vec<FluidProps>,
         settings: SolverSettings,
         aliases: Vec<(String, Slot)>,
@@ -115,10 +150,18 @@ impl Network {
             scratch_y: vec![0.0; max_slots],
             scratch_yp: vec![0.0; max_slots],
             pattern: Vec::new(),
+            base_pattern: Vec::new(),
             jy: Vec::new(),
             jyp: Vec::new(),
+            n_base: 0,
+            reduction: None,
+            unreduced: None,
+            yhat: Vec::new(),
         };
-        net.pattern = net.full_pattern();
+        net.n_base = net.names.len();
+        net.yhat = vec![0.0; net.n_base];
+        net.base_pattern = net.full_pattern();
+        net.pattern = net.base_pattern.clone();
         net.jy = net
             .blocks
             .iter()
@@ -130,6 +173,7 @@ impl Network {
             .map(|(_, b)| vec![0.0; b.info().jac_yp.len()])
             .collect();
         net.check_structure()?;
+        net.reduce_index();
         Ok(net)
     }
 
@@ -139,7 +183,7 @@ impl Network {
     }
 
     /// SI units of the unknowns.
-    pub fn units(&self) -> &[&'static str] {
+    pub fn units(&self) -> &[String] {
         &self.units
     }
 
@@ -164,8 +208,14 @@ impl Network {
         &self.settings
     }
 
-    /// Names of the equations, in order.
+    /// Names of the equations, in order (a differentiated one: `d/dt of` its name).
     pub fn equation_name(&self, i: usize) -> String {
+        if let Some(red) = self.reduction.as_ref().filter(|_| i >= self.n_eq) {
+            return match red.differentiated.get(i - self.n_eq) {
+                Some(&d) => format!("d/dt of {}", self.equation_name(d)),
+                None => format!("equation {i}"),
+            };
+        }
         for (k, e) in self.entries.iter().enumerate().rev() {
             if i >= e.eq_offset && k < self.entries.len() {
                 let (name, b) = &self.blocks[e.block];
@@ -273,7 +323,9 @@ impl Network {
             if flipped.is_empty() {
                 continue;
             }
-            self.gather(bi, y, yp);
+            let yhat = self.take_velocities(y, yp);
+            self.gather(bi, y, &yhat);
+            self.yhat = yhat;
             let ns = info.slots();
             let nd = info.discrete.len();
             let old: Vec<f64> = self.discrete[doff..doff + nd].to_vec();
@@ -326,28 +378,288 @@ impl Network {
         changed
     }
 
-    fn full_pattern(&self) -> Vec<(usize, usize, Source)> {
+    fn full_pattern(&self) -> Vec<Nonzero> {
         let mut p = Vec::new();
         for e in &self.entries {
             let info = self.blocks[e.block].1.info();
+            let row = |i: &u32| e.eq_offset + *i as usize;
             for (k, (i, s)) in info.jac_y.iter().enumerate() {
                 if let Slot::Unknown(u) = self.slots[e.block][*s as usize] {
-                    p.push((e.eq_offset + *i as usize, u, Source::Y(e.block, k)));
+                    p.push(Nonzero::new(row(i), u, Source::Y(e.block, k), false));
                 }
             }
             for (k, (i, s)) in info.jac_yp.iter().enumerate() {
                 if let Slot::Unknown(u) = self.slots[e.block][*s as usize] {
-                    p.push((e.eq_offset + *i as usize, u, Source::Yp(e.block, k)));
+                    p.push(Nonzero::new(row(i), u, Source::Yp(e.block, k), true));
                 }
             }
         }
         let base = self.n_eq - self.balances.len();
         for (k, bal) in self.balances.iter().enumerate() {
             for (u, sign) in bal {
-                p.push((base + k, *u, Source::Const(*sign)));
+                p.push(Nonzero::new(base + k, *u, Source::Const(*sign), false));
             }
         }
         p
+    }
+
+    /// Which unknowns of the circuit as built are differential.
+    fn base_differential(&self) -> Vec<bool> {
+        let mut d = vec![false; self.n_base];
+        for nz in &self.base_pattern {
+            d[nz.col] |= nz.cj;
+        }
+        d
+    }
+
+    /// The index reduction applied at assembly, if any: which equations
+    /// were differentiated and which derivatives became dummy unknowns.
+    pub fn index_reduction(&self) -> Option<IndexReduction> {
+        let red = self.reduction.as_ref()?;
+        Some(IndexReduction {
+            differentiated: red
+                .differentiated
+                .iter()
+                .map(|&i| self.equation_name(i))
+                .collect(),
+            dummy_derivatives: (0..red.dummies.len())
+                .map(|k| self.names[self.n_base + k].clone())
+                .collect(),
+        })
+    }
+
+    /// Reduces a circuit of index two to index one, or records why not.
+    fn reduce_index(&mut self) {
+        if !self.high_index() {
+            return;
+        }
+        match self.dummy_derivatives() {
+            Ok((differentiated, dummies)) => self.apply_reduction(differentiated, dummies),
+            Err(note) => self.unreduced = Some(note),
+        }
+    }
+
+    /// Pantelides' algorithm on the circuit's structure, then the dummy
+    /// derivatives chosen at the start values: (differentiated equations,
+    /// unknowns whose derivative is a dummy).
+    fn dummy_derivatives(&mut self) -> Result<(Vec<usize>, Vec<usize>), String> {
+        let n = self.n_base;
+        let mut eqs = vec![Vec::new(); self.n_eq];
+        for nz in &self.base_pattern {
+            let occ = (nz.col, u32::from(nz.cj));
+            if !eqs[nz.row].contains(&occ) {
+                eqs[nz.row].push(occ);
+            }
+        }
+        let inc = Incidence { eqs, n_vars: n };
+        let orders = index::pantelides(&inc, 1).map_err(|deep| {
+            let eqs: Vec<String> = deep.equations.iter().map(|&i| self.equation_name(i)).collect();
+            let vars: Vec<String> = deep.unknowns.iter().map(|&u| format!("`{}`", self.names[u])).collect();
+            format!(
+                "the circuit is of index three or more: its constraints ({}) fix {} only through \
+                 second derivatives, and hydro reduces the index of circuits that need first \
+                 derivatives only; put a compliance or a resistance between the source and the state",
+                eqs.join(", "),
+                vars.join(", ")
+            )
+        })?;
+        let differentiated: Vec<usize> = (0..self.n_eq)
+            .filter(|&i| orders.equations[i] > 0)
+            .collect();
+        let n_block_eqs = self.n_eq - self.balances.len();
+        for &i in differentiated.iter().filter(|&&i| i < n_block_eqs) {
+            let (bi, local) = self.block_equation(i);
+            if !self.blocks[bi]
+                .1
+                .info()
+                .dt
+                .equations
+                .contains(&(local as u32))
+            {
+                return Err(format!(
+                    "the circuit is of index two and reducing it differentiates {}, which has no \
+                     time derivative (a derivative appears in it)",
+                    self.equation_name(i)
+                ));
+            }
+        }
+        // candidates: derivatives the differentiated equations contain
+        let was_algebraic: Vec<bool> = self.base_differential().iter().map(|d| !d).collect();
+        let mut candidates: Vec<usize> = Vec::new();
+        for nz in self.base_pattern.iter().filter(|nz| !nz.cj) {
+            if orders.equations[nz.row] > 0 && !candidates.contains(&nz.col) {
+                candidates.push(nz.col);
+            }
+        }
+        candidates.sort_unstable();
+        // their coefficients: dF/dy of the differentiated equations at the start values
+        let y0 = self.start();
+        let zeros = vec![0.0; y0.len()];
+        self.set_modes(0.0, &y0, &zeros);
+        let mut values = vec![0.0; self.pattern.len()];
+        DaeSystem::jacobian(self, 0.0, &y0, &zeros, 0.0, &mut values);
+        let row_of = |i: usize| differentiated.iter().position(|&d| d == i);
+        let col_of = |u: usize| candidates.iter().position(|&c| c == u);
+        let mut h = vec![vec![0.0; candidates.len()]; differentiated.len()];
+        let mut pattern = vec![vec![false; candidates.len()]; differentiated.len()];
+        for (nz, v) in self.base_pattern.iter().zip(&values) {
+            if let (false, Some(r), Some(c)) = (nz.cj, row_of(nz.row), col_of(nz.col)) {
+                h[r][c] += v;
+                pattern[r][c] = true;
+            }
+        }
+        let prefer: Vec<bool> = candidates.iter().map(|&u| was_algebraic[u]).collect();
+        let chosen = index::select_dummies(&h, &pattern, &prefer).ok_or_else(|| {
+            format!(
+                "the circuit is of index two but no choice of states is consistent with its \
+                 constraints ({})",
+                differentiated
+                    .iter()
+                    .map(|&i| self.equation_name(i))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        })?;
+        Ok((
+            differentiated,
+            chosen.into_iter().map(|c| candidates[c]).collect(),
+        ))
+    }
+
+    /// The block and block equation of network equation `i` (a block equation).
+    fn block_equation(&self, i: usize) -> (usize, usize) {
+        let e = self
+            .entries
+            .iter()
+            .rev()
+            .find(|e| e.eq_offset <= i)
+            .expect("equation of a block");
+        (e.block, i - e.eq_offset)
+    }
+
+    /// Appends the dummy unknowns and the differentiated equations.
+    fn apply_reduction(&mut self, differentiated: Vec<usize>, dummies: Vec<usize>) {
+        let n = self.n_base;
+        let mut dummy_of = vec![None; n];
+        for (k, &u) in dummies.iter().enumerate() {
+            dummy_of[u] = Some(k);
+            let unit = if self.units[u] == "1" {
+                "1/s".to_string()
+            } else {
+                format!("{}/s", self.units[u])
+            };
+            self.names.push(format!("der({})", self.names[u]));
+            self.units.push(unit);
+        }
+        // a derivative that is a dummy is read from its unknown, without cj
+        let velocity = |col: usize, src: Source| match dummy_of[col] {
+            Some(k) => Nonzero::new(0, n + k, src, false),
+            None => Nonzero::new(0, col, src, true),
+        };
+        let mut pattern: Vec<Nonzero> = self
+            .base_pattern
+            .iter()
+            .map(|nz| {
+                if nz.cj {
+                    Nonzero {
+                        row: nz.row,
+                        ..velocity(nz.col, nz.src)
+                    }
+                } else {
+                    *nz
+                }
+            })
+            .collect();
+        let n_block_eqs = self.n_eq - self.balances.len();
+        let mut blocks: Vec<(usize, Vec<(usize, usize)>)> = Vec::new();
+        let mut balances = Vec::new();
+        for (d, &i) in differentiated.iter().enumerate() {
+            let row = self.n_eq + d;
+            if i >= n_block_eqs {
+                let k = i - n_block_eqs;
+                balances.push((k, row));
+                for &(u, s) in &self.balances[k] {
+                    pattern.push(Nonzero {
+                        row,
+                        ..velocity(u, Source::Const(s))
+                    });
+                }
+                continue;
+            }
+            let (bi, local) = self.block_equation(i);
+            match blocks.iter_mut().find(|(b, _)| *b == bi) {
+                Some((_, rows)) => rows.push((local, row)),
+                None => blocks.push((bi, vec![(local, row)])),
+            }
+            let dt = &self.blocks[bi].1.info().dt;
+            for (k, (eq, s)) in dt.jac_y.iter().enumerate() {
+                if let (true, Slot::Unknown(u)) =
+                    (*eq as usize == local, self.slots[bi][*s as usize])
+                {
+                    pattern.push(Nonzero::new(row, u, Source::DtY(bi, k), false));
+                }
+            }
+            for (k, (eq, s)) in dt.jac_yp.iter().enumerate() {
+                if let (true, Slot::Unknown(u)) =
+                    (*eq as usize == local, self.slots[bi][*s as usize])
+                {
+                    pattern.push(Nonzero {
+                        row,
+                        ..velocity(u, Source::DtYp(bi, k))
+                    });
+                }
+            }
+        }
+        let dt_values = |f: fn(&crate::component::TimeDerivatives) -> usize| {
+            self.blocks
+                .iter()
+                .map(|(_, b)| vec![0.0; f(&b.info().dt)])
+                .collect::<Vec<_>>()
+        };
+        let max_vars = self
+            .blocks
+            .iter()
+            .map(|(_, b)| b.info().variables.len())
+            .max()
+            .unwrap_or(0);
+        self.reduction = Some(Reduction {
+            jy: dt_values(|dt| dt.jac_y.len()),
+            jyp: dt_values(|dt| dt.jac_yp.len()),
+            differentiated,
+            dummies,
+            blocks,
+            balances,
+            r: vec![0.0; max_vars],
+        });
+        self.pattern = pattern;
+    }
+
+    /// The slot derivatives the blocks see (y' with the dummies in place),
+    /// taken out of `self` for the evaluation; put back with `self.yhat = ..`.
+    fn take_velocities(&mut self, y: &[f64], yp: &[f64]) -> Vec<f64> {
+        let mut v = std::mem::take(&mut self.yhat);
+        v.copy_from_slice(&yp[..self.n_base]);
+        if let Some(red) = &self.reduction {
+            for (k, &u) in red.dummies.iter().enumerate() {
+                v[u] = y[self.n_base + k];
+            }
+        }
+        v
+    }
+
+    /// An evaluation of block `bi` at the gathered slots.
+    fn eval_of(&self, k: usize, t: f64) -> Eval<'_> {
+        let e = &self.entries[k];
+        let info = self.blocks[e.block].1.info();
+        let ns = info.slots();
+        Eval {
+            t,
+            y: &self.scratch_y[..ns],
+            yp: &self.scratch_yp[..ns],
+            modes: &self.modes[e.relation_offset..e.relation_offset + info.relations.len()],
+            discrete: &self.discrete[e.discrete_offset..e.discrete_offset + info.discrete.len()],
+            fluid: &self.fluids[e.block],
+        }
     }
 
     /// Whether the DAE is structurally of index two or more: no matching of
@@ -358,20 +670,17 @@ impl Network {
         !self.index_deficient_unknowns().is_empty()
     }
 
-    /// For a circuit of index two or more, a diagnostic naming the unknowns
-    /// that a maximum matching leaves without an equation: states that
-    /// constraints fix (an ideal source imposing a chamber's pressure or a
-    /// mass's velocity). None for an index-1 circuit.
+    /// For a circuit of index two or more whose index could not be reduced,
+    /// a diagnostic naming the unknowns that a maximum matching leaves
+    /// without an equation (states that constraints fix, as an ideal source
+    /// imposing a chamber's pressure or a mass's velocity), the constraints
+    /// and why. None for a circuit of index one or reduced to it.
     pub fn index_diagnostic(&self) -> Option<String> {
+        let why = self.unreduced.as_ref()?;
         let left = self.index_deficient_unknowns();
-        if left.is_empty() {
-            return None;
-        }
         let names: Vec<&str> = left.iter().map(|&u| self.names[u].as_str()).collect();
         Some(format!(
-            "the circuit is of index two or more: {} cannot be solved for at initialisation, \
-             being fixed by constraints (an ideal source imposing a state); hydro does not \
-             reduce the index yet: put a compliance or a resistance between the source and the state",
+            "{} cannot be solved for at initialisation, being fixed by constraints; {why}",
             names.join(", ")
         ))
     }
@@ -379,15 +688,12 @@ impl Network {
     /// Unknowns left unmatched when the equations are matched to the
     /// algebraic unknowns and the derivatives of the differential ones.
     fn index_deficient_unknowns(&self) -> Vec<usize> {
-        let d = DaeSystem::differential(self);
-        let n = self.names.len();
+        let d = self.base_differential();
+        let n = self.n_base;
         let mut adj = vec![Vec::new(); self.n_eq];
-        for &(r, c, src) in &self.pattern {
-            let edge = match src {
-                Source::Yp(..) => d[c],
-                Source::Y(..) | Source::Const(_) => !d[c],
-            };
-            if edge && !adj[r].contains(&c) {
+        for nz in &self.base_pattern {
+            let (r, c) = (nz.row, nz.col);
+            if nz.cj == d[c] && !adj[r].contains(&c) {
                 adj[r].push(c);
             }
         }
@@ -403,7 +709,7 @@ impl Network {
     fn check_structure(&self) -> Result<(), BuildError> {
         let n = self.names.len();
         let mut adj = vec![Vec::new(); self.n_eq];
-        for &(r, c, _) in &self.pattern {
+        for &Nonzero { row: r, col: c, .. } in &self.base_pattern {
             if !adj[r].contains(&c) {
                 adj[r].push(c);
             }
@@ -446,11 +752,35 @@ fn augment(r: usize, adj: &[Vec<usize>], match_col: &mut [usize], seen: &mut [bo
     false
 }
 
-#[derive(Clone, Copy)]
+/// Where a Jacobian value comes from.
+#[derive(Clone, Copy, Debug)]
 enum Source {
+    /// A block's dF/dy value k.
     Y(usize, usize),
+    /// A block's dF/dy' value k.
     Yp(usize, usize),
+    /// A block's d(dF/dt)/dy value k.
+    DtY(usize, usize),
+    /// A block's d(dF/dt)/dy' value k.
+    DtYp(usize, usize),
+    /// A balance coefficient.
     Const(f64),
+}
+
+/// One non-zero of the iteration matrix: its value is the source's, times
+/// cj where it is the derivative with respect to a y' the BDF forms.
+#[derive(Clone, Copy, Debug)]
+struct Nonzero {
+    row: usize,
+    col: usize,
+    src: Source,
+    cj: bool,
+}
+
+impl Nonzero {
+    fn new(row: usize, col: usize, src: Source, cj: bool) -> Self {
+        Nonzero { row, col, src, cj }
+    }
 }
 
 impl DaeSystem for Network {
@@ -478,75 +808,87 @@ impl DaeSystem for Network {
         yp: &[f64],
         r: &mut [f64],
     ) -> Result<(), ResidualError> {
+        let yhat = self.take_velocities(y, yp);
         for k in 0..self.entries.len() {
-            let (bi, off, roff) = (
-                self.entries[k].block,
-                self.entries[k].eq_offset,
-                self.entries[k].relation_offset,
-            );
-            self.gather(bi, y, yp);
-            let (_, b) = &self.blocks[bi];
-            let info = b.info();
-            let nv = info.variables.len();
-            let ns = info.slots();
-            let e = Eval {
-                t,
-                y: &self.scratch_y[..ns],
-                yp: &self.scratch_yp[..ns],
-                modes: &self.modes[roff..roff + info.relations.len()],
-                discrete: &self.discrete[self.entries[k].discrete_offset
-                    ..self.entries[k].discrete_offset + info.discrete.len()],
-                fluid: &self.fluids[bi],
-            };
-            b.residual(&e, &mut r[off..off + nv]);
+            let (bi, off) = (self.entries[k].block, self.entries[k].eq_offset);
+            self.gather(bi, y, &yhat);
+            let nv = self.blocks[bi].1.info().variables.len();
+            self.blocks[bi]
+                .1
+                .residual(&self.eval_of(k, t), &mut r[off..off + nv]);
         }
         let base = self.n_eq - self.balances.len();
         for (k, bal) in self.balances.iter().enumerate() {
             r[base + k] = bal.iter().map(|(u, s)| s * y[*u]).sum();
         }
+        if let Some(mut red) = self.reduction.take() {
+            for (bi, rows) in &red.blocks {
+                self.gather(*bi, y, &yhat);
+                self.blocks[*bi]
+                    .1
+                    .time_derivative(&self.eval_of(*bi, t), &mut red.r);
+                for &(local, row) in rows {
+                    r[row] = red.r[local];
+                }
+            }
+            for &(k, row) in &red.balances {
+                r[row] = self.balances[k].iter().map(|(u, s)| s * yhat[*u]).sum();
+            }
+            self.reduction = Some(red);
+        }
+        self.yhat = yhat;
         Ok(())
     }
 
     fn pattern(&self) -> Vec<(usize, usize)> {
-        self.full_pattern()
-            .into_iter()
-            .map(|(r, c, _)| (r, c))
-            .collect()
+        self.pattern.iter().map(|nz| (nz.row, nz.col)).collect()
     }
 
     fn jacobian(&mut self, t: f64, y: &[f64], yp: &[f64], cj: f64, values: &mut [f64]) {
+        let yhat = self.take_velocities(y, yp);
         for k in 0..self.entries.len() {
-            let (bi, roff) = (self.entries[k].block, self.entries[k].relation_offset);
-            self.gather(bi, y, yp);
-            let (_, b) = &self.blocks[bi];
-            let info = b.info();
-            let ns = info.slots();
-            let e = Eval {
-                t,
-                y: &self.scratch_y[..ns],
-                yp: &self.scratch_yp[..ns],
-                modes: &self.modes[roff..roff + info.relations.len()],
-                discrete: &self.discrete[self.entries[k].discrete_offset
-                    ..self.entries[k].discrete_offset + info.discrete.len()],
-                fluid: &self.fluids[bi],
-            };
-            b.jacobian(&e, &mut self.jy[bi], &mut self.jyp[bi]);
+            let bi = self.entries[k].block;
+            self.gather(bi, y, &yhat);
+            let (mut jy, mut jyp) = (
+                std::mem::take(&mut self.jy[bi]),
+                std::mem::take(&mut self.jyp[bi]),
+            );
+            self.blocks[bi]
+                .1
+                .jacobian(&self.eval_of(k, t), &mut jy, &mut jyp);
+            (self.jy[bi], self.jyp[bi]) = (jy, jyp);
         }
-        for (v, (_, _, src)) in values.iter_mut().zip(&self.pattern) {
-            *v = match *src {
-                Source::Y(b, k) => self.jy[b][k],
-                Source::Yp(b, k) => cj * self.jyp[b][k],
-                Source::Const(s) => s,
-            };
+        let mut red = self.reduction.take();
+        if let Some(red) = &mut red {
+            for (bi, _) in &red.blocks {
+                self.gather(*bi, y, &yhat);
+                let e = self.eval_of(*bi, t);
+                self.blocks[*bi].1.time_derivative_jacobian(
+                    &e,
+                    &mut red.jy[*bi],
+                    &mut red.jyp[*bi],
+                );
+            }
         }
+        for (v, nz) in values.iter_mut().zip(&self.pattern) {
+            let x = match (nz.src, &red) {
+                (Source::Y(b, k), _) => self.jy[b][k],
+                (Source::Yp(b, k), _) => self.jyp[b][k],
+                (Source::DtY(b, k), Some(red)) => red.jy[b][k],
+                (Source::DtYp(b, k), Some(red)) => red.jyp[b][k],
+                (Source::DtY(..) | Source::DtYp(..), None) => 0.0,
+                (Source::Const(s), _) => s,
+            };
+            *v = if nz.cj { cj * x } else { x };
+        }
+        self.reduction = red;
+        self.yhat = yhat;
     }
 
     fn differential(&self) -> Vec<bool> {
         let mut d = vec![false; self.names.len()];
-        for (_, c, src) in &self.pattern {
-            if matches!(src, Source::Yp(..)) {
-                d[*c] = true;
-            }
+        for nz in &self.pattern {
+            d[nz.col] |= nz.cj;
         }
         d
     }
@@ -560,26 +902,18 @@ impl DaeSystem for Network {
     }
 
     fn roots(&mut self, t: f64, y: &[f64], yp: &[f64], g: &mut [f64]) {
+        let yhat = self.take_velocities(y, yp);
         for k in 0..self.entries.len() {
             let (bi, roff) = (self.entries[k].block, self.entries[k].relation_offset);
-            self.gather(bi, y, yp);
-            let (_, b) = &self.blocks[bi];
-            let info = b.info();
-            let ns = info.slots();
-            let nr = info.relations.len();
+            let nr = self.blocks[bi].1.info().relations.len();
             if nr == 0 {
                 continue;
             }
-            let e = Eval {
-                t,
-                y: &self.scratch_y[..ns],
-                yp: &self.scratch_yp[..ns],
-                modes: &self.modes[roff..roff + nr],
-                discrete: &self.discrete[self.entries[k].discrete_offset
-                    ..self.entries[k].discrete_offset + info.discrete.len()],
-                fluid: &self.fluids[bi],
-            };
-            b.zero_crossings(&e, &mut g[roff..roff + nr]);
+            self.gather(bi, y, &yhat);
+            self.blocks[bi]
+                .1
+                .zero_crossings(&self.eval_of(k, t), &mut g[roff..roff + nr]);
         }
+        self.yhat = yhat;
     }
 }

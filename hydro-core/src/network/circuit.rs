@@ -328,7 +328,7 @@ impl Circuit {
                     set_unknown[r] = names.len();
                     let (across, unit, _, _) = node.domain.variables();
                     names.push(format!("{name}.{}.{across}", node.name));
-                    units.push(unit);
+                    units.push(unit.to_string());
                 }
             }
         }
@@ -337,7 +337,7 @@ impl Circuit {
             var_base.push(names.len());
             for v in b.info().variables {
                 names.push(format!("{name}.{}", v.name));
-                units.push(v.unit);
+                units.push(v.unit.to_string());
             }
         }
         let mut slots = Vec::new();
@@ -379,7 +379,7 @@ impl Circuit {
         for (alias, o, unit) in &self.output_names {
             let u = var_base[o.block.0] + o.var;
             if units[u] == "1" {
-                units[u] = *unit;
+                units[u] = unit.to_string();
             }
             aliases.push((alias.clone(), Slot::Unknown(u)));
         }

@@ -8,10 +8,12 @@
 
 mod assemble;
 mod circuit;
+mod index;
 mod simulate;
 
 pub use assemble::Network;
 pub use circuit::{Addable, BuildError, Circuit, Connectable};
+pub use index::IndexReduction;
 pub use simulate::{SimError, SimOptions, simulate};
 
 /// Settings of the Solver Configuration block of a network.

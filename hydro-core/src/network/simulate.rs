@@ -83,9 +83,6 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         rtol: opts.rtol,
         atol: vec![opts.atol],
         hmax: opts.max_step,
-        // algebraic unknowns of an index-2 circuit have O(1) local errors that
-        // would stall the step control; leave them out of the error test then
-        suppress_alg: net.high_index(),
         constraint_tol: net.settings().constraint_tolerance,
         function_scaling: net.settings().function_scaling,
         ..Options::default()
@@ -95,7 +92,11 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         reason,
         partial: Box::new(results),
     };
-    let index_note = net.index_diagnostic();
+    // a circuit whose index could not be reduced is refused: its results
+    // would not be trustworthy
+    if let Some(note) = net.index_diagnostic() {
+        return Err(fail(results, opts.t0, note));
+    }
     let mut net = net;
     net.set_modes(opts.t0, &y0, &yp0);
     let mut ida = match Ida::new(net, opts.t0, &y0, &yp0, solver_opts) {
@@ -112,11 +113,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         InitMode::Derivatives
     };
     if let Err(e) = initialize(&mut ida, mode, opts.t0 + first_out) {
-        let reason = match &index_note {
-            Some(note) => format!("{e}; {note}"),
-            None => e.to_string(),
-        };
-        return Err(fail(results, opts.t0, reason));
+        return Err(fail(results, opts.t0, e.to_string()));
     }
     let mut y = vec![0.0; n];
     let mut yp = vec![0.0; n];
@@ -211,10 +208,9 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
 }
 
 /// Restart after an event or a source discontinuity: re-initialise
-/// consistently; if that fails (a badly conditioned re-initialisation, as
-/// where an ideal source imposes a state), restart from the interpolated
-/// state and let the first step's corrector settle the algebraic unknowns
-/// (their error is not tested: `suppress_alg`).
+/// consistently; if that fails (a badly conditioned re-initialisation),
+/// restart from the interpolated state and let the first step's corrector
+/// settle the algebraic unknowns.
 fn restart(
     ida: &mut Ida<Network>,
     t: f64,
