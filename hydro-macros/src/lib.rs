@@ -7,7 +7,10 @@
 //! `ir` (hash-consed DAG; CSE by construction) -> `diff` (symbolic
 //! derivatives) -> `simplify` (constant folding, identities, canonical
 //! order; applied to every new node) -> `codegen` (Rust items against
-//! hydro-core's `component` contract). Mistakes are collected and reported
+//! hydro-core's `component` contract: residual, Jacobian over y and y',
+//! zero crossings, and for every equation in which no derivative appears
+//! its total time derivative Σ ∂F/∂y·y' + ∂F/∂t with that derivative's
+//! Jacobian, which the network's index reduction uses). Mistakes are collected and reported
 //! together with their spans; `fallback` emits a stub beside them.
 //!
 //! # The DSL
