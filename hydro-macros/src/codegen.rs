@@ -15,7 +15,7 @@ use syn::Ident;
 
 use crate::ast::{BinOp, ComponentDef, Expr, ParamKind};
 use crate::diff::{Differ, Var};
-use crate::ir::{Arena, Cond, Func, Id, Node, Rel, children, cond_operands, print, write_cond};
+use crate::ir::{Arena, Cond, Func, Id, Node, Rel, children, cond_operands, print};
 use crate::lower::{Choice, Model};
 
 fn lit(v: f64) -> TokenStream {
@@ -200,7 +200,14 @@ impl Gen<'_> {
                 continue;
             }
             let n = a.get(id);
-            stack.extend(children(n));
+            match n {
+                // printed as a subtraction: the negation itself is not read
+                Node::Add(x, y) if matches!(a.get(*y), Node::Neg(_)) => {
+                    stack.push(*x);
+                    stack.extend(children(a.get(*y)));
+                }
+                _ => stack.extend(children(n)),
+            }
             if let Node::Select(c, ..) = n {
                 stack.extend(cond_operands(c));
             }
@@ -399,7 +406,7 @@ fn choice_tokens(def: &ComponentDef, c: &Choice) -> TokenStream {
 /// The printout of the equations and their non-zero derivatives, for snapshots.
 /// The slots, the modes, then the residuals `r0, r1, ...` and their
 /// non-zero derivatives.
-fn equations_text(m: &Model, arena: &Arena, jac: &[(usize, usize, bool, Id)]) -> String {
+fn equations_text(m: &Model, arena: &Arena, jac: &[Entry]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "slots: {}", m.names.slots.join(", "));
     for (k, (g, rel)) in m.relations.iter().enumerate() {
@@ -417,13 +424,7 @@ fn equations_text(m: &Model, arena: &Arena, jac: &[(usize, usize, bool, Id)]) ->
 
 /// Rows (equation index, expression) labelled `{label}{index}`, each with
 /// its non-zero derivatives.
-fn rows_text(
-    m: &Model,
-    arena: &Arena,
-    rows: &[(usize, Id)],
-    label: &str,
-    jac: &[(usize, usize, bool, Id)],
-) -> String {
+fn rows_text(m: &Model, arena: &Arena, rows: &[(usize, Id)], label: &str, jac: &[Entry]) -> String {
     let mut s = String::new();
     for &(i, r) in rows {
         let _ = writeln!(s, "{label}{i} = {}", print(arena, r, &m.names));
@@ -439,7 +440,6 @@ fn rows_text(
             }
         }
     }
-    let _ = &write_cond;
     s
 }
 
@@ -620,13 +620,26 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
     })
 }
 
-pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStream, syn::Error> {
-    // derivatives
-    let mut differ = Differ::default();
+/// A non-zero derivative: (equation, slot, with respect to the slot's
+/// derivative, expression).
+pub(crate) type Entry = (usize, usize, bool, Id);
+
+/// The differentiation stage's output.
+pub(crate) struct Derivatives {
+    /// Non-zeros of dF/dy and dF/dy'.
+    pub jac: Vec<Entry>,
+    /// Total time derivatives (equation, expression) of the equations in
+    /// which no slot derivative appears.
+    pub dt: Vec<(usize, Id)>,
+    /// Non-zeros of their Jacobians.
+    pub dt_jac: Vec<Entry>,
+}
+
+/// The non-zero derivatives of `rows` with respect to every slot and slot derivative.
+fn jacobian_of(differ: &mut Differ, model: &mut Model, rows: &[(usize, Id)]) -> Vec<Entry> {
     let mut jac = Vec::new();
-    let n_slots = model.slots.len();
-    for (i, r) in model.residuals.clone().into_iter().enumerate() {
-        for j in 0..n_slots {
+    for &(i, r) in rows {
+        for j in 0..model.slots.len() {
             for prime in [false, true] {
                 let v = if prime {
                     Var::Yp(j as u32)
@@ -640,32 +653,39 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
             }
         }
     }
-    // time derivatives of the equations in which no slot derivative appears
+    jac
+}
+
+/// Differentiates the lowered model: its Jacobian, and the time derivatives
+/// of its algebraic equations with their Jacobian.
+pub(crate) fn derivatives(model: &mut Model) -> Derivatives {
+    let mut differ = Differ::default();
+    let rows: Vec<(usize, Id)> = model.residuals.iter().copied().enumerate().collect();
+    let jac = jacobian_of(&mut differ, model, &rows);
+    let n_slots = model.slots.len();
     let mut dt = Vec::new();
-    for (i, r) in model.residuals.clone().into_iter().enumerate() {
+    for (i, r) in rows {
         if jac.iter().any(|(eq, _, prime, _)| *eq == i && *prime) {
             continue;
         }
         dt.push((i, differ.time_derivative(&mut model.arena, r, n_slots)));
     }
-    let mut dt_jac = Vec::new();
-    for (i, d) in &dt {
-        for j in 0..n_slots {
-            for prime in [false, true] {
-                let v = if prime {
-                    Var::Yp(j as u32)
-                } else {
-                    Var::Y(j as u32)
-                };
-                let dd = differ.d(&mut model.arena, *d, v);
-                if !model.arena.is_zero(dd) {
-                    dt_jac.push((*i, j, prime, dd));
-                }
-            }
-        }
-    }
-    let mut text = equations_text(&model, &model.arena, &jac);
-    text.push_str(&rows_text(&model, &model.arena, &dt, "dt r", &dt_jac));
+    let dt_jac = jacobian_of(&mut differ, model, &dt);
+    Derivatives { jac, dt, dt_jac }
+}
+
+/// The printout snapshots pin: slots, modes, residuals, their derivatives,
+/// then the time derivatives and theirs.
+pub(crate) fn derivatives_text(model: &Model, d: &Derivatives) -> String {
+    let mut text = equations_text(model, &model.arena, &d.jac);
+    text.push_str(&rows_text(model, &model.arena, &d.dt, "dt r", &d.dt_jac));
+    text
+}
+
+pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStream, syn::Error> {
+    let derivs = derivatives(&mut model);
+    let text = derivatives_text(&model, &derivs);
+    let Derivatives { jac, dt, dt_jac } = derivs;
     let m = &model;
     let g = Gen { def, m };
     let a = &m.arena;

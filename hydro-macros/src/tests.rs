@@ -222,3 +222,98 @@ fn power_binds_as_in_mathematics() {
         assert_eq!(got, want, "{src}");
     }
 }
+
+/// The fixture whose every stage is pinned: a node pair with a branch, a
+/// signal input, scalar and enumerated parameters, an intermediate, a
+/// state with `der`, explicit time, and an equation-level `if` (an event).
+fn stage_fixture() -> crate::ast::ComponentDef {
+    syn::parse_quote! {
+        /// Stage fixture: a first-order opening driving a piecewise conductance.
+        pub StageFixture {
+            nodes {
+                /// Inlet.
+                A: hydraulic,
+                /// Outlet.
+                B: hydraulic,
+            }
+            inputs {
+                /// Commanded opening.
+                S: "m",
+            }
+            parameters {
+                /// Conductance per opening.
+                k: 1e-6 "m^2/Pa/s",
+                /// Time constant.
+                tau: 0.1 "s",
+                /// Dither frequency.
+                w: 50.0 "1/s",
+                /// Reverse flow.
+                reverse: "Halved" in ["Halved", "Blocked"],
+            }
+            variables {
+                /// Flow from A to B.
+                q: 0.0 "m^3/s",
+                /// Opening.
+                x: 0.0 "m" high,
+            }
+            branches { q: A.q -> B.q; }
+            intermediates { p = A.p - B.p; }
+            equations {
+                tau * der(x) == S * (1.0 + 0.01 * sin(w * time)) - x;
+                if p > 0.0 {
+                    q == k * x * p;
+                } else {
+                    q == k * x * p * (if reverse == "Halved" { 0.5 } else { 0.0 });
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn every_stage_of_the_fixture_is_pinned() {
+    use std::fmt::Write;
+    let def = stage_fixture();
+    let mut model = crate::lower::Lowerer::new(&def)
+        .lower()
+        .expect("the fixture lowers");
+    // lowered (and simplified on construction): residuals, relations, start values
+    let mut lowered = String::new();
+    let _ = writeln!(lowered, "slots: {}", model.names.slots.join(", "));
+    for (k, (g, rel)) in model.relations.iter().enumerate() {
+        let _ = writeln!(
+            lowered,
+            "relation {k}: {} {} 0",
+            crate::ir::print(&model.arena, *g, &model.names),
+            rel.symbol()
+        );
+    }
+    for (i, r) in model.residuals.iter().enumerate() {
+        let _ = writeln!(
+            lowered,
+            "r{i} = {}",
+            crate::ir::print(&model.arena, *r, &model.names)
+        );
+    }
+    for (k, s) in model.starts.iter().enumerate() {
+        let _ = writeln!(
+            lowered,
+            "start {k} = {}",
+            crate::ir::print(&model.arena, *s, &model.names)
+        );
+    }
+    insta::assert_snapshot!("stage_1_lowered", lowered);
+    // differentiated: the Jacobian and the time derivatives
+    let derivs = crate::codegen::derivatives(&mut model);
+    insta::assert_snapshot!(
+        "stage_2_derivatives",
+        crate::codegen::derivatives_text(&model, &derivs)
+    );
+    // generated Rust
+    let model = crate::lower::Lowerer::new(&def)
+        .lower()
+        .expect("the fixture lowers");
+    let tokens = crate::codegen::generate(&def, model).expect("the fixture generates");
+    let file: syn::File = syn::parse2(tokens).expect("generated code parses");
+    insta::assert_snapshot!("stage_3_generated", prettyplease::unparse(&file));
+}
