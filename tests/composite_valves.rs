@@ -155,3 +155,56 @@ fn pipelines_pass_steady_flow_with_the_tube_law() {
         );
     }
 }
+
+#[test]
+fn a_segmented_pipeline_has_n_chambers_and_n_plus_one_tubes() {
+    for n in [1, 4] {
+        let mut c = Circuit::new();
+        let ps = c.add("p", Source::new(Signal::Constant(1e5)));
+        let src = c.add("src", IdealHydraulicPressureSource::default());
+        let tank = c.add("tank", HydraulicReference);
+        let fluid = c.add("fluid", CustomHydraulicFluid::default());
+        let p = c.add("pipe", SegmentedPipeline::default().segments(n));
+        c.connect_signal(ps.Y, src.S);
+        c.connect(src.T, tank.A);
+        c.connect(src.P, p.A);
+        c.connect(p.B, tank.A);
+        c.connect(fluid.A, p.A);
+        let net = c.build().unwrap();
+        let has = |part: &str| {
+            net.names()
+                .iter()
+                .any(|u| u.starts_with(&format!("pipe.{part}.")))
+        };
+        let n = n as usize;
+        assert!((0..=n).all(|k| has(&format!("tube{k}")) && has(&format!("inertia{k}"))));
+        assert!((1..=n).all(|k| has(&format!("chamber{k}"))));
+        assert!(
+            !has("chamber0")
+                && !has(&format!("chamber{}", n + 1))
+                && !has(&format!("tube{}", n + 1))
+        );
+        // the port names of the composite reach its end parts
+        assert!(net.port_aliases().iter().any(|(a, _)| a == "pipe.B.p"));
+    }
+}
+
+#[test]
+fn a_segmented_pipeline_without_segments_is_refused_by_name() {
+    let mut c = Circuit::new();
+    let fluid = c.add("fluid", CustomHydraulicFluid::default());
+    let p = c.add("pipe", SegmentedPipeline::default().segments(0));
+    let tank = c.add("tank", HydraulicReference);
+    c.connect(fluid.A, p.A);
+    c.connect(p.B, tank.A);
+    let Err(e) = c.build() else {
+        panic!("a pipeline of 0 segments was built")
+    };
+    let msg = e.to_string();
+    assert!(
+        msg.contains("`pipe`")
+            && msg.contains("segments >= 1")
+            && msg.contains("`inertia[1]` (elements 0..=0)"),
+        "{msg}"
+    );
+}

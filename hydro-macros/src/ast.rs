@@ -26,7 +26,7 @@ pub(crate) struct ComponentDef {
     /// Sub-components of a composite.
     pub components: Vec<SubDecl>,
     /// Connections of a composite.
-    pub connections: Vec<(ConnEnd, ConnEnd)>,
+    pub connections: Vec<Connection>,
 }
 
 /// `when cond { d = expr; } else { d = expr; }`
@@ -36,17 +36,42 @@ pub(crate) struct EventDecl {
     pub otherwise: Vec<(Ident, Expr)>,
 }
 
-/// `chamber: VariableVolumeChamber { area: area, x0: x0 }`
+/// `chamber: VariableVolumeChamber { area: area, x0: x0 }`, or an array of
+/// parts `tube[i in 0..=segments]: ResistiveTube { ... }`.
 pub(crate) struct SubDecl {
     pub name: Ident,
     pub ty: syn::Path,
     pub args: Vec<(Ident, Expr)>,
+    /// The index range of an array of parts.
+    pub array: Option<IndexRange>,
 }
 
-/// `A` (a port of the composite) or `chamber.A` (a port of a part).
+/// `i in lo..=hi` (or `lo..hi`): integer expressions of integer parameters
+/// (and of enclosing loop variables).
+pub(crate) struct IndexRange {
+    pub var: Ident,
+    pub lo: Expr,
+    pub hi: Expr,
+    /// `..=` (else `..`).
+    pub inclusive: bool,
+    /// The range as written, for printouts.
+    pub text: String,
+}
+
+/// `A` (a port of the composite), `chamber.A` (a port of a part) or
+/// `tube[i - 1].B` (a port of an element of an array of parts).
 pub(crate) struct ConnEnd {
     pub part: Option<Ident>,
+    pub index: Option<Expr>,
     pub port: Ident,
+}
+
+/// One statement of `connections`.
+pub(crate) enum Connection {
+    /// `connect(a, b);`
+    Connect(ConnEnd, ConnEnd),
+    /// `for i in lo..=hi { ... }`
+    For(IndexRange, Vec<Connection>),
 }
 
 /// `A: hydraulic`

@@ -15,7 +15,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 use syn::Ident;
 
-use crate::ast::{ComponentDef, ConnEnd, Expr, ParamKind};
+use crate::ast::{BinOp, ComponentDef, ConnEnd, Connection, Expr, ParamKind};
 use crate::codegen::{Params, check_tokens, domain_tokens, node_infos, params};
 use crate::lower::Model;
 
@@ -38,10 +38,238 @@ fn kind_of(def: &ComponentDef, port: &Ident) -> Option<Kind> {
         .then_some(Kind::Output)
 }
 
-fn part_port(end: &ConnEnd) -> TokenStream {
-    let (part, port) = (end.part.as_ref().expect("part end"), &end.port);
-    let var = format_ident!("part_{}", part);
-    quote!(#var.#port)
+/// An index or a count: an integer expression of integer parameters, loop
+/// variables in scope and integer literals, as `i64` tokens.
+fn int_tokens(def: &ComponentDef, vars: &[&Ident], e: &Expr) -> Result<TokenStream, syn::Error> {
+    let int = |x: &Expr| int_tokens(def, vars, x);
+    Ok(match e {
+        Expr::Num(v, _) if v.fract() == 0.0 && v.abs() < 1e15 => {
+            let n = *v as i64;
+            quote!(#n)
+        }
+        Expr::Name(n) if vars.contains(&n) => quote!(#n),
+        Expr::Name(n)
+            if def
+                .params
+                .iter()
+                .any(|p| p.name == *n && matches!(p.kind, ParamKind::Integer { .. })) =>
+        {
+            quote!(self.#n)
+        }
+        Expr::Paren(x) => {
+            let x = int(x)?;
+            quote!((#x))
+        }
+        Expr::Neg(x, _) => {
+            let x = int(x)?;
+            quote!((-#x))
+        }
+        Expr::Binary(op @ (BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div), l, r, _) => {
+            let (l, r) = (int(l)?, int(r)?);
+            let op = match op {
+                BinOp::Add => quote!(+),
+                BinOp::Sub => quote!(-),
+                BinOp::Mul => quote!(*),
+                _ => quote!(/),
+            };
+            quote!((#l #op #r))
+        }
+        other => {
+            return Err(syn::Error::new(
+                other.span(),
+                "an index or a part count is an integer expression of integer parameters, \
+                 loop variables and integer literals",
+            ));
+        }
+    })
+}
+
+/// Checks the parts and ports a connection names (recursively through
+/// `for` loops, whose variables are `vars`).
+fn check_connection(
+    def: &ComponentDef,
+    c: &Connection,
+    vars: &[&Ident],
+    errors: &mut Vec<syn::Error>,
+) {
+    match c {
+        Connection::Connect(a, b) => {
+            for end in [a, b] {
+                match &end.part {
+                    Some(p) => match def.components.iter().find(|c| c.name == *p) {
+                        None => {
+                            let names: Vec<String> = def
+                                .components
+                                .iter()
+                                .map(|c| format!("`{}`", c.name))
+                                .collect();
+                            errors.push(syn::Error::new(
+                                p.span(),
+                                format!(
+                                    "unknown part `{p}`; `{}` has parts {}",
+                                    def.name,
+                                    names.join(", ")
+                                ),
+                            ));
+                        }
+                        Some(part) if part.array.is_some() != end.index.is_some() => {
+                            let msg = if part.array.is_some() {
+                                format!(
+                                    "part `{p}` is an array: name one element, `{p}[i].{}`",
+                                    end.port
+                                )
+                            } else {
+                                format!("part `{p}` is not an array")
+                            };
+                            errors.push(syn::Error::new(p.span(), msg));
+                        }
+                        Some(_) => {}
+                    },
+                    None if kind_of(def, &end.port).is_none() => errors.push(syn::Error::new(
+                        end.port.span(),
+                        format!("unknown port `{}` of `{}`", end.port, def.name),
+                    )),
+                    None if !vars.is_empty() => errors.push(syn::Error::new(
+                        end.port.span(),
+                        format!(
+                            "connect the composite's own port `{}` outside `for` loops",
+                            end.port
+                        ),
+                    )),
+                    None => {}
+                }
+            }
+            if a.part.is_none() && b.part.is_none() {
+                errors.push(syn::Error::new(
+                    a.port.span(),
+                    "connect a composite's own ports through its parts",
+                ));
+            }
+        }
+        Connection::For(r, body) => {
+            let mut inner = vars.to_vec();
+            inner.push(&r.var);
+            for c in body {
+                check_connection(def, c, &inner, errors);
+            }
+        }
+    }
+}
+
+/// The composite's arrays of parts: their bounds (`lo_part`, `hi_part`,
+/// evaluated from the parameters when the composite is added) and the
+/// tokens that name their elements.
+struct Arrays {
+    /// `let lo_part: i64 = ..; let hi_part: i64 = ..;` per array.
+    ranges: Vec<TokenStream>,
+}
+
+impl Arrays {
+    fn of(def: &ComponentDef, errors: &mut Vec<syn::Error>) -> Arrays {
+        let mut ranges = Vec::new();
+        for part in &def.components {
+            let Some(r) = &part.array else { continue };
+            let (lo, hi) = (
+                format_ident!("lo_{}", part.name),
+                format_ident!("hi_{}", part.name),
+            );
+            match (int_tokens(def, &[], &r.lo), int_tokens(def, &[], &r.hi)) {
+                (Ok(l), Ok(h)) => {
+                    let h = if r.inclusive { h } else { quote!((#h - 1)) };
+                    ranges.push(quote!(let #lo: i64 = #l; let #hi: i64 = #h;));
+                }
+                (a, b) => errors.extend(a.err().into_iter().chain(b.err())),
+            }
+        }
+        Arrays { ranges }
+    }
+
+    /// The port handle `end` names (`part_x.A`, `part_tube[(i - lo) as usize].A`).
+    fn part_port(
+        &self,
+        def: &ComponentDef,
+        end: &ConnEnd,
+        vars: &[&Ident],
+        errors: &mut Vec<syn::Error>,
+    ) -> TokenStream {
+        let (Some(part), port) = (end.part.as_ref(), &end.port) else {
+            return quote!();
+        };
+        let var = format_ident!("part_{}", part);
+        match &end.index {
+            None => quote!(#var.#port),
+            Some(ix) => {
+                let lo = format_ident!("lo_{}", part);
+                match int_tokens(def, vars, ix) {
+                    Ok(i) => quote!(#var[(#i - #lo) as usize].#port),
+                    Err(e) => {
+                        errors.push(e);
+                        quote!()
+                    }
+                }
+            }
+        }
+    }
+
+    /// The run-time check that `end`'s index lies within its array
+    /// (pushing a description onto `bad` if not).
+    /// (A malformed index is reported by [`Arrays::part_port`].)
+    fn check(&self, def: &ComponentDef, end: &ConnEnd, vars: &[&Ident]) -> TokenStream {
+        let (Some(part), Some(ix)) = (end.part.as_ref(), end.index.as_ref()) else {
+            return quote!();
+        };
+        let (lo, hi) = (format_ident!("lo_{}", part), format_ident!("hi_{}", part));
+        let label = part.to_string();
+        match int_tokens(def, vars, ix) {
+            Ok(i) => quote! {
+                let k: i64 = #i;
+                if k < #lo || k > #hi {
+                    bad.push(format!("`{}[{}]` (elements {}..={})", #label, k, #lo, #hi));
+                }
+            },
+            Err(_) => quote!(),
+        }
+    }
+
+    /// The wiring of a connection between parts, and its index checks.
+    fn wiring(
+        &self,
+        def: &ComponentDef,
+        c: &Connection,
+        vars: &[&Ident],
+        errors: &mut Vec<syn::Error>,
+    ) -> (TokenStream, TokenStream) {
+        match c {
+            Connection::Connect(a, b) => {
+                let (x, y) = (
+                    self.part_port(def, a, vars, errors),
+                    self.part_port(def, b, vars, errors),
+                );
+                let (ka, kb) = (self.check(def, a, vars), self.check(def, b, vars));
+                (quote!(circuit.wire(#x, #y);), quote!(#ka #kb))
+            }
+            Connection::For(r, body) => {
+                let (lo, hi) = match (int_tokens(def, vars, &r.lo), int_tokens(def, vars, &r.hi)) {
+                    (Ok(l), Ok(h)) => (l, if r.inclusive { h } else { quote!((#h - 1)) }),
+                    (a, b) => {
+                        errors.extend(a.err().into_iter().chain(b.err()));
+                        return (quote!(), quote!());
+                    }
+                };
+                let mut inner = vars.to_vec();
+                inner.push(&r.var);
+                let (w, k): (Vec<_>, Vec<_>) = body
+                    .iter()
+                    .map(|c| self.wiring(def, c, &inner, errors))
+                    .unzip();
+                let i = &r.var;
+                (
+                    quote!(for #i in #lo..=#hi { #(#w)* }),
+                    quote!(for #i in #lo..=#hi { #(#k)* }),
+                )
+            }
+        }
+    }
 }
 
 /// Functions a parameter expression evaluates itself; any other call names
@@ -125,6 +353,10 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             );
         }
     }
+    let arrays = Arrays::of(def, &mut errors);
+    for c in &def.connections {
+        check_connection(def, c, &[], &mut errors);
+    }
     // partners of every external port, in connection order
     let mut partners: Vec<(Ident, Vec<&ConnEnd>)> = def
         .nodes
@@ -135,55 +367,27 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         .map(|n| (n, Vec::new()))
         .collect();
     let mut wires = Vec::new();
-    for (a, b) in &def.connections {
-        for end in [a, b] {
-            match &end.part {
-                Some(p) if !def.components.iter().any(|c| c.name == *p) => {
-                    let names: Vec<String> = def
-                        .components
-                        .iter()
-                        .map(|c| format!("`{}`", c.name))
-                        .collect();
-                    err(
-                        &mut errors,
-                        p.span(),
-                        format!(
-                            "unknown part `{p}`; `{}` has parts {}",
-                            def.name,
-                            names.join(", ")
-                        ),
-                    );
-                }
-                None if kind_of(def, &end.port).is_none() => {
-                    err(
-                        &mut errors,
-                        end.port.span(),
-                        format!("unknown port `{}` of `{}`", end.port, def.name),
-                    );
-                }
-                _ => {}
-            }
-        }
-        match (&a.part, &b.part) {
-            (None, None) => err(
-                &mut errors,
-                a.port.span(),
-                "connect a composite's own ports through its parts".into(),
-            ),
-            (Some(_), Some(_)) => {
-                let (x, y) = (part_port(a), part_port(b));
-                wires.push(quote!(circuit.wire(#x, #y);));
-            }
-            (None, Some(_)) | (Some(_), None) => {
+    let mut index_checks = Vec::new();
+    for c in &def.connections {
+        match c {
+            Connection::Connect(a, b) if a.part.is_some() && b.part.is_some() => {}
+            Connection::Connect(a, b) => {
                 let (outer, inner) = if a.part.is_none() { (a, b) } else { (b, a) };
                 if let Some((_, list)) = partners.iter_mut().find(|(n, _)| *n == outer.port) {
                     list.push(inner);
                 }
+                index_checks.push(arrays.check(def, inner, &[]));
+                continue;
             }
+            Connection::For(..) => {}
         }
+        let (w, k) = arrays.wiring(def, c, &[], &mut errors);
+        wires.push(w);
+        index_checks.push(k);
     }
     let mut port_fields = Vec::new();
     let mut port_values = Vec::new();
+    let mut placeholders = Vec::new();
     let mut names = Vec::new();
     let mut parts = Vec::new();
     for (port, list) in &partners {
@@ -198,15 +402,17 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             );
             continue;
         };
-        let first_tokens = part_port(first);
+        let first_tokens = arrays.part_port(def, first, &[], &mut errors);
+        let nowhere = quote!(::hydro_core::component::BlockId(usize::MAX));
         match kind {
             Kind::Node(d) => {
                 for other in &list[1..] {
-                    let o = part_port(other);
+                    let o = arrays.part_port(def, other, &[], &mut errors);
                     wires.push(quote!(circuit.wire(#first_tokens, #o);));
                 }
                 let doc = format!("Conserving port `{port}`.");
                 port_fields.push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::Port<::hydro_core::component::domain::#d>,));
+                placeholders.push(quote!(#port: ::hydro_core::component::Port::new(#nowhere, 0),));
             }
             Kind::Input if list.len() > 1 => {
                 // one input for several parts: a pass-through hands the signal on
@@ -216,12 +422,15 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                     let #pass = circuit.add(&format!("{}.{}", name, #label), ::hydro_core::signal::Pass);
                 });
                 for other in list.iter() {
-                    let o = part_port(other);
+                    let o = arrays.part_port(def, other, &[], &mut errors);
                     wires.push(quote!(circuit.wire(#pass.O, #o);));
                 }
                 let doc = format!("Physical-signal input `{port}`.");
                 port_fields.push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::Input,));
                 port_values.push(quote!(#port: #pass.I,));
+                placeholders.push(
+                    quote!(#port: ::hydro_core::component::Input { block: #nowhere, index: 0 },),
+                );
                 continue;
             }
             Kind::Input | Kind::Output => {
@@ -232,13 +441,22 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                         format!("signal output `{port}` of a composite is one part's output"),
                     );
                 }
-                let (ty, what) = if matches!(kind, Kind::Input) {
-                    (quote!(Input), "input")
+                let (ty, what, placeholder) = if matches!(kind, Kind::Input) {
+                    (
+                        quote!(Input),
+                        "input",
+                        quote!(Input { block: #nowhere, index: 0 }),
+                    )
                 } else {
-                    (quote!(Output), "output")
+                    (
+                        quote!(Output),
+                        "output",
+                        quote!(Output { block: #nowhere, var: 0 }),
+                    )
                 };
                 let doc = format!("Physical-signal {what} `{port}`.");
                 port_fields.push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::#ty,));
+                placeholders.push(quote!(#port: ::hydro_core::component::#placeholder,));
             }
         }
         port_values.push(quote!(#port: #first_tokens,));
@@ -271,10 +489,41 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             }
         }
         let label = pn.to_string();
-        parts.push(quote! {
-            let #var = circuit.add(&format!("{}.{}", name, #label), #ty::default() #(#setters)*);
+        parts.push(match &part.array {
+            None => quote! {
+                let #var = circuit.add(&format!("{}.{}", name, #label), #ty::default() #(#setters)*);
+            },
+            Some(r) => {
+                let (lo, hi) = (format_ident!("lo_{}", pn), format_ident!("hi_{}", pn));
+                let i = &r.var;
+                quote! {
+                    let #var: ::std::vec::Vec<_> = (#lo..=#hi)
+                        .map(|#i| circuit.add(&format!("{}.{}{}", name, #label, #i), #ty::default() #(#setters)*))
+                        .collect();
+                }
+            }
         });
     }
+    let ranges = arrays.ranges;
+    let ports_name = format_ident!("{}Ports", def.name);
+    // an index outside its array (for some parameter values) is a build
+    // error naming the part, not a panic: the composite then adds nothing
+    let index_guard = if def.components.iter().any(|p| p.array.is_some()) {
+        quote! {
+            let mut bad: ::std::vec::Vec<::std::string::String> = ::std::vec::Vec::new();
+            #(#index_checks)*
+            if !bad.is_empty() {
+                errs.push(::hydro_core::component::ParamError {
+                    param: "connections".into(),
+                    message: format!("index out of range: {}", bad.join(", ")),
+                });
+                circuit.defer_errors(name, errs);
+                return #ports_name { #(#placeholders)* };
+            }
+        }
+    } else {
+        quote!()
+    };
     if let Some(e) = errors.into_iter().reduce(|mut a, b| {
         a.combine(b);
         a
@@ -293,7 +542,6 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
     let (vis, name) = (&def.vis, &def.name);
     let name_str = name.to_string();
     let doc = def.docs.join("\n");
-    let ports_name = format_ident!("{}Ports", name);
     let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
     let nodes = node_infos(def);
     let signal = |s: &crate::ast::SignalDecl| {
@@ -307,7 +555,14 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
     };
     let inputs = def.inputs.iter().map(signal);
     let outputs = def.outputs.iter().map(signal);
-    let part_list: Vec<String> = def.components.iter().map(|c| c.name.to_string()).collect();
+    let part_list: Vec<String> = def
+        .components
+        .iter()
+        .map(|c| match &c.array {
+            Some(r) => format!("{}[{}]", c.name, r.text),
+            None => c.name.to_string(),
+        })
+        .collect();
     let text = format!("composite of: {}\n", part_list.join(", "));
     Ok(quote! {
         #[doc = #doc]
@@ -364,6 +619,8 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             fn add_to(self, circuit: &mut ::hydro_core::network::Circuit, name: &str) -> #ports_name {
                 let mut errs = self.errors.clone();
                 #(#checks)*
+                #(#ranges)*
+                #index_guard
                 circuit.defer_errors(name, errs);
                 #(#parts)*
                 #(#wires)*

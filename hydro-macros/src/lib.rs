@@ -50,7 +50,20 @@
 //! // a composite lists parts and wiring instead of variables and equations:
 //! //     components { orifice: VariableOrifice { x0: x0, orientation: "Opens in positive direction" } }
 //! //     connections { connect(A, orifice.A); connect(S, orifice.S); }
+//! // arrays of parts whose length is an integer parameter, wired in `for` loops:
+//! //     components { tube[k in 0..=n]: ResistiveTube { length: length / (n + 1.0) } }
+//! //     connections {
+//! //         connect(A, tube[0].A);
+//! //         for k in 1..=n { connect(tube[k - 1].B, tube[k].A); }
+//! //         connect(B, tube[n].B);
+//! //     }
 //! ```
+//! Array bounds and indices are integer expressions of integer parameters,
+//! loop variables and literals (`lo..=hi` or `lo..hi`); element `k` of
+//! `tube` is named `name.tube{k}` in the circuit. A composite's own ports
+//! are connected outside loops. An index that falls outside its array for
+//! the parameter values given is a build error naming the composite and the
+//! element (`index out of range` followed by the element and the array's bounds), not a panic.
 //! Discrete variables are constants to the residual and change only in
 //! `events`: `when rel { ... } else { ... }` runs its first list when the
 //! relation becomes true and the `else` list when it becomes false, with

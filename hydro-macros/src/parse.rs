@@ -343,9 +343,45 @@ impl Parse for EventDecl {
     }
 }
 
+/// `lo..=hi` or `lo..hi` as an index range over `var`.
+fn index_range(var: Ident, e: &syn::Expr) -> syn::Result<IndexRange> {
+    match e {
+        syn::Expr::Range(r) => match (&r.start, &r.end) {
+            (Some(lo), Some(hi)) => Ok(IndexRange {
+                var,
+                lo: convert(lo)?,
+                hi: convert(hi)?,
+                inclusive: matches!(r.limits, syn::RangeLimits::Closed(_)),
+                text: quote::ToTokens::to_token_stream(r)
+                    .to_string()
+                    .replace(" ..= ", "..=")
+                    .replace(" .. ", ".."),
+            }),
+            _ => Err(syn::Error::new_spanned(
+                r,
+                "a range needs both bounds: `lo..=hi`",
+            )),
+        },
+        other => Err(syn::Error::new_spanned(
+            other,
+            "expected a range `lo..=hi` or `lo..hi`",
+        )),
+    }
+}
+
 impl Parse for SubDecl {
     fn parse(input: ParseStream) -> syn::Result<Self> {
         let name = input.parse()?;
+        let array = if input.peek(syn::token::Bracket) {
+            let content;
+            syn::bracketed!(content in input);
+            let var: Ident = content.parse()?;
+            content.parse::<Token![in]>()?;
+            let range: syn::Expr = content.parse()?;
+            Some(index_range(var, &range)?)
+        } else {
+            None
+        };
         input.parse::<Token![:]>()?;
         let ty = input.parse()?;
         let content;
@@ -360,24 +396,43 @@ impl Parse for SubDecl {
                 content.parse::<Token![,]>()?;
             }
         }
-        Ok(SubDecl { name, ty, args })
+        Ok(SubDecl {
+            name,
+            ty,
+            args,
+            array,
+        })
     }
 }
 
 fn conn_end(e: &syn::Expr) -> syn::Result<ConnEnd> {
+    let ident = |e: &syn::Expr| match e {
+        syn::Expr::Path(p) => p.path.get_ident().cloned(),
+        _ => None,
+    };
     match e {
         syn::Expr::Path(p) if p.path.get_ident().is_some() => Ok(ConnEnd {
             part: None,
+            index: None,
             port: p.path.get_ident().cloned().expect("checked"),
         }),
         syn::Expr::Field(f) => match (&*f.base, &f.member) {
-            (syn::Expr::Path(p), syn::Member::Named(m)) if p.path.get_ident().is_some() => {
+            (base, syn::Member::Named(m)) if ident(base).is_some() => Ok(ConnEnd {
+                part: ident(base),
+                index: None,
+                port: m.clone(),
+            }),
+            (syn::Expr::Index(ix), syn::Member::Named(m)) if ident(&ix.expr).is_some() => {
                 Ok(ConnEnd {
-                    part: p.path.get_ident().cloned(),
+                    part: ident(&ix.expr),
+                    index: Some(convert(&ix.index)?),
                     port: m.clone(),
                 })
             }
-            _ => Err(syn::Error::new_spanned(f, "expected `part.port`")),
+            _ => Err(syn::Error::new_spanned(
+                f,
+                "expected `part.port` or `part[index].port`",
+            )),
         },
         other => Err(syn::Error::new_spanned(
             other,
@@ -386,15 +441,37 @@ fn conn_end(e: &syn::Expr) -> syn::Result<ConnEnd> {
     }
 }
 
-/// `connect(a, b);`
-fn connection(s: &syn::Stmt) -> syn::Result<(ConnEnd, ConnEnd)> {
-    if let syn::Stmt::Expr(syn::Expr::Call(c), _) = s
-        && matches!(&*c.func, syn::Expr::Path(p) if p.path.is_ident("connect"))
-        && c.args.len() == 2
-    {
-        return Ok((conn_end(&c.args[0])?, conn_end(&c.args[1])?));
+/// `connect(a, b);` or `for i in lo..=hi { connect(...); ... }`
+fn connection(s: &syn::Stmt) -> syn::Result<Connection> {
+    match s {
+        syn::Stmt::Expr(syn::Expr::Call(c), _)
+            if matches!(&*c.func, syn::Expr::Path(p) if p.path.is_ident("connect"))
+                && c.args.len() == 2 =>
+        {
+            Ok(Connection::Connect(
+                conn_end(&c.args[0])?,
+                conn_end(&c.args[1])?,
+            ))
+        }
+        syn::Stmt::Expr(syn::Expr::ForLoop(f), _) => {
+            let var = match &*f.pat {
+                syn::Pat::Ident(p) => p.ident.clone(),
+                other => return Err(syn::Error::new_spanned(other, "expected a loop variable")),
+            };
+            let range = index_range(var, &f.expr)?;
+            let body = f
+                .body
+                .stmts
+                .iter()
+                .map(connection)
+                .collect::<syn::Result<Vec<_>>>()?;
+            Ok(Connection::For(range, body))
+        }
+        _ => Err(syn::Error::new_spanned(
+            s,
+            "expected `connect(a, b);` or `for i in lo..=hi { ... }`",
+        )),
     }
-    Err(syn::Error::new_spanned(s, "expected `connect(a, b);`"))
 }
 
 impl Parse for ComponentDef {
