@@ -16,6 +16,9 @@ pub struct Results {
     aliases: Vec<(String, Option<usize>)>,
     /// Solver counters.
     pub stats: Stats,
+    /// What the run could not honour (a high-priority start value that the
+    /// circuit's constraints override), as Simscape's diagnostics warn.
+    pub warnings: Vec<String>,
 }
 
 impl Results {
@@ -27,6 +30,7 @@ impl Results {
             data: vec![Vec::new(); net.names().len()],
             aliases: net.port_aliases(),
             stats: Stats::default(),
+            warnings: Vec::new(),
         }
     }
 

@@ -16,6 +16,7 @@ mod init;
 pub mod linalg;
 mod newton;
 mod roots;
+mod targets;
 
 pub use bdf::{Ida, StepOutcome};
 pub use init::InitMode;

@@ -115,6 +115,12 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     if let Err(e) = initialize(&mut ida, mode, opts.t0 + first_out) {
         return Err(fail(results, opts.t0, e.to_string()));
     }
+    if !steady {
+        match hold_start_values(&mut ida, &y0, opts, opts.t0 + first_out) {
+            Ok(w) => results.warnings = w,
+            Err(e) => return Err(fail(results, opts.t0, e.to_string())),
+        }
+    }
     let mut y = vec![0.0; n];
     let mut yp = vec![0.0; n];
     ida.solution_at(opts.t0, &mut y, &mut yp);
@@ -269,6 +275,52 @@ fn initialize(ida: &mut Ida<Network>, mode: InitMode, tout1: f64) -> Result<(), 
     Err(SolveError::Initialization(
         "modes do not settle: the event iteration did not converge".into(),
     ))
+}
+
+/// High-priority start values: differential ones are kept by the
+/// consistent initialisation; algebraic ones (declared so, or states that
+/// index reduction made algebraic) are held by freeing low-priority states
+/// (`Ida::hold_targets`) and the initialisation settled again. Returns a
+/// warning for each that the circuit's constraints still override.
+fn hold_start_values(
+    ida: &mut Ida<Network>,
+    y0: &[f64],
+    opts: &SimOptions,
+    tout1: f64,
+) -> Result<Vec<String>, SolveError> {
+    let net = ida.system();
+    let (high, differential) = (net.high_priority(), DaeSystem::differential(net));
+    let n = y0.len();
+    let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
+    let met = |y: &[f64], j: usize| (y[j] - y0[j]).abs() <= opts.atol + opts.rtol * y0[j].abs();
+    ida.solution_at(ida.time(), &mut y, &mut yp);
+    let targets: Vec<(usize, f64)> = (0..n)
+        .filter(|&j| high[j] && !differential[j] && !met(&y, j))
+        .map(|j| (j, y0[j]))
+        .collect();
+    if targets.is_empty() {
+        return Ok(Vec::new());
+    }
+    let free: Vec<bool> = (0..n).map(|j| differential[j] && !high[j]).collect();
+    let unmet = ida.hold_targets(&targets, &free)?;
+    if unmet.len() < targets.len() {
+        initialize(ida, InitMode::Derivatives, tout1)?;
+    }
+    ida.solution_at(ida.time(), &mut y, &mut yp);
+    let net = ida.system();
+    Ok(targets
+        .iter()
+        .filter(|(j, _)| !met(&y, *j))
+        .map(|&(j, v)| {
+            format!(
+                "high-priority start value of `{}` not met: {v:e} {unit} requested, {:e} {unit} \
+                 consistent with the circuit's constraints",
+                net.names()[j],
+                y[j],
+                unit = net.units()[j]
+            )
+        })
+        .collect())
 }
 
 fn describe(ida: &Ida<Network>, e: SolveError) -> String {
