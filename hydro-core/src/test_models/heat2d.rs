@@ -10,7 +10,10 @@ pub struct Heat2d {
 }
 
 impl Heat2d {
-    /// Initial state: u = 16x(1-x)y(1-y) inside, 0.1 on the boundary (to be corrected), u' = Δu.
+    /// Initial state as the SUNDIALS example sets it: u = 16x(1-x)y(1-y)
+    /// everywhere and u' = Δu from it (so u' is consistent with u = 0 on the
+    /// boundary), then the boundary values are spoilt to 0.1 with u' = 0 there,
+    /// for the consistent initialisation to correct.
     pub fn initial(&self) -> (Vec<f64>, Vec<f64>) {
         let m = self.m;
         let dx = 1.0 / (m as f64 - 1.0);
@@ -18,11 +21,7 @@ impl Heat2d {
         for j in 0..m {
             for i in 0..m {
                 let (x, y) = (i as f64 * dx, j as f64 * dx);
-                u[j * m + i] = if self.boundary(i, j) {
-                    0.1
-                } else {
-                    16.0 * x * (1.0 - x) * y * (1.0 - y)
-                };
+                u[j * m + i] = 16.0 * x * (1.0 - x) * y * (1.0 - y);
             }
         }
         let mut up = vec![0.0; m * m];
@@ -30,11 +29,11 @@ impl Heat2d {
         let mut s = self.clone();
         let _ = s.residual(0.0, &u, &up, &mut r);
         for k in 0..m * m {
-            up[k] = if self.boundary(k % m, k / m) {
-                0.0
+            if self.boundary(k % m, k / m) {
+                u[k] = 0.1;
             } else {
-                -r[k]
-            };
+                up[k] = -r[k];
+            }
         }
         (u, up)
     }
