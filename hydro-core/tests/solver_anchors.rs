@@ -66,18 +66,24 @@ fn roberts_matches_ida_anchor() {
     );
 }
 
-fn heat_umax(m: usize, choice: Choice) -> (Vec<f64>, hydro_core::dae::Stats) {
+/// The idaHeat2D_bnd run: umax at t = 0.01·2^k (k = 0..10), the smallest
+/// u at those outputs, and the counters; as the example, with u ≥ 0
+/// constraints and the boundary out of the error test, unless `free`.
+fn heat_run(m: usize, choice: Choice, free: bool) -> (Vec<f64>, f64, hydro_core::dae::Stats) {
     let model = Heat2d { m };
     let (u0, up0) = model.initial();
     let opts = Options {
         rtol: 0.0,
         atol: vec![1e-3],
         linear_solver: choice,
+        constraints: (!free).then(|| vec![1.0; m * m]),
+        suppress_alg: true,
         ..Options::default()
     };
     let mut ida = Ida::new(model, 0.0, &u0, &up0, opts).unwrap();
     ida.calc_ic(InitMode::Derivatives, 0.01).unwrap();
     let mut out = Vec::new();
+    let mut lowest = f64::INFINITY;
     let mut tout = 0.01;
     let mut u = vec![0.0; m * m];
     let mut up = vec![0.0; m * m];
@@ -87,9 +93,15 @@ fn heat_umax(m: usize, choice: Choice) -> (Vec<f64>, hydro_core::dae::Stats) {
         }
         ida.solution_at(tout, &mut u, &mut up);
         out.push(u.iter().cloned().fold(0.0, |a: f64, b| a.max(b.abs())));
+        lowest = u.iter().cloned().fold(lowest, f64::min);
         tout *= 2.0;
     }
-    (out, ida.stats)
+    (out, lowest, ida.stats)
+}
+
+fn heat_umax(m: usize, choice: Choice) -> (Vec<f64>, hydro_core::dae::Stats) {
+    let (umax, _, stats) = heat_run(m, choice, false);
+    (umax, stats)
 }
 
 /// Exact solution of the semi-discrete heat equation by discrete sine expansion.
@@ -168,6 +180,20 @@ fn heat2d_follows_exact_semidiscrete_solution() {
 }
 
 #[test]
+fn heat2d_constraints_keep_the_solution_non_negative() {
+    // without u ≥ 0 the decayed solution undershoots by about atol·1e-3;
+    // with it (IDA's projection of small violations) the steps stay at or
+    // above zero, and once the solution is below the tolerance it collapses
+    // to zero as IDA's published column does (1.27e-20 at t = 0.64)
+    let (_, free_low, _) = heat_run(10, Choice::Dense, true);
+    assert!(free_low < -1e-7, "unconstrained minimum {free_low}");
+    let (umax, low, stats) = heat_run(10, Choice::Dense, false);
+    assert!(low > -1e-15, "constrained minimum {low}");
+    assert!(umax[6..].iter().all(|u| *u < 1e-15), "{:?}", &umax[6..]);
+    assert_eq!(stats.step_newton_fails, 0);
+}
+
+#[test]
 fn heat2d_large_grid_runs_sparse() {
     // 100x100 = 10,000 unknowns through the sparse LU. At t = 0.08 only the
     // first sine mode of 16x(1-x)y(1-y) is left above 1e-4: umax = b1² e^(-λ t),
@@ -179,4 +205,26 @@ fn heat2d_large_grid_runs_sparse() {
     let b1 = 32.0 / pi.powi(3);
     let exact = b1 * b1 * (-lam * 0.08).exp();
     assert!((umax[3] - exact).abs() < 3e-3, "{} vs {exact}", umax[3]);
+}
+
+#[test]
+fn bad_constraints_are_refused_before_the_run() {
+    let model = Heat2d { m: 4 };
+    let (u0, up0) = model.initial();
+    let with = |c: Vec<f64>, u: &[f64]| {
+        let opts = Options {
+            constraints: Some(c),
+            ..Options::default()
+        };
+        match Ida::new(model.clone(), 0.0, u, &up0, opts) {
+            Ok(_) => String::new(),
+            Err(e) => e.to_string(),
+        }
+    };
+    assert!(with(vec![1.0; 3], &u0).contains("3 entries for 16"));
+    assert!(with(vec![3.0; 16], &u0).contains("code 3"));
+    let mut negative = u0.clone();
+    negative[5] = -1.0;
+    assert!(with(vec![1.0; 16], &negative).contains("unknown 5"));
+    assert_eq!(with(vec![1.0; 16], &u0), "");
 }

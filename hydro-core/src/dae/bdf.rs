@@ -62,6 +62,8 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) roots: super::roots::RootState,
     pub(crate) first_step_done: bool,
     pub(crate) force_setup: bool,
+    /// The step ratio a constraint failure of the corrector asks for.
+    pub(crate) constraint_rr: Option<f64>,
 }
 
 impl<S: DaeSystem> Ida<S> {
@@ -90,6 +92,25 @@ impl<S: DaeSystem> Ida<S> {
                 "atol has {} entries; give one or {n}",
                 opts.atol.len()
             )));
+        }
+        if let Some(c) = &opts.constraints {
+            if c.len() != n {
+                return Err(SolveError::Input(format!(
+                    "constraints has {} entries for {n} unknowns",
+                    c.len()
+                )));
+            }
+            if let Some(bad) = c.iter().find(|v| ![-2.0, -1.0, 0.0, 1.0, 2.0].contains(*v)) {
+                return Err(SolveError::Input(format!(
+                    "constraint code {bad} is not one of -2, -1, 0, 1, 2"
+                )));
+            }
+            if let Some(i) = (0..n).find(|&i| super::violates(c[i], y0[i])) {
+                return Err(SolveError::Input(format!(
+                    "the start value of unknown {i} ({}) breaks its constraint {}",
+                    y0[i], c[i]
+                )));
+            }
         }
         if !(1..=MAXORD).contains(&opts.max_order) {
             return Err(SolveError::Input(format!(
@@ -140,6 +161,7 @@ impl<S: DaeSystem> Ida<S> {
             roots: super::roots::RootState::new(n_roots, t0),
             first_step_done: false,
             force_setup: true,
+            constraint_rr: None,
         };
         ida.set_weights(y0)?;
         ida.init_roots()?;
@@ -401,7 +423,7 @@ impl<S: DaeSystem> Ida<S> {
                     if ncf >= 10 || self.h.abs() <= 1e-14 * saved_t.abs().max(1.0) {
                         return Err(e);
                     }
-                    let eta = 0.25;
+                    let eta = self.constraint_rr.take().unwrap_or(0.25);
                     self.h *= eta;
                     if !self.first_step_done {
                         self.psi[0] = self.h;

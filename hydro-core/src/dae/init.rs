@@ -206,11 +206,21 @@ impl<S: DaeSystem> Ida<S> {
                 return Ok(());
             }
             for _it in 0..maxit_per_jac {
-                // line search on f = ½‖J⁻¹F‖²
+                // line search on f = ½‖J⁻¹F‖², the step first shortened to
+                // keep the solved-for y within the constraints (IDA: 0.99 of
+                // the way to the nearest bound)
                 let f0 = 0.5 * fnorm * fnorm;
+                let ratio = self.constrained_ratio(y, &delta, solve_y);
+                let step_norm = fnorm * ratio;
+                if step_norm <= f64::EPSILON.powf(2.0 / 3.0) {
+                    return Err(SolveError::Initialization(
+                        "the constraints leave no room for the Newton step".into(),
+                    ));
+                }
+                delta.iter_mut().for_each(|d| *d *= ratio);
                 let mut lambda = 1.0;
                 let (ys, yps) = (y.to_vec(), yp.to_vec());
-                let minlam = f64::EPSILON.powf(2.0 / 3.0) / fnorm.max(1e-300);
+                let minlam = f64::EPSILON.powf(2.0 / 3.0) / step_norm.max(1e-300);
                 loop {
                     for i in 0..n {
                         if solve_y[i] {
@@ -225,7 +235,7 @@ impl<S: DaeSystem> Ida<S> {
                     } else {
                         f64::INFINITY
                     };
-                    if fnew <= f0 - 2e-4 * lambda * f0 || fnew < 0.5 * EPICCON * EPICCON {
+                    if fnew <= f0 - 2e-4 * ratio * lambda * f0 || fnew < 0.5 * EPICCON * EPICCON {
                         break;
                     }
                     lambda *= 0.5;
@@ -259,6 +269,24 @@ impl<S: DaeSystem> Ida<S> {
             return Ok(());
         }
         Err(SolveError::Initialization(self.residual_message(y, yp)))
+    }
+
+    /// The fraction of the Newton step `delta` that keeps every solved-for
+    /// y within its constraint: 1 if the full step does, else 0.99 of the
+    /// way to the nearest bound (IDA's IDALineSrch).
+    fn constrained_ratio(&self, y: &[f64], delta: &[f64], solve_y: &[bool]) -> f64 {
+        let Some(c) = &self.opts.constraints else {
+            return 1.0;
+        };
+        let quotient = (0..self.n)
+            .filter(|&i| solve_y[i] && delta[i] != 0.0 && super::violates(c[i], y[i] - delta[i]))
+            .map(|i| y[i] / delta[i])
+            .fold(f64::INFINITY, f64::min);
+        if quotient.is_finite() {
+            0.99 * quotient
+        } else {
+            1.0
+        }
     }
 
     /// IDA stops the initial-condition Newton iteration on the size of the

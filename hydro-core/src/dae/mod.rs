@@ -96,6 +96,12 @@ pub struct Options {
     pub function_scaling: bool,
     /// Linear solver choice.
     pub linear_solver: linalg::Choice,
+    /// Inequality constraints per unknown, in IDA's codes: 0 none, 1 y ≥ 0,
+    /// −1 y ≤ 0, 2 y > 0, −2 y < 0 (IDASetConstraints). A corrected step
+    /// that violates them by less than the Newton tolerance is projected
+    /// onto them; one that violates them by more is retried with a smaller
+    /// step; the initialisation's Newton steps are shortened to stay inside.
+    pub constraints: Option<Vec<f64>>,
 }
 
 impl Default for Options {
@@ -110,6 +116,7 @@ impl Default for Options {
             constraint_tol: 1e-9,
             function_scaling: false,
             linear_solver: linalg::Choice::Auto,
+            constraints: None,
         }
     }
 }
@@ -173,6 +180,17 @@ pub enum SolveError {
     /// The inputs are unusable (bad tolerances, wrong sizes, ...).
     #[error("invalid solver input: {0}")]
     Input(String),
+}
+
+/// Whether `y` breaks the constraint of IDA code `c`.
+pub(crate) fn violates(c: f64, y: f64) -> bool {
+    match c as i32 {
+        2 => y <= 0.0,
+        1 => y < 0.0,
+        -1 => y > 0.0,
+        -2 => y >= 0.0,
+        _ => false,
+    }
 }
 
 /// Weighted root-mean-square norm with weights `w`, optionally masked.

@@ -61,7 +61,7 @@ impl<S: DaeSystem> Ida<S> {
                 self.force_setup = false;
             }
             match self.newton_iterate() {
-                Ok(()) => return Ok(()),
+                Ok(()) => return self.enforce_constraints(),
                 Err(e) => {
                     self.stats.newton_fails += 1;
                     if !retried && !call_setup {
@@ -121,6 +121,47 @@ impl<S: DaeSystem> Ida<S> {
             }
         }
         Err(self.conv_error())
+    }
+
+    /// IDA's treatment of inequality constraints after a converged
+    /// corrector: violations smaller than the Newton tolerance (in the
+    /// weighted norm) are projected away (strict ones to a tenth of a
+    /// tolerance inside); larger ones fail the step with the ratio
+    /// 0.9·min(φ₀/(φ₀ − y)) over the violating unknowns (at least 0.1).
+    fn enforce_constraints(&mut self) -> Result<(), SolveError> {
+        let Some(c) = &self.opts.constraints else {
+            return Ok(());
+        };
+        let mut v = vec![0.0; self.n];
+        let mut any = false;
+        for i in 0..self.n {
+            if super::violates(c[i], self.yy[i]) {
+                any = true;
+                let strict = if c[i].abs() == 2.0 { c[i] } else { 0.0 };
+                v[i] = self.yy[i] - 0.1 * strict / self.ewt[i];
+            }
+        }
+        if !any {
+            return Ok(());
+        }
+        if self.norm(&v) <= EPCON {
+            for i in 0..self.n {
+                self.ee[i] -= v[i];
+                self.yy[i] -= v[i];
+                self.yp[i] -= self.cj * v[i];
+            }
+            return Ok(());
+        }
+        let rr = (0..self.n)
+            .filter(|&i| v[i] != 0.0 && self.phi[0][i] != self.yy[i])
+            .map(|i| self.phi[0][i] / (self.phi[0][i] - self.yy[i]))
+            .fold(f64::INFINITY, f64::min);
+        self.constraint_rr = Some((0.9 * rr).max(0.1));
+        Err(SolveError::Convergence {
+            t: self.tn,
+            h: self.h,
+            detail: Some("the corrected step breaks an inequality constraint".into()),
+        })
     }
 
     fn conv_error(&self) -> SolveError {
