@@ -504,7 +504,8 @@ impl Network {
         let mut pattern = vec![vec![false; candidates.len()]; differentiated.len()];
         for (nz, v) in self.base_pattern.iter().zip(&values) {
             if let (false, Some(r), Some(c)) = (nz.cj, row_of(nz.row), col_of(nz.col)) {
-                h[r][c] += v;
+                // a coefficient that cannot be evaluated at the start values counts as zero
+                h[r][c] += if v.is_finite() { *v } else { 0.0 };
                 pattern[r][c] = true;
             }
         }
