@@ -225,7 +225,7 @@ fn a_position_constraint_on_a_mass_is_diagnosed_as_index_three() {
     assert_eq!(net.index_reduction(), None);
     let note = net.index_diagnostic().expect("a diagnostic");
     assert!(
-        note.contains("index three") && note.contains("`pos` equation 1") && note.contains("pos.x"),
+        note.contains("index three") && note.contains("`pos` equation 0") && note.contains("pos.x"),
         "{note}"
     );
     let Err(e) = simulate(net, &SimOptions::default()) else {

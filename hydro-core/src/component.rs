@@ -359,6 +359,12 @@ pub trait Block: Send + Sync {
     fn jacobian(&self, e: &Eval, jy: &mut [f64], jyp: &mut [f64]);
     /// Zero-crossing functions, one per relation.
     fn zero_crossings(&self, e: &Eval, g: &mut [f64]);
+    /// Equations of the form `slot_a − slot_b = 0`, as (equation, slot a,
+    /// slot b): the network solves them by alias elimination (the two
+    /// unknowns become one) instead of keeping them.
+    fn alias_equations(&self) -> &'static [(u32, u32, u32)] {
+        &[]
+    }
     /// Total time derivatives of the equations in `info().dt.equations`,
     /// written at their equation index in `r` (the others are left as they
     /// are); `e.yp` holds the slots' time derivatives.

@@ -461,6 +461,10 @@ impl Block for Pass {
     fn time_derivative(&self, e: &Eval, r: &mut [f64]) {
         r[0] = e.yp[1] - e.yp[0];
     }
+    fn alias_equations(&self) -> &'static [(u32, u32, u32)] {
+        // O − I = 0: the network makes output and input one unknown
+        &[(0, 1, 0)]
+    }
     fn time_derivative_jacobian(&self, e: &Eval, jy: &mut [f64], jyp: &mut [f64]) {
         self.jacobian(e, jyp, jy);
     }

@@ -620,6 +620,25 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
     })
 }
 
+/// The two slots of a residual that is exactly `slot_a − slot_b`.
+fn alias_of(a: &Arena, r: Id) -> Option<(u32, u32)> {
+    let Node::Add(x, y) = a.get(r) else {
+        return None;
+    };
+    let slot = |id: &Id| match a.get(*id) {
+        Node::Y(s) => Some(*s),
+        _ => None,
+    };
+    let negated = |id: &Id| match a.get(*id) {
+        Node::Neg(z) => slot(z),
+        _ => None,
+    };
+    match (slot(x), negated(y), negated(x), slot(y)) {
+        (Some(p), Some(q), _, _) | (_, _, Some(q), Some(p)) => Some((p, q)),
+        _ => None,
+    }
+}
+
 /// A non-zero derivative: (equation, slot, with respect to the slot's
 /// derivative, expression).
 pub(crate) type Entry = (usize, usize, bool, Id);
@@ -863,6 +882,23 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
             }
         }
     };
+    // alias equations `a − b = 0` between two slots: the network eliminates them
+    let alias_eqs: Vec<TokenStream> = m
+        .residuals
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| alias_of(a, *r).map(|(p, q)| (i as u32, p, q)))
+        .map(|(i, p, q)| quote!((#i, #p, #q)))
+        .collect();
+    let alias_fn = if alias_eqs.is_empty() {
+        quote!()
+    } else {
+        quote! {
+            fn alias_equations(&self) -> &'static [(u32, u32, u32)] {
+                &[#(#alias_eqs),*]
+            }
+        }
+    };
     let g_roots: Vec<Id> = m.relations.iter().map(|r| r.0).collect();
     let g_lets = g.lets(a, &g_roots);
     let g_assign = g_roots.iter().enumerate().map(|(k, id)| {
@@ -1054,6 +1090,8 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                 #g_lets
                 #(#g_assign)*
             }
+
+            #alias_fn
 
             #dt_fns
 

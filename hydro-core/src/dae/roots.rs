@@ -116,11 +116,17 @@ impl<S: DaeSystem> Ida<S> {
 
     /// A function that sat at zero at the step's start (a command at a table
     /// breakpoint, a stop at its bound) and left it to the side its mode does
-    /// not hold: an event where it left. The directions, if any did.
+    /// not hold, or that started on that side (a mode a crossing set, which
+    /// the re-initialisation put back across by its tolerance) and stayed
+    /// there over the whole step: an event at the step's start. The
+    /// directions, if any.
     fn left_zero_against_mode(&self, ghi: &[f64]) -> Option<Vec<i32>> {
         let glo = &self.roots.glo;
-        let contradicts =
-            |k: usize| glo[k] == 0.0 && ghi[k] != 0.0 && self.sys.mode_contradicts(k, ghi[k]);
+        let contradicts = |k: usize| {
+            ghi[k] != 0.0
+                && self.sys.mode_contradicts(k, ghi[k])
+                && (glo[k] == 0.0 || self.sys.mode_contradicts(k, glo[k]))
+        };
         if !(0..ghi.len()).any(contradicts) {
             return None;
         }

@@ -17,6 +17,7 @@ use crate::dae::{DaeSystem, ResidualError};
 use crate::fluid::FluidProps;
 
 use super::SolverSettings;
+use super::alias;
 use super::circuit::BuildError;
 use super::index::{self, Incidence, IndexReduction};
 
@@ -31,7 +32,8 @@ pub(crate) enum Slot {
 
 struct Entry {
     block: usize,
-    eq_offset: usize,
+    /// The network row of each block equation (None: solved by alias elimination).
+    rows: Vec<Option<usize>>,
     relation_offset: usize,
     discrete_offset: usize,
 }
@@ -41,7 +43,8 @@ pub struct Network {
     blocks: Vec<(String, Box<dyn Block>)>,
     slots: Vec<Vec<Slot>>,
     entries: Vec<Entry>,
-    var_base: Vec<usize>,
+    /// The (block, equation) of each block row.
+    row_owner: Vec<(usize, usize)>,
     balances: Vec<Vec<(usize, f64)>>,
     balance_names: Vec<String>,
     names: Vec<String>,
@@ -55,10 +58,15 @@ pub struct Network {
     /// Modes follow the Newton iterate during initialisation (set when plain
     /// event iteration does not settle).
     pub(crate) semi_smooth: bool,
+    /// Modes the event iteration may not change: those a located crossing
+    /// just set, while the restart after it settles.
+    pub(crate) held: Vec<bool>,
     /// Discrete values of all blocks (changed only by event actions).
     discrete: Vec<f64>,
     scratch_y: Vec<f64>,
     scratch_yp: Vec<f64>,
+    /// A block's residuals before they are placed in their rows.
+    scratch_r: Vec<f64>,
     /// The Jacobian pattern with the source of each value, built once
     /// (of the reduced system if the index was reduced).
     pattern: Vec<Nonzero>,
@@ -98,7 +106,6 @@ impl Network {
     pub(crate) fn new(
         blocks: Vec<(String, Box<dyn Block>)>,
         slots: Vec<Vec<Slot>>,
-        var_base: Vec<usize>,
         balances: Vec<Vec<(usize, f64)>>,
         balance_names: Vec<String>,
         names: Vec<String>,
@@ -107,24 +114,62 @@ impl Network {
         settings: SolverSettings,
         aliases: Vec<(String, Slot)>,
     ) -> Result<Network, BuildError> {
+        // alias elimination: renumber the unknowns, remap every reference
+        let elim = alias::eliminate(&blocks, &slots, &units, names.len());
+        let remap = |s: Slot| match s {
+            Slot::Zero => Slot::Zero,
+            Slot::Unknown(u) => elim.map[u],
+        };
+        let slots: Vec<Vec<Slot>> = slots
+            .into_iter()
+            .map(|s| s.into_iter().map(remap).collect())
+            .collect();
+        let balances: Vec<Vec<(usize, f64)>> = balances
+            .into_iter()
+            .map(|bal| {
+                bal.into_iter()
+                    .filter_map(|(u, s)| match elim.map[u] {
+                        Slot::Unknown(v) => Some((v, s)),
+                        Slot::Zero => None,
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut aliases: Vec<(String, Slot)> =
+            aliases.into_iter().map(|(n, s)| (n, remap(s))).collect();
+        let kept: std::collections::HashSet<usize> = elim.kept.iter().copied().collect();
+        for (u, name) in names.iter().enumerate() {
+            if !kept.contains(&u) {
+                aliases.push((name.clone(), elim.map[u]));
+            }
+        }
+        let units: Vec<String> = elim.kept.iter().map(|&u| units[u].clone()).collect();
+        let names: Vec<String> = elim.kept.iter().map(|&u| names[u].clone()).collect();
         let mut entries = Vec::new();
-        let mut eq = 0;
+        let mut row_owner = Vec::new();
         let mut rel = 0;
         let mut disc = Vec::new();
         for (bi, (_, b)) in blocks.iter().enumerate() {
+            let rows = (0..b.info().variables.len())
+                .map(|eq| {
+                    (!elim.dropped.contains(&(bi, eq))).then(|| {
+                        row_owner.push((bi, eq));
+                        row_owner.len() - 1
+                    })
+                })
+                .collect();
             entries.push(Entry {
                 block: bi,
-                eq_offset: eq,
+                rows,
                 relation_offset: rel,
                 discrete_offset: disc.len(),
             });
-            eq += b.info().variables.len();
             rel += b.info().relations.len();
             let k = disc.len();
             disc.resize(k + b.info().discrete.len(), 0.0);
             b.discrete_start(&mut disc[k..]);
         }
-        let n_eq = eq + balances.len();
+        let n_eq = row_owner.len() + balances.len();
         let max_slots = blocks
             .iter()
             .map(|(_, b)| b.info().slots())
@@ -134,7 +179,7 @@ impl Network {
             blocks,
             slots,
             entries,
-            var_base,
+            row_owner,
             balances,
             balance_names,
             names,
@@ -145,10 +190,12 @@ impl Network {
             n_eq,
             n_rel: rel,
             modes: vec![false; rel],
+            held: vec![false; rel],
             semi_smooth: false,
             discrete: disc,
             scratch_y: vec![0.0; max_slots],
             scratch_yp: vec![0.0; max_slots],
+            scratch_r: vec![0.0; max_slots],
             pattern: Vec::new(),
             base_pattern: Vec::new(),
             jy: Vec::new(),
@@ -216,37 +263,50 @@ impl Network {
                 None => format!("equation {i}"),
             };
         }
-        for (k, e) in self.entries.iter().enumerate().rev() {
-            if i >= e.eq_offset && k < self.entries.len() {
-                let (name, b) = &self.blocks[e.block];
-                let local = i - e.eq_offset;
-                if local < b.info().variables.len() {
-                    return format!("`{name}` equation {local}");
-                }
-                break;
-            }
+        if let Some(&(bi, local)) = self.row_owner.get(i) {
+            return format!("`{}` equation {local}", self.blocks[bi].0);
         }
-        let bal = i - (self.n_eq - self.balances.len());
+        let bal = i - self.row_owner.len();
         self.balance_names.get(bal).cloned().unwrap_or_default()
     }
 
-    /// Start values of all unknowns.
+    /// The unknown (or zero) behind each of block `bi`'s own variables.
+    fn own_slots(&self, bi: usize) -> &[Slot] {
+        let s = &self.slots[bi];
+        &s[s.len() - self.blocks[bi].1.info().variables.len()..]
+    }
+
+    /// Start values of all unknowns. An unknown that several variables
+    /// share (alias elimination) takes a high-priority start value over a
+    /// low one, the first of each kind.
     pub fn start(&self) -> Vec<f64> {
-        let mut y = vec![0.0; self.names.len()];
+        let n = self.names.len();
+        let (mut y, mut set, mut high) = (vec![0.0; n], vec![false; n], vec![false; n]);
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
-            let n = b.info().variables.len();
-            let base = self.var_base[bi];
-            b.start(&mut y[base..base + n]);
+            let info = b.info();
+            let mut v = vec![0.0; info.variables.len()];
+            b.start(&mut v);
+            for ((slot, value), var) in self.own_slots(bi).iter().zip(v).zip(info.variables) {
+                let Slot::Unknown(u) = *slot else { continue };
+                let is_high = var.priority == Priority::High;
+                if (is_high && !high[u]) || !set[u] {
+                    y[u] = value;
+                    set[u] = true;
+                    high[u] |= is_high;
+                }
+            }
         }
         y
     }
 
-    /// Which unknowns have high-priority start values.
+    /// Which unknowns have high-priority start values (any variable behind them).
     pub fn high_priority(&self) -> Vec<bool> {
         let mut v = vec![false; self.names.len()];
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
-            for (k, var) in b.info().variables.iter().enumerate() {
-                v[self.var_base[bi] + k] = var.priority == Priority::High;
+            for (slot, var) in self.own_slots(bi).iter().zip(b.info().variables) {
+                if let Slot::Unknown(u) = *slot {
+                    v[u] |= var.priority == Priority::High;
+                }
             }
         }
         v
@@ -365,7 +425,7 @@ impl Network {
         let mut k = 0;
         for (_, b) in &self.blocks {
             for op in b.info().relations {
-                if keep_zero && g[k] == 0.0 {
+                if (keep_zero && g[k] == 0.0) || self.held.get(k).copied().unwrap_or(false) {
                     k += 1;
                     continue;
                 }
@@ -382,15 +442,18 @@ impl Network {
         let mut p = Vec::new();
         for e in &self.entries {
             let info = self.blocks[e.block].1.info();
-            let row = |i: &u32| e.eq_offset + *i as usize;
             for (k, (i, s)) in info.jac_y.iter().enumerate() {
-                if let Slot::Unknown(u) = self.slots[e.block][*s as usize] {
-                    p.push(Nonzero::new(row(i), u, Source::Y(e.block, k), false));
+                if let (Some(row), Slot::Unknown(u)) =
+                    (e.rows[*i as usize], self.slots[e.block][*s as usize])
+                {
+                    p.push(Nonzero::new(row, u, Source::Y(e.block, k), false));
                 }
             }
             for (k, (i, s)) in info.jac_yp.iter().enumerate() {
-                if let Slot::Unknown(u) = self.slots[e.block][*s as usize] {
-                    p.push(Nonzero::new(row(i), u, Source::Yp(e.block, k), true));
+                if let (Some(row), Slot::Unknown(u)) =
+                    (e.rows[*i as usize], self.slots[e.block][*s as usize])
+                {
+                    p.push(Nonzero::new(row, u, Source::Yp(e.block, k), true));
                 }
             }
         }
@@ -529,13 +592,7 @@ impl Network {
 
     /// The block and block equation of network equation `i` (a block equation).
     fn block_equation(&self, i: usize) -> (usize, usize) {
-        let e = self
-            .entries
-            .iter()
-            .rev()
-            .find(|e| e.eq_offset <= i)
-            .expect("equation of a block");
-        (e.block, i - e.eq_offset)
+        self.row_owner[i]
     }
 
     /// Appends the dummy unknowns and the differentiated equations.
@@ -810,14 +867,21 @@ impl DaeSystem for Network {
         r: &mut [f64],
     ) -> Result<(), ResidualError> {
         let yhat = self.take_velocities(y, yp);
+        let mut rb = std::mem::take(&mut self.scratch_r);
         for k in 0..self.entries.len() {
-            let (bi, off) = (self.entries[k].block, self.entries[k].eq_offset);
+            let bi = self.entries[k].block;
             self.gather(bi, y, &yhat);
             let nv = self.blocks[bi].1.info().variables.len();
             self.blocks[bi]
                 .1
-                .residual(&self.eval_of(k, t), &mut r[off..off + nv]);
+                .residual(&self.eval_of(k, t), &mut rb[..nv]);
+            for (row, v) in self.entries[k].rows.iter().zip(&rb) {
+                if let Some(row) = row {
+                    r[*row] = *v;
+                }
+            }
         }
+        self.scratch_r = rb;
         let base = self.n_eq - self.balances.len();
         for (k, bal) in self.balances.iter().enumerate() {
             r[base + k] = bal.iter().map(|(u, s)| s * y[*u]).sum();

@@ -411,7 +411,6 @@ impl Circuit {
         Network::new(
             blocks,
             slots,
-            var_base,
             balances,
             balance_names,
             names,

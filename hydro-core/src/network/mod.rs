@@ -6,6 +6,7 @@
 //! a set tied to a reference), one balance equation per free node set, and
 //! every block's own variables and equations.
 
+mod alias;
 mod assemble;
 mod circuit;
 mod index;

@@ -191,7 +191,13 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                 let before = ida.system().modes();
                 ida.system_mut().set_modes_at_event(t, &yy, &yyp, &dirs);
                 ida.system_mut().run_event_actions(t, &yy, &yyp, &before);
-                if let Err(e) = restart(&mut ida, t, &yy, &yyp, t + first_out) {
+                // the crossing, located on the integrated trajectory, sets
+                // the modes of the relations that crossed; the restart's
+                // re-solve (to its tolerance) may not undo them
+                ida.system_mut().held = dirs.iter().map(|d| *d != 0).collect();
+                let restarted = restart(&mut ida, t, &yy, &yyp, t + first_out);
+                ida.system_mut().held.iter_mut().for_each(|h| *h = false);
+                if let Err(e) = restarted {
                     return Err(fail(results, t, describe(&ida, e)));
                 }
                 ida.solution_at(t, &mut y, &mut yp);
