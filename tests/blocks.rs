@@ -393,3 +393,19 @@ fn velocity_source_on_a_mass_is_recognised_as_index_two() {
     assert!(build(true).high_index());
     assert!(!build(false).high_index());
 }
+
+#[test]
+fn every_declared_alias_equation_is_a_difference_of_two_slots() {
+    let mut seen = 0;
+    at_every_block_point(|b, e| {
+        let r = residual_at(b, e, e.t, e.y, e.yp);
+        for &(eq, a, c) in b.alias_equations() {
+            let want = e.y[a as usize] - e.y[c as usize];
+            assert_eq!(r[eq as usize], want, "{}: equation {eq}", b.info().name);
+        }
+    });
+    for b in blocks() {
+        seen += b.alias_equations().len();
+    }
+    assert!(seen >= 10, "only {seen} alias equations in the catalog");
+}

@@ -171,11 +171,21 @@ fn a_source_on_a_cylinder_chamber_holds_its_pressure() {
             .any(|d| d.starts_with("der(cylinder.")),
         "{red:?}"
     );
-    // to before the piston reaches its end stop (the contact there chatters:
-    // a known gap, see the issue notes)
-    let r = run_fine(net, 0.05);
+    // through the stroke end: the piston comes to rest on its stop, both
+    // chambers at the source pressure (no flow through the feed orifice),
+    // the stop carrying p·(A_A − A_B) = 1e6·(1e-3 − 5e-5) = 950 N
+    let r = run_fine(net, 0.2);
     let err = worst(&r, "cylinder.B.p", |_| 1e6);
     assert!(err < 1e-3, "rod-side pressure off by {err}");
+    let last = |name: &str| *r.get(name).unwrap().last().unwrap();
+    assert!(
+        last("load.v").abs() < 1e-6,
+        "still moving at {}",
+        last("load.v")
+    );
+    assert!((last("cylinder.A.p") / 1e6 - 1.0).abs() < 1e-6);
+    let f = last("cylinder.stop.f").abs();
+    assert!((f / 950.0 - 1.0).abs() < 1e-3, "stop force {f}");
 }
 
 component! {
