@@ -10,7 +10,8 @@
 //! hydro-core's `component` contract: residual, Jacobian over y and y',
 //! zero crossings, and for every equation in which no derivative appears
 //! its total time derivative Σ ∂F/∂y·y' + ∂F/∂t with that derivative's
-//! Jacobian, which the network's index reduction uses). Mistakes are collected and reported
+//! Jacobian, which the network's index reduction uses; and the equations
+//! that are exactly `slot_a − slot_b`, which the network eliminates). Mistakes are collected and reported
 //! together with their spans; `fallback` emits a stub beside them.
 //!
 //! # The DSL
