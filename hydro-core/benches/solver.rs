@@ -26,9 +26,9 @@ fn heat(m: usize, choice: Choice, t1: f64) {
         rtol: 0.0,
         atol: vec![1e-3],
         linear_solver: choice,
-        // as the SUNDIALS example: u >= 0, the boundary out of the error test
+        // as the SUNDIALS example: u >= 0, IDA's own consistency test
         constraints: Some(vec![1.0; m * m]),
-        suppress_alg: true,
+        constraint_tol: f64::INFINITY,
         ..Options::default()
     };
     let mut ida = Ida::new(model, 0.0, &u0, &up0, opts).expect("valid problem");

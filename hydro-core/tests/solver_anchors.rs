@@ -66,10 +66,23 @@ fn roberts_matches_ida_anchor() {
     );
 }
 
-/// The idaHeat2D_bnd run: umax at t = 0.01·2^k (k = 0..10), the smallest
-/// u at those outputs, and the counters; as the example, with u ≥ 0
-/// constraints and the boundary out of the error test, unless `free`.
-fn heat_run(m: usize, choice: Choice, free: bool) -> (Vec<f64>, f64, hydro_core::dae::Stats) {
+/// One output of the idaHeat2D_bnd run: max |u|, and the cumulative
+/// counters as the example prints them (order used, nst, nni, nje, last h).
+#[derive(Debug)]
+struct HeatOut {
+    umax: f64,
+    k: usize,
+    nst: usize,
+    nni: usize,
+    nje: usize,
+    h: f64,
+}
+
+/// The idaHeat2D_bnd run, set up as the example: rtol 0, atol 1e-3, u ≥ 0
+/// constraints (unless `free`), IDA's own consistency test only (the
+/// Constraint Residual Tolerance off), outputs at t = 0.01·2^k (k = 0..10);
+/// also the smallest u at those outputs.
+fn heat_run(m: usize, choice: Choice, free: bool) -> (Vec<HeatOut>, f64) {
     let model = Heat2d { m };
     let (u0, up0) = model.initial();
     let opts = Options {
@@ -77,7 +90,7 @@ fn heat_run(m: usize, choice: Choice, free: bool) -> (Vec<f64>, f64, hydro_core:
         atol: vec![1e-3],
         linear_solver: choice,
         constraints: (!free).then(|| vec![1.0; m * m]),
-        suppress_alg: true,
+        constraint_tol: f64::INFINITY,
         ..Options::default()
     };
     let mut ida = Ida::new(model, 0.0, &u0, &up0, opts).unwrap();
@@ -92,16 +105,18 @@ fn heat_run(m: usize, choice: Choice, free: bool) -> (Vec<f64>, f64, hydro_core:
             ida.step(tout, None).unwrap();
         }
         ida.solution_at(tout, &mut u, &mut up);
-        out.push(u.iter().cloned().fold(0.0, |a: f64, b| a.max(b.abs())));
         lowest = u.iter().cloned().fold(lowest, f64::min);
+        out.push(HeatOut {
+            umax: u.iter().cloned().fold(0.0, |a: f64, b| a.max(b.abs())),
+            k: ida.last_order(),
+            nst: ida.stats.steps,
+            nni: ida.stats.newton_iters,
+            nje: ida.stats.jacobian_evals,
+            h: ida.last_step(),
+        });
         tout *= 2.0;
     }
-    (out, lowest, ida.stats)
-}
-
-fn heat_umax(m: usize, choice: Choice) -> (Vec<f64>, hydro_core::dae::Stats) {
-    let (umax, _, stats) = heat_run(m, choice, false);
-    (umax, stats)
+    (out, lowest)
 }
 
 /// Exact solution of the semi-discrete heat equation by discrete sine expansion.
@@ -146,51 +161,64 @@ fn heat_exact_umax(m: usize, t: f64) -> f64 {
 }
 
 #[test]
-fn heat2d_follows_exact_semidiscrete_solution() {
+fn heat2d_reproduces_idas_published_run() {
+    // idaHeat2D_bnd.out (IDA 6.4.1): t, umax, k, nst, nni, nje, h
     let published = [
-        8.24602e-01,
-        6.88908e-01,
-        4.71178e-01,
-        2.16305e-01,
-        4.53754e-02,
-        1.78933e-03,
+        (0.01, 8.24602e-01, 2, 13, 20, 9, 2.56e-03),
+        (0.02, 6.88908e-01, 2, 15, 23, 10, 5.12e-03),
+        (0.04, 4.71178e-01, 3, 19, 28, 10, 5.12e-03),
+        (0.08, 2.16305e-01, 3, 23, 33, 10, 1.02e-02),
+        (0.16, 4.53754e-02, 4, 29, 41, 11, 2.05e-02),
+        (0.32, 1.78933e-03, 4, 36, 50, 12, 4.10e-02),
+        (0.64, 1.27055e-20, 1, 41, 59, 14, 1.64e-01),
+        (1.28, 1.33143e-33, 1, 43, 61, 16, 6.55e-01),
+        (2.56, 5.06358e-37, 1, 44, 62, 17, 1.31e+00),
+        (5.12, 4.59087e-39, 1, 45, 63, 18, 2.62e+00),
+        (10.24, 5.55366e-41, 1, 46, 64, 19, 5.24e+00),
     ];
     for choice in [Choice::Dense, Choice::Sparse] {
-        let (umax, stats) = heat_umax(10, choice);
-        assert_eq!(stats.error_test_fails, 0);
-        let mut t = 0.01;
-        for (k, got) in umax.iter().enumerate() {
-            let exact = heat_exact_umax(10, t);
-            // atol = 1e-3: the global error stays within a few atol
-            assert!(
-                (got - exact).abs() < 3e-3,
-                "t {t}: umax {got} vs exact {exact}"
-            );
-            if k < published.len() {
-                // IDA's own column agrees with ours to its tolerance
-                assert!(
-                    (got - published[k]).abs() < 1e-3,
-                    "t {t}: umax {got} vs IDA {}",
-                    published[k]
-                );
+        let (out, _) = heat_run(10, choice, false);
+        for (o, &(t, umax, k, nst, nni, nje, h)) in out.iter().zip(&published) {
+            // the column to 3 significant digits (it agrees to 6 down to
+            // t = 0.64; below 1e-30 the values are round-off of zero)
+            if umax > 1e-30 {
+                assert!((o.umax / umax - 1.0).abs() < 5e-4, "t {t}: {o:?} vs {umax}");
+            } else {
+                assert!(o.umax < 1e-30, "t {t}: {o:?}");
             }
-            t *= 2.0;
+            assert_eq!(
+                (o.k, o.nst, o.nni, o.nje),
+                (k, nst, nni, nje),
+                "t {t}: {o:?}"
+            );
+            assert!((o.h / h - 1.0).abs() < 5e-3, "t {t}: {o:?} vs h {h}");
         }
     }
 }
 
 #[test]
+fn heat2d_follows_exact_semidiscrete_solution() {
+    // atol = 1e-3: the global error stays within a few atol
+    let (out, _) = heat_run(10, Choice::Dense, false);
+    let mut t = 0.01;
+    for o in &out {
+        let exact = heat_exact_umax(10, t);
+        assert!(
+            (o.umax - exact).abs() < 3e-3,
+            "t {t}: {o:?} vs exact {exact}"
+        );
+        t *= 2.0;
+    }
+}
+
+#[test]
 fn heat2d_constraints_keep_the_solution_non_negative() {
-    // without u ≥ 0 the decayed solution undershoots by about atol·1e-3;
-    // with it (IDA's projection of small violations) the steps stay at or
-    // above zero, and once the solution is below the tolerance it collapses
-    // to zero as IDA's published column does (1.27e-20 at t = 0.64)
-    let (_, free_low, _) = heat_run(10, Choice::Dense, true);
+    // without u ≥ 0 the decayed solution undershoots; with it (IDA's
+    // projection of small violations) the steps stay at or above zero
+    let (_, free_low) = heat_run(10, Choice::Dense, true);
     assert!(free_low < -1e-7, "unconstrained minimum {free_low}");
-    let (umax, low, stats) = heat_run(10, Choice::Dense, false);
+    let (_, low) = heat_run(10, Choice::Dense, false);
     assert!(low > -1e-15, "constrained minimum {low}");
-    assert!(umax[6..].iter().all(|u| *u < 1e-15), "{:?}", &umax[6..]);
-    assert_eq!(stats.step_newton_fails, 0);
 }
 
 #[test]
@@ -198,13 +226,17 @@ fn heat2d_large_grid_runs_sparse() {
     // 100x100 = 10,000 unknowns through the sparse LU. At t = 0.08 only the
     // first sine mode of 16x(1-x)y(1-y) is left above 1e-4: umax = b1² e^(-λ t),
     // b1 = 32/π³ (sine coefficient of 4x(1-x)), λ the grid's first eigenvalue.
-    let (umax, _) = heat_umax(100, Choice::Auto);
+    let (out, _) = heat_run(100, Choice::Auto, false);
     let dx = 1.0 / 99.0;
     let pi = std::f64::consts::PI;
     let lam = 2.0 * (2.0 - 2.0 * (pi * dx).cos()) / (dx * dx);
     let b1 = 32.0 / pi.powi(3);
     let exact = b1 * b1 * (-lam * 0.08).exp();
-    assert!((umax[3] - exact).abs() < 3e-3, "{} vs {exact}", umax[3]);
+    assert!(
+        (out[3].umax - exact).abs() < 3e-3,
+        "{:?} vs {exact}",
+        out[3]
+    );
 }
 
 #[test]

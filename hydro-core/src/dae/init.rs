@@ -85,7 +85,10 @@ impl<S: DaeSystem> Ida<S> {
         yp: &mut [f64],
         tout1: f64,
     ) -> Result<(), SolveError> {
-        if self.differential.iter().all(|d| *d) {
+        // without the constraint tolerance the state is only as consistent
+        // as IDA's test on the Newton step: too coarse to difference, so
+        // the slopes stay zero, as IDA leaves them
+        if self.differential.iter().all(|d| *d) || !self.opts.constraint_tol.is_finite() {
             return Ok(());
         }
         let t0 = self.tn;
@@ -201,11 +204,13 @@ impl<S: DaeSystem> Ida<S> {
                 .map_err(|_| SolveError::Singular { t: self.tn })?;
             let mut delta = r.clone();
             let mut fnorm = self.ic_norm(&delta, cj, all_diff);
-            // IDA: the start point is accepted only when 100 times better than the tolerance
-            if fnorm <= 0.01 * EPICCON {
+            // IDA (ida_ic.c, IDANewtonIC): a start point whose Newton step is
+            // within the tolerance is accepted as it is
+            if fnorm <= EPICCON {
                 return Ok(());
             }
             for _it in 0..maxit_per_jac {
+                self.stats.newton_iters += 1;
                 // line search on f = ½‖J⁻¹F‖², the step first shortened to
                 // keep the solved-for y within the constraints (IDA: 0.99 of
                 // the way to the nearest bound)
