@@ -152,14 +152,7 @@ impl Signal {
                     });
                 if on { *amplitude } else { 0.0 }
             }
-            Signal::Repeating { times, values } => {
-                let period = times[times.len() - 1];
-                let tau = t.rem_euclid(period);
-                match Curve::new(times, values, Method::Linear, Extrapolation::FromLastPoint) {
-                    Ok(c) => c.eval(tau, 0),
-                    Err(_) => f64::NAN,
-                }
-            }
+            Signal::Repeating { times, values } => repeating(times, values, t, 0),
             Signal::Table(c) => c.eval(t, 0),
             Signal::Function(f, _) => f(t),
         }
@@ -191,14 +184,7 @@ impl Signal {
                 let w = 2.0 * std::f64::consts::PI * frequency;
                 amplitude * w * (w * t + phase).cos()
             }
-            Signal::Repeating { times, values } => {
-                let period = times[times.len() - 1];
-                let tau = t.rem_euclid(period);
-                match Curve::new(times, values, Method::Linear, Extrapolation::FromLastPoint) {
-                    Ok(c) => c.eval(tau, 1),
-                    Err(_) => f64::NAN,
-                }
-            }
+            Signal::Repeating { times, values } => repeating(times, values, t, 1),
             Signal::Table(c) => c.eval(t, 1),
             Signal::Function(f, _) => {
                 let h = f64::EPSILON.cbrt() * t.abs().max(1.0);
@@ -266,6 +252,16 @@ impl Signal {
         };
         v.retain(|t| *t > t0 && *t <= t1);
         v
+    }
+}
+
+/// A repeating sequence's `order`-th derivative at `t` (linear between its
+/// breakpoints, with the period of its last time).
+fn repeating(times: &[f64], values: &[f64], t: f64, order: usize) -> f64 {
+    let tau = t.rem_euclid(times[times.len() - 1]);
+    match Curve::new(times, values, Method::Linear, Extrapolation::FromLastPoint) {
+        Ok(c) => c.eval(tau, order),
+        Err(_) => f64::NAN,
     }
 }
 

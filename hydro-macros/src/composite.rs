@@ -15,7 +15,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 use syn::Ident;
 
-use crate::ast::{BinOp, ComponentDef, ConnEnd, Connection, Expr, ParamKind};
+use crate::ast::{BinOp, ComponentDef, ConnEnd, Connection, Expr, IndexRange, ParamKind};
 use crate::codegen::{Params, check_tokens, domain_tokens, node_infos, params};
 use crate::lower::Model;
 
@@ -156,6 +156,23 @@ fn check_connection(
     }
 }
 
+/// The first and last index of a range as `i64` tokens (malformed bounds
+/// are reported into `errors`).
+fn bounds(
+    def: &ComponentDef,
+    vars: &[&Ident],
+    r: &IndexRange,
+    errors: &mut Vec<syn::Error>,
+) -> Option<(TokenStream, TokenStream)> {
+    match (int_tokens(def, vars, &r.lo), int_tokens(def, vars, &r.hi)) {
+        (Ok(l), Ok(h)) => Some((l, if r.inclusive { h } else { quote!((#h - 1)) })),
+        (a, b) => {
+            errors.extend(a.err().into_iter().chain(b.err()));
+            None
+        }
+    }
+}
+
 /// The composite's arrays of parts: their bounds (`lo_part`, `hi_part`,
 /// evaluated from the parameters when the composite is added) and the
 /// tokens that name their elements.
@@ -173,12 +190,8 @@ impl Arrays {
                 format_ident!("lo_{}", part.name),
                 format_ident!("hi_{}", part.name),
             );
-            match (int_tokens(def, &[], &r.lo), int_tokens(def, &[], &r.hi)) {
-                (Ok(l), Ok(h)) => {
-                    let h = if r.inclusive { h } else { quote!((#h - 1)) };
-                    ranges.push(quote!(let #lo: i64 = #l; let #hi: i64 = #h;));
-                }
-                (a, b) => errors.extend(a.err().into_iter().chain(b.err())),
+            if let Some((l, h)) = bounds(def, &[], r, errors) {
+                ranges.push(quote!(let #lo: i64 = #l; let #hi: i64 = #h;));
             }
         }
         Arrays { ranges }
@@ -249,12 +262,8 @@ impl Arrays {
                 (quote!(circuit.wire(#x, #y);), quote!(#ka #kb))
             }
             Connection::For(r, body) => {
-                let (lo, hi) = match (int_tokens(def, vars, &r.lo), int_tokens(def, vars, &r.hi)) {
-                    (Ok(l), Ok(h)) => (l, if r.inclusive { h } else { quote!((#h - 1)) }),
-                    (a, b) => {
-                        errors.extend(a.err().into_iter().chain(b.err()));
-                        return (quote!(), quote!());
-                    }
+                let Some((lo, hi)) = bounds(def, vars, r, errors) else {
+                    return (quote!(), quote!());
                 };
                 let mut inner = vars.to_vec();
                 inner.push(&r.var);
