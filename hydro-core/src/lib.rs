@@ -8,6 +8,7 @@
 pub mod component;
 pub mod dae;
 pub mod fluid;
+mod matching;
 pub mod math;
 pub mod network;
 pub mod param;

@@ -16,6 +16,7 @@
 //! consistent state as it was and is reported back.
 
 use super::{DaeSystem, Ida, SolveError, linalg};
+use crate::matching::augment;
 
 /// An unknown of the target-holding solve.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -40,60 +41,66 @@ impl<S: DaeSystem> Ida<S> {
         let (mut j0, mut j1) = (vec![0.0; pattern.len()], vec![0.0; pattern.len()]);
         self.sys.jacobian(self.tn, &y, &yp, 0.0, &mut j0);
         self.sys.jacobian(self.tn, &y, &yp, 1.0, &mut j1);
-        // incidence: which columns each row reaches (y-part, y'-part)
-        let mut adj: Vec<Vec<Col>> = vec![Vec::new(); n];
+        // incidence: the columns each row reaches, y_j as j and y'_j as n + j
+        let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
         for (k, &(r, c)) in pattern.iter().enumerate() {
-            if j0[k] != 0.0 && !adj[r].contains(&Col::Y(c)) {
-                adj[r].push(Col::Y(c));
-            }
-            if j1[k] != j0[k] && !adj[r].contains(&Col::Yp(c)) {
-                adj[r].push(Col::Yp(c));
+            for (col, reached) in [(c, j0[k] != 0.0), (n + c, j1[k] != j0[k])] {
+                if reached && !adj[r].contains(&col) {
+                    adj[r].push(col);
+                }
             }
         }
-        // the consistent initialisation's unknowns, matched
-        let base = |j: usize| {
-            if self.differential[j] {
-                Col::Yp(j)
-            } else {
-                Col::Y(j)
-            }
+        let within = |allowed: &[bool]| -> Vec<Vec<usize>> {
+            adj.iter()
+                .map(|cs| cs.iter().copied().filter(|&c| allowed[c]).collect())
+                .collect()
         };
-        let mut allowed: Vec<Col> = (0..n).map(base).collect();
-        let mut owner: Vec<(Col, usize)> = Vec::new();
-        for r in 0..n {
-            augment(r, &adj, &allowed, &mut owner, &mut vec![false; 2 * n]);
+        // the consistent initialisation's unknowns, matched
+        let mut allowed = vec![false; 2 * n];
+        for j in 0..n {
+            allowed[if self.differential[j] { n + j } else { j }] = true;
         }
-        let candidates: Vec<Col> = (0..n)
-            .filter(|&d| self.differential[d] && free[d])
-            .map(Col::Y)
-            .collect();
+        let mut match_col = vec![usize::MAX; 2 * n];
+        let base = within(&allowed);
+        for r in 0..n {
+            augment(r, &base, &mut match_col, &mut vec![false; 2 * n]);
+        }
         let mut unmet = Vec::new();
         for &(t, _) in targets {
-            let col = Col::Y(t);
-            let Some(row) = owner
-                .iter()
-                .position(|(c, _)| *c == col)
-                .map(|k| owner[k].1)
-            else {
+            let row = match_col[t];
+            if row == usize::MAX {
                 unmet.push(t);
                 continue;
-            };
-            let saved = (allowed.clone(), owner.clone());
-            allowed.retain(|c| *c != col);
-            owner.retain(|(c, _)| *c != col);
+            }
+            let saved = (allowed.clone(), match_col.clone());
+            allowed[t] = false;
+            match_col[t] = usize::MAX;
+            // the row that held the target may take a free state instead
             let mut with_free = allowed.clone();
-            with_free.extend(candidates.iter().filter(|c| !allowed.contains(c)));
-            if augment(row, &adj, &with_free, &mut owner, &mut vec![false; 2 * n]) {
-                // the freed state joins the unknowns
-                for (c, _) in &owner {
-                    if !allowed.contains(c) {
-                        allowed.push(*c);
-                    }
+            for d in (0..n).filter(|&d| self.differential[d] && free[d]) {
+                with_free[d] = true;
+            }
+            if augment(
+                row,
+                &within(&with_free),
+                &mut match_col,
+                &mut vec![false; 2 * n],
+            ) {
+                for (c, &r) in match_col.iter().enumerate() {
+                    allowed[c] |= r != usize::MAX;
                 }
             } else {
-                (allowed, owner) = saved;
+                (allowed, match_col) = saved;
                 unmet.push(t);
             }
+        }
+        // the unknowns of the solve: every matched column
+        let unknowns: Vec<Col> = (0..2 * n)
+            .filter(|&c| allowed[c] && match_col[c] != usize::MAX)
+            .map(|c| if c < n { Col::Y(c) } else { Col::Yp(c - n) })
+            .collect();
+        if unknowns.len() != n {
+            return Ok(targets.iter().map(|t| t.0).collect());
         }
         let held: Vec<(usize, f64)> = targets
             .iter()
@@ -107,7 +114,7 @@ impl<S: DaeSystem> Ida<S> {
             y[t] = v;
         }
         // Newton on the unknowns `allowed`, exact Jacobian rebuilt each iteration
-        let index = |c: Col| allowed.iter().position(|x| *x == c);
+        let index = |c: Col| unknowns.iter().position(|x| *x == c);
         let mut entries = Vec::new(); // (pattern entry, column, y'-part)
         let mut cols = Vec::new();
         for (k, &(r, c)) in pattern.iter().enumerate() {
@@ -139,7 +146,7 @@ impl<S: DaeSystem> Ida<S> {
             }
             // converged when every correction is far below its tolerance
             let mut small = true;
-            for (i, c) in allowed.iter().enumerate() {
+            for (i, c) in unknowns.iter().enumerate() {
                 match *c {
                     Col::Y(j) => {
                         y[j] -= r[i];
@@ -171,44 +178,4 @@ impl<S: DaeSystem> Ida<S> {
             _ => Err(()),
         }
     }
-}
-
-/// An augmenting path from row `r` over the columns `allowed`; `owner`
-/// holds the matched (column, row) pairs.
-fn augment(
-    r: usize,
-    adj: &[Vec<Col>],
-    allowed: &[Col],
-    owner: &mut Vec<(Col, usize)>,
-    seen: &mut [bool],
-) -> bool {
-    let n = adj.len();
-    for &c in &adj[r] {
-        let slot = match c {
-            Col::Y(j) => j,
-            Col::Yp(j) => n + j,
-        };
-        if seen[slot] || !allowed.contains(&c) {
-            continue;
-        }
-        seen[slot] = true;
-        match owner.iter().position(|(x, _)| *x == c) {
-            None => {
-                owner.push((c, r));
-                return true;
-            }
-            Some(k) => {
-                let other = owner[k].1;
-                if augment(other, adj, allowed, owner, seen) {
-                    let k = owner
-                        .iter()
-                        .position(|(x, _)| *x == c)
-                        .expect("still matched");
-                    owner[k].1 = r;
-                    return true;
-                }
-            }
-        }
-    }
-    false
 }

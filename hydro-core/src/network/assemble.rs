@@ -20,6 +20,7 @@ use super::SolverSettings;
 use super::alias;
 use super::circuit::BuildError;
 use super::index::{self, Incidence, IndexReduction};
+use crate::matching::augment;
 
 /// Where a block's slot lives in the network.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -794,20 +795,6 @@ impl Network {
                 .collect(),
         })
     }
-}
-
-fn augment(r: usize, adj: &[Vec<usize>], match_col: &mut [usize], seen: &mut [bool]) -> bool {
-    for &c in &adj[r] {
-        if seen[c] {
-            continue;
-        }
-        seen[c] = true;
-        if match_col[c] == usize::MAX || augment(match_col[c], adj, match_col, seen) {
-            match_col[c] = r;
-            return true;
-        }
-    }
-    false
 }
 
 /// Where a Jacobian value comes from.

@@ -18,6 +18,8 @@
 
 use std::collections::HashMap;
 
+use crate::matching::augment;
+
 /// What index reduction did to a circuit, by name.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct IndexReduction {
@@ -249,48 +251,29 @@ pub(crate) fn select_dummies(
             }
         }
     }
-    // rows left: structural matching on the unused columns
-    for r in 0..rows {
-        if chosen[r] != usize::MAX {
-            continue;
-        }
-        let mut seen = vec![false; cols];
-        if !assign_column(r, pattern, &mut chosen, &mut col_used, &mut seen, &row_done) {
+    // rows left: structural matching on the columns elimination left free
+    let adj: Vec<Vec<usize>> = (0..rows)
+        .map(|r| {
+            if row_done[r] {
+                return Vec::new();
+            }
+            (0..cols)
+                .filter(|&c| pattern[r][c] && !col_used[c])
+                .collect()
+        })
+        .collect();
+    let mut match_col = vec![usize::MAX; cols];
+    for r in (0..rows).filter(|&r| !row_done[r]) {
+        if !augment(r, &adj, &mut match_col, &mut vec![false; cols]) {
             return None;
         }
     }
-    Some(chosen)
-}
-
-/// An augmenting path for row `r` over the columns not fixed by elimination.
-fn assign_column(
-    r: usize,
-    pattern: &[Vec<bool>],
-    chosen: &mut [usize],
-    col_used: &mut [bool],
-    seen: &mut [bool],
-    fixed: &[bool],
-) -> bool {
-    for c in 0..col_used.len() {
-        if !pattern[r][c] || seen[c] {
-            continue;
-        }
-        seen[c] = true;
-        let owner = (0..chosen.len()).find(|&r2| chosen[r2] == c);
-        match owner {
-            None if !col_used[c] => {
-                chosen[r] = c;
-                col_used[c] = true;
-                return true;
-            }
-            Some(r2) if !fixed[r2] && assign_column(r2, pattern, chosen, col_used, seen, fixed) => {
-                chosen[r] = c;
-                return true;
-            }
-            _ => {}
+    for (c, &r) in match_col.iter().enumerate() {
+        if r != usize::MAX {
+            chosen[r] = c;
         }
     }
-    false
+    Some(chosen)
 }
 
 #[cfg(test)]
