@@ -82,7 +82,7 @@ impl<S: DaeSystem> Ida<S> {
             .zip(&ghi)
             .any(|(l, h)| changed(*l, *h));
         if !any {
-            if let Some(dirs) = self.left_zero_against_mode(&ghi) {
+            if let Some(dirs) = self.against_mode(&ghi) {
                 let tlo = self.roots.tlo;
                 self.stats.roots += 1;
                 self.roots.glo = self.g_at(tlo);
@@ -120,7 +120,7 @@ impl<S: DaeSystem> Ida<S> {
     /// the re-initialisation put back across by its tolerance) and stayed
     /// there over the whole step: an event at the step's start. The
     /// directions, if any.
-    fn left_zero_against_mode(&self, ghi: &[f64]) -> Option<Vec<i32>> {
+    fn against_mode(&self, ghi: &[f64]) -> Option<Vec<i32>> {
         let glo = &self.roots.glo;
         let contradicts = |k: usize| {
             ghi[k] != 0.0

@@ -16,6 +16,8 @@
 //! are already one class (a loop of aliases) or both grounded is kept, so
 //! that the structural check reports it as before.
 
+use std::collections::HashSet;
+
 use crate::component::Block;
 
 use super::assemble::Slot;
@@ -27,7 +29,7 @@ pub(crate) struct Aliasing {
     /// The unknowns kept, in order (old indices).
     pub kept: Vec<usize>,
     /// Block equations solved by elimination: (block, equation).
-    pub dropped: Vec<(usize, usize)>,
+    pub dropped: HashSet<(usize, usize)>,
 }
 
 /// Finds the alias classes of the `n` unknowns read through `slots`.
@@ -50,7 +52,7 @@ pub(crate) fn eliminate(
         Slot::Zero => n,
         Slot::Unknown(u) => u,
     };
-    let mut dropped = Vec::new();
+    let mut dropped = HashSet::new();
     for (bi, (_, b)) in blocks.iter().enumerate() {
         for &(eq, sa, sb) in b.alias_equations() {
             let (a, b) = (
@@ -67,7 +69,7 @@ pub(crate) fn eliminate(
             } else {
                 parent[ra] = rb;
             }
-            dropped.push((bi, eq as usize));
+            dropped.insert((bi, eq as usize));
         }
     }
     // differential unknowns: a block reads their derivative

@@ -12,7 +12,7 @@
 //! of its own after the block variables; wherever a block reads the
 //! derivative of a dummy's unknown, it reads that unknown instead.
 
-use crate::component::{Block, Eval, Priority};
+use crate::component::{Block, Eval, Priority, RelOp};
 use crate::dae::{DaeSystem, ResidualError};
 use crate::fluid::FluidProps;
 
@@ -59,6 +59,8 @@ pub struct Network {
     /// Modes follow the Newton iterate during initialisation (set when plain
     /// event iteration does not settle).
     pub(crate) semi_smooth: bool,
+    /// The comparison of every relation, in network order.
+    ops: Vec<RelOp>,
     /// Modes the event iteration may not change: those a located crossing
     /// just set, while the restart after it settles.
     pub(crate) held: Vec<bool>,
@@ -80,7 +82,8 @@ pub struct Network {
     reduction: Option<Reduction>,
     /// Why a circuit of index two or more was not reduced.
     unreduced: Option<String>,
-    /// The slot derivatives blocks see: y' with the dummy derivatives in place.
+    /// The slot derivatives blocks see: y' with the dummy derivatives in
+    /// place (empty when the index was not reduced: they read y' itself).
     yhat: Vec<f64>,
 }
 
@@ -171,6 +174,10 @@ impl Network {
             b.discrete_start(&mut disc[k..]);
         }
         let n_eq = row_owner.len() + balances.len();
+        let ops: Vec<RelOp> = blocks
+            .iter()
+            .flat_map(|(_, b)| b.info().relations.iter().copied())
+            .collect();
         let max_slots = blocks
             .iter()
             .map(|(_, b)| b.info().slots())
@@ -191,6 +198,7 @@ impl Network {
             n_eq,
             n_rel: rel,
             modes: vec![false; rel],
+            ops,
             held: vec![false; rel],
             semi_smooth: false,
             discrete: disc,
@@ -207,7 +215,6 @@ impl Network {
             yhat: Vec::new(),
         };
         net.n_base = net.names.len();
-        net.yhat = vec![0.0; net.n_base];
         net.base_pattern = net.full_pattern();
         net.pattern = net.base_pattern.clone();
         net.jy = net
@@ -343,15 +350,11 @@ impl Network {
     /// reported root; the others follow the sign of their function.
     pub(crate) fn set_modes_at_event(&mut self, t: f64, y: &[f64], yp: &[f64], dirs: &[i32]) {
         self.set_modes(t, y, yp);
-        let mut k = 0;
-        for (_, b) in &self.blocks {
-            for op in b.info().relations {
-                match dirs.get(k) {
-                    Some(1) => self.modes[k] = op.holds(f64::MIN_POSITIVE),
-                    Some(-1) => self.modes[k] = op.holds(-f64::MIN_POSITIVE),
-                    _ => {}
-                }
-                k += 1;
+        for (k, op) in self.ops.iter().enumerate() {
+            match dirs.get(k) {
+                Some(1) => self.modes[k] = op.holds(f64::MIN_POSITIVE),
+                Some(-1) => self.modes[k] = op.holds(-f64::MIN_POSITIVE),
+                _ => {}
             }
         }
     }
@@ -385,7 +388,7 @@ impl Network {
                 continue;
             }
             let yhat = self.take_velocities(y, yp);
-            self.gather(bi, y, &yhat);
+            self.gather(bi, y, velocities(&yhat, yp));
             self.yhat = yhat;
             let ns = info.slots();
             let nd = info.discrete.len();
@@ -423,18 +426,13 @@ impl Network {
         let mut g = vec![0.0; self.n_rel];
         DaeSystem::roots(self, t, y, yp, &mut g);
         let mut changed = false;
-        let mut k = 0;
-        for (_, b) in &self.blocks {
-            for op in b.info().relations {
-                if (keep_zero && g[k] == 0.0) || self.held.get(k).copied().unwrap_or(false) {
-                    k += 1;
-                    continue;
-                }
-                let m = op.holds(g[k]);
-                changed |= m != self.modes[k];
-                self.modes[k] = m;
-                k += 1;
+        for (k, op) in self.ops.iter().enumerate() {
+            if (keep_zero && g[k] == 0.0) || self.held[k] {
+                continue;
             }
+            let m = op.holds(g[k]);
+            changed |= m != self.modes[k];
+            self.modes[k] = m;
         }
         changed
     }
@@ -681,6 +679,7 @@ impl Network {
             .map(|(_, b)| b.info().variables.len())
             .max()
             .unwrap_or(0);
+        self.yhat = vec![0.0; n];
         self.reduction = Some(Reduction {
             jy: dt_values(|dt| dt.jac_y.len()),
             jyp: dt_values(|dt| dt.jac_yp.len()),
@@ -695,10 +694,12 @@ impl Network {
 
     /// The slot derivatives the blocks see (y' with the dummies in place),
     /// taken out of `self` for the evaluation; put back with `self.yhat = ..`.
+    /// Without a reduction it is empty and the blocks read y' itself
+    /// ([`velocities`]): no copy on the evaluation path.
     fn take_velocities(&mut self, y: &[f64], yp: &[f64]) -> Vec<f64> {
         let mut v = std::mem::take(&mut self.yhat);
-        v.copy_from_slice(&yp[..self.n_base]);
         if let Some(red) = &self.reduction {
+            v.copy_from_slice(&yp[..self.n_base]);
             for (k, &u) in red.dummies.iter().enumerate() {
                 v[u] = y[self.n_base + k];
             }
@@ -797,6 +798,12 @@ impl Network {
     }
 }
 
+/// The slot derivatives the blocks read: y' with the dummies in place if
+/// the index was reduced (`yhat`), else y' itself.
+fn velocities<'a>(yhat: &'a [f64], yp: &'a [f64]) -> &'a [f64] {
+    if yhat.is_empty() { yp } else { yhat }
+}
+
 /// Where a Jacobian value comes from.
 #[derive(Clone, Copy, Debug)]
 enum Source {
@@ -838,12 +845,9 @@ impl DaeSystem for Network {
     }
 
     fn mode_contradicts(&self, k: usize, g: f64) -> bool {
-        let op = self
-            .blocks
-            .iter()
-            .flat_map(|(_, b)| b.info().relations.iter())
-            .nth(k);
-        op.is_some_and(|op| op.holds(g) != self.modes[k])
+        self.ops
+            .get(k)
+            .is_some_and(|op| op.holds(g) != self.modes[k])
     }
 
     fn residual(
@@ -857,7 +861,7 @@ impl DaeSystem for Network {
         let mut rb = std::mem::take(&mut self.scratch_r);
         for k in 0..self.entries.len() {
             let bi = self.entries[k].block;
-            self.gather(bi, y, &yhat);
+            self.gather(bi, y, velocities(&yhat, yp));
             let nv = self.blocks[bi].1.info().variables.len();
             self.blocks[bi]
                 .1
@@ -875,7 +879,7 @@ impl DaeSystem for Network {
         }
         if let Some(mut red) = self.reduction.take() {
             for (bi, rows) in &red.blocks {
-                self.gather(*bi, y, &yhat);
+                self.gather(*bi, y, velocities(&yhat, yp));
                 self.blocks[*bi]
                     .1
                     .time_derivative(&self.eval_of(*bi, t), &mut red.r);
@@ -900,7 +904,7 @@ impl DaeSystem for Network {
         let yhat = self.take_velocities(y, yp);
         for k in 0..self.entries.len() {
             let bi = self.entries[k].block;
-            self.gather(bi, y, &yhat);
+            self.gather(bi, y, velocities(&yhat, yp));
             let (mut jy, mut jyp) = (
                 std::mem::take(&mut self.jy[bi]),
                 std::mem::take(&mut self.jyp[bi]),
@@ -913,7 +917,7 @@ impl DaeSystem for Network {
         let mut red = self.reduction.take();
         if let Some(red) = &mut red {
             for (bi, _) in &red.blocks {
-                self.gather(*bi, y, &yhat);
+                self.gather(*bi, y, velocities(&yhat, yp));
                 let e = self.eval_of(*bi, t);
                 self.blocks[*bi].1.time_derivative_jacobian(
                     &e,
@@ -961,7 +965,7 @@ impl DaeSystem for Network {
             if nr == 0 {
                 continue;
             }
-            self.gather(bi, y, &yhat);
+            self.gather(bi, y, velocities(&yhat, yp));
             self.blocks[bi]
                 .1
                 .zero_crossings(&self.eval_of(k, t), &mut g[roff..roff + nr]);
