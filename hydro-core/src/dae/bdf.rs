@@ -64,6 +64,8 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) force_setup: bool,
     /// The step ratio a constraint failure of the corrector asks for.
     pub(crate) constraint_rr: Option<f64>,
+    /// The next step is the first after a switch without restart.
+    resumed: bool,
 }
 
 impl<S: DaeSystem> Ida<S> {
@@ -162,6 +164,7 @@ impl<S: DaeSystem> Ida<S> {
             first_step_done: false,
             force_setup: true,
             constraint_rr: None,
+            resumed: false,
         };
         ida.set_weights(y0)?;
         ida.init_roots()?;
@@ -233,9 +236,79 @@ impl<S: DaeSystem> Ida<S> {
         self.phase = 0;
         self.first_step_done = false;
         self.force_setup = true;
+        self.resumed = false;
         self.set_weights(y)?;
         self.roots = super::roots::RootState::new(self.sys.n_roots(), t);
         self.init_roots()
+    }
+
+    /// Goes on from `t` in the last step, [t_n − h_used, t_n], as if that
+    /// step had ended at `t`: the same interpolating polynomial, with its
+    /// newest node moved from t_n to `t` (its modified divided differences
+    /// recomputed over t, t_{n−1}, …, t_{n−k}), the history and the step
+    /// size kept. This is how a continuous switch at a located root goes on
+    /// without a restart: the modes change at `t` and the next step starts
+    /// there, at order 1. The residual is continuous across such a switch,
+    /// so y' is too and the order-1 predictor y + h·y' stays second-order
+    /// accurate; what jumps is y'' (a kink of y'), which a higher-order
+    /// formula would carry into the step and its error estimate through the
+    /// older points. The order rises again by the usual rules (measured on
+    /// the long-line benchmark: fewer steps and spurious crossings than
+    /// keeping the order). Root finding restarts at `t` with the current
+    /// modes.
+    ///
+    /// Returns false, and changes nothing, when `t` is not inside the last
+    /// step (before the first step, or in its first thousandth).
+    pub fn resume_at(&mut self, t: f64) -> bool {
+        let d = self.tn - t;
+        // a root in the step's first thousandth (a function that left zero
+        // where the step began) leaves no step to keep
+        if !self.first_step_done || d < 0.0 || d >= 0.999 * self.hused {
+            return false;
+        }
+        if d == 0.0 {
+            self.resumed = true;
+            self.restart_roots();
+            return true;
+        }
+        let k = self.kused.max(1);
+        // nodes x_0 = t, x_m = t_{n−m} = t_n − psi[m−1]; values of the polynomial there
+        let nodes: Vec<f64> = std::iter::once(t)
+            .chain((0..k).map(|m| self.tn - self.psi[m]))
+            .collect();
+        let mut dd = vec![vec![0.0; self.n]; k + 1];
+        let mut scratch = vec![0.0; self.n];
+        for (m, x) in nodes.iter().enumerate() {
+            self.solution_at(*x, &mut dd[m], &mut scratch);
+        }
+        // divided differences in place: dd[j] = f[x_0, …, x_j]
+        for j in 1..=k {
+            for m in (j..=k).rev() {
+                let span = nodes[m] - nodes[m - j];
+                let (lo, hi) = dd.split_at_mut(m);
+                for (h, l) in hi[0].iter_mut().zip(&lo[m - 1]) {
+                    *h = (*h - l) / span;
+                }
+            }
+        }
+        // modified divided differences: phi_j = psi'_0 ⋯ psi'_{j−1} · f[x_0, …, x_j]
+        let mut scale = 1.0;
+        for j in 0..=k {
+            for (p, v) in self.phi[j].iter_mut().zip(&dd[j]) {
+                *p = scale * v;
+            }
+            scale *= self.psi[j] - d;
+        }
+        for p in self.psi.iter_mut().take(k + 1) {
+            *p -= d;
+        }
+        self.tn = t;
+        self.hused = self.psi[0];
+        self.ns = 0;
+        self.k = 1;
+        self.resumed = true;
+        self.restart_roots();
+        true
     }
 
     /// Solution and derivative at `t` by the interpolating polynomial (IDAGetSolution).
@@ -410,6 +483,7 @@ impl<S: DaeSystem> Ida<S> {
                 Ok(()) => {
                     let t = self.error_test();
                     if t.0 {
+                        self.resumed = false;
                         self.complete_step(t.1, t.2, t.3);
                         return Ok(());
                     }
@@ -444,11 +518,19 @@ impl<S: DaeSystem> Ida<S> {
                     h: self.h,
                 });
             }
+            // after a switch without restart the history spans a kink: the
+            // estimate, not a fixed factor, says how far h must come down
+            let floor = if self.resumed { 1e-3 } else { 0.25 };
             let eta = match nef {
+                _ if self.resumed => {
+                    self.k = if nef >= 3 { 1 } else { knew };
+                    let e = 0.9 * (2.0 * err_knew + 1e-4).powf(-1.0 / (self.k as f64 + 1.0));
+                    e.clamp(floor, 0.9)
+                }
                 1 => {
                     self.k = knew;
                     let e = 0.9 * (2.0 * err_knew + 1e-4).powf(-1.0 / (self.k as f64 + 1.0));
-                    e.clamp(0.25, 0.9)
+                    e.clamp(floor, 0.9)
                 }
                 2 => {
                     self.k = knew;

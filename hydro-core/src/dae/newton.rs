@@ -29,6 +29,15 @@ impl<S: DaeSystem> Ida<S> {
             .map_err(|_| SolveError::Singular { t: self.tn })
     }
 
+    /// The change of the solution that a change `dr` of the residual asks
+    /// for, in the weighted norm of the local error test: ‖M⁻¹·dr‖ with the
+    /// last factorised iteration matrix M = dF/dy + cj·dF/dy'. `dr` is
+    /// overwritten. None when no matrix is factorised.
+    pub fn correction_norm(&mut self, dr: &mut [f64]) -> Option<f64> {
+        self.lin.solve(dr).ok()?;
+        Some(self.norm(dr))
+    }
+
     /// Solves the corrector equation; on success `yy`, `yp`, `ee` hold the corrected step.
     pub(crate) fn correct(&mut self) -> Result<(), SolveError> {
         self.predict();

@@ -61,6 +61,22 @@ impl<S: DaeSystem> Ida<S> {
         Ok(())
     }
 
+    /// Root finding starts afresh at the current time, on the interpolated
+    /// solution with the current modes (after a switch without restart).
+    pub(crate) fn restart_roots(&mut self) {
+        let t = self.tn;
+        let g = if self.sys.n_roots() == 0 {
+            Vec::new()
+        } else {
+            self.g_at(t)
+        };
+        self.roots = RootState {
+            tlo: t,
+            glo: g,
+            recheck: false,
+        };
+    }
+
     pub(crate) fn check_roots_after_previous(&mut self) -> Result<Option<StepOutcome>, SolveError> {
         if !self.roots.recheck {
             return Ok(None);

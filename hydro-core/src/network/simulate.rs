@@ -145,12 +145,29 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     stops.push(opts.t1);
     let mut next_out = opts.output_step.map(|dt| opts.t0 + dt);
     let mut recent_events: Vec<f64> = Vec::new();
+    // the switch a step goes on from without restart, until that step succeeds
+    let mut resumed: Option<(f64, Vec<f64>, Vec<f64>, Vec<i32>)> = None;
     // a stop time counts as reached within this distance (round-off of the step sum)
     let reach = 1e-12 * (opts.t1 - opts.t0).abs().max(opts.t1.abs());
     for stop in stops {
         while ida.time() < stop - reach {
             let outcome = match ida.step(opts.t1, Some(stop)) {
-                Ok(o) => o,
+                Ok(o) => {
+                    resumed = None;
+                    o
+                }
+                // the first step after a switch without restart failed (a
+                // mode the state leaves at once, a branch undefined past
+                // its surface): restart at the switch instead
+                Err(_) if resumed.is_some() => {
+                    let Some((t, yy, yyp, dirs)) = resumed.take() else {
+                        unreachable!("checked by the guard")
+                    };
+                    if let Err(e) = restart_at_event(&mut ida, t, &yy, &yyp, &dirs, first_out) {
+                        return Err(fail(results, t, describe(&ida, e)));
+                    }
+                    continue;
+                }
                 Err(e) => return Err(fail(results, ida.time(), describe(&ida, e))),
             };
             let t_now = match &outcome {
@@ -189,15 +206,25 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                 ida.solution_at(t, &mut y, &mut yp);
                 let (yy, yyp) = (y.clone(), yp.clone());
                 let before = ida.system().modes();
+                let mut r_before = vec![0.0; n];
+                let evaluated = ida
+                    .system_mut()
+                    .residual(t, &yy, &yyp, &mut r_before)
+                    .is_ok();
                 ida.system_mut().set_modes_at_event(t, &yy, &yyp, &dirs);
-                ida.system_mut().run_event_actions(t, &yy, &yyp, &before);
-                // the crossing, located on the integrated trajectory, sets
-                // the modes of the relations that crossed; the restart's
-                // re-solve (to its tolerance) may not undo them
-                ida.system_mut().held = dirs.iter().map(|d| *d != 0).collect();
-                let restarted = restart(&mut ida, t, &yy, &yyp, t + first_out);
-                ida.system_mut().held.iter_mut().for_each(|h| *h = false);
-                if let Err(e) = restarted {
+                let acted = ida.system_mut().run_event_actions(t, &yy, &yyp, &before);
+                // a switch at a stop time restarts there anyway: it is held
+                // through that restart
+                let before_stop = t < stop - reach;
+                if evaluated
+                    && !acted
+                    && before_stop
+                    && switch_without_restart(&mut ida, t, &yy, &yyp, r_before)
+                {
+                    resumed = Some((t, yy, yyp, dirs));
+                    continue;
+                }
+                if let Err(e) = restart_at_event(&mut ida, t, &yy, &yyp, &dirs, first_out) {
                     return Err(fail(results, t, describe(&ida, e)));
                 }
                 ida.solution_at(t, &mut y, &mut yp);
@@ -217,6 +244,53 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     }
     results.stats = ida.stats;
     Ok(results)
+}
+
+/// How far, at most, a switch may move the corrector's solution to go on
+/// without a restart: a fraction of the local error tolerance (weighted norm).
+const CONTINUOUS_SWITCH: f64 = 1e-3;
+
+/// A switch at a located root whose residual stays continuous: the change
+/// of the residual the new modes make at the root, `r_before` (with the
+/// old modes) against the residual with the new ones, moves the solution
+/// by less than [`CONTINUOUS_SWITCH`] of the error tolerance. Then the
+/// integrator goes on from the root with its history and order
+/// ([`Ida::resume_at`]); the laws are those of the new modes from there.
+/// Returns false (nothing changed but the modes) when a restart is needed.
+fn switch_without_restart(
+    ida: &mut Ida<Network>,
+    t: f64,
+    y: &[f64],
+    yp: &[f64],
+    mut r_before: Vec<f64>,
+) -> bool {
+    let mut r_after = vec![0.0; y.len()];
+    if ida.system_mut().residual(t, y, yp, &mut r_after).is_err() {
+        return false;
+    }
+    for (b, a) in r_before.iter_mut().zip(&r_after) {
+        *b = a - *b;
+    }
+    let jump = ida.correction_norm(&mut r_before);
+    jump.is_some_and(|j| j <= CONTINUOUS_SWITCH) && ida.resume_at(t)
+}
+
+/// The restart after a located event (modes set, event actions run): the
+/// crossing, located on the integrated trajectory, sets the modes of the
+/// relations that crossed (`dirs`), and the restart's re-solve (to its
+/// tolerance) may not undo them.
+fn restart_at_event(
+    ida: &mut Ida<Network>,
+    t: f64,
+    y: &[f64],
+    yp: &[f64],
+    dirs: &[i32],
+    first_out: f64,
+) -> Result<(), SolveError> {
+    ida.system_mut().held = dirs.iter().map(|d| *d != 0).collect();
+    let restarted = restart(ida, t, y, yp, t + first_out);
+    ida.system_mut().held.iter_mut().for_each(|h| *h = false);
+    restarted
 }
 
 /// Restart after an event or a source discontinuity: re-initialise

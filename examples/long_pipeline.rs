@@ -1,0 +1,106 @@
+//! A long line at scale: a Segmented Pipeline of N segments from rest,
+//! between a 0 -> 2 MPa sine pressure source (10 Hz, starting at its
+//! minimum) and a fixed orifice to tank, simulated for 0.1 s.
+//!
+//! This is the circuit of the switching-at-scale benchmark
+//! (`benches/pipeline.rs`): the Resistive Tubes switch regime at Re = 2000
+//! and 4000 as the pressure wave travels down the line, so the number of
+//! zero crossings grows with N. Values this example chooses: the pipeline's
+//! defaults (d = 1 cm, L = 5 m), an orifice of 0.1 cm² (Cd = 0.7), the
+//! default fluid. Run as `cargo run --release --example long_pipeline -- N`
+//! (N = 50 by default); prints the solver counters and writes
+//! `out/long_pipeline.{csv,png}`.
+
+use std::error::Error;
+use std::path::Path;
+
+use hydro::core::plot::{Panel, Series, plot};
+use hydro::core::results::Results;
+use hydro::prelude::*;
+
+/// The circuit with `n` segments; started from rest unless `steady`.
+pub fn circuit(n: i64, steady: bool) -> Circuit {
+    let mut c = Circuit::new();
+    let sine = c.add(
+        "sine",
+        Source::new(Signal::Sine {
+            amplitude: 1e6,
+            frequency: 10.0,
+            phase: -std::f64::consts::FRAC_PI_2,
+            bias: 1e6,
+        }),
+    );
+    let src = c.add("source", IdealHydraulicPressureSource::default());
+    let pipe = c.add("pipe", SegmentedPipeline::default().segments(n));
+    let orifice = c.add("orifice", FixedOrifice::default().area((0.1, "cm^2")));
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", CustomHydraulicFluid::default());
+    c.connect_signal(sine.Y, src.S);
+    c.connect(src.T, tank.A);
+    c.connect(src.P, pipe.A);
+    c.connect(pipe.B, orifice.A);
+    c.connect(orifice.B, tank.A);
+    c.connect(fluid.A, pipe.A);
+    if steady {
+        let config = c.add("config", SolverConfiguration::default().steady_state(true));
+        c.connect(config.A, pipe.A);
+    }
+    c
+}
+
+/// Simulates the line of `n` segments from rest over `t1` seconds.
+pub fn run(n: i64, t1: f64) -> Result<Results, Box<dyn Error>> {
+    let opts = SimOptions {
+        t1,
+        ..SimOptions::default()
+    };
+    Ok(simulate(circuit(n, false).build()?, &opts)?)
+}
+
+fn main() -> Result<(), Box<dyn Error>> {
+    let n: i64 = match std::env::args().nth(1) {
+        Some(a) => a.parse()?,
+        None => 50,
+    };
+    let start = std::time::Instant::now();
+    let r = run(n, 0.1)?;
+    let elapsed = start.elapsed();
+    let s = r.stats;
+    println!(
+        "N = {n}: {} unknowns, {} steps, {} events, {} Jacobians, {} error-test failures, {:.3} s",
+        r.names().len(),
+        s.steps,
+        s.roots,
+        s.jacobian_evals,
+        s.error_test_fails,
+        elapsed.as_secs_f64()
+    );
+    std::fs::create_dir_all("out")?;
+    let signals = ["source.P.p", "pipe.B.p", "orifice.q"];
+    std::fs::write("out/long_pipeline.csv", r.to_csv(&signals)?)?;
+    let inlet = r.get_in("source.P.p", "MPa")?;
+    let outlet = r.get_in("pipe.B.p", "MPa")?;
+    let flow = r.get_in("orifice.q", "lpm")?;
+    plot(
+        Path::new("out/long_pipeline.png"),
+        &[
+            Panel {
+                title: "Long line: pressures",
+                x_label: "time [s]",
+                y_label: "pressure [MPa]",
+                series: vec![
+                    Series::new("inlet", &r.time, &inlet),
+                    Series::new("outlet", &r.time, &outlet),
+                ],
+            },
+            Panel {
+                title: "Long line: orifice flow",
+                x_label: "time [s]",
+                y_label: "flow [lpm]",
+                series: vec![Series::new("orifice", &r.time, &flow)],
+            },
+        ],
+    )?;
+    println!("wrote out/long_pipeline.csv and out/long_pipeline.png");
+    Ok(())
+}
