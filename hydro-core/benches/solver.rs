@@ -1,9 +1,12 @@
 //! Solver benchmarks on the shared test models: ROBER (dense, 3 unknowns)
 //! and the 2D heat equation at 10×10 (dense) and 100×100 (sparse LU,
-//! 10,000 unknowns). Run with `cargo bench -p hydro-core`.
+//! 10,000 unknowns), and the linear solvers alone on circuit-like
+//! matrices (a chain with local cross-links) around the dense/sparse
+//! break-even. Run with `cargo bench -p hydro-core`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use hydro_core::dae::{Ida, InitMode, Options, linalg::Choice};
+use hydro_core::dae::linalg::{self, Choice};
+use hydro_core::dae::{Ida, InitMode, Options};
 use hydro_core::test_models::{Heat2d, Roberts};
 
 fn roberts() {
@@ -39,6 +42,51 @@ fn heat(m: usize, choice: Choice, t1: f64) {
     }
 }
 
+/// A circuit-like n×n pattern and values: a tridiagonal chain (node
+/// balances and branch laws along a line) with a cross-link every fifth
+/// unknown to its neighbour three away, diagonally dominant.
+fn circuit_matrix(n: usize) -> (Vec<(usize, usize)>, Vec<f64>) {
+    let mut pattern = Vec::new();
+    for i in 0..n {
+        pattern.push((i, i));
+        if i + 1 < n {
+            pattern.push((i, i + 1));
+            pattern.push((i + 1, i));
+        }
+        if i % 5 == 0 && i + 3 < n {
+            pattern.push((i, i + 3));
+            pattern.push((i + 3, i));
+        }
+    }
+    let values = pattern
+        .iter()
+        .map(|&(r, c)| if r == c { 4.0 } else { -0.7 - 0.01 * r as f64 })
+        .collect();
+    (pattern, values)
+}
+
+/// One factorisation and one solve, as a Newton setup does.
+fn factor_and_solve(solver: &mut dyn linalg::LinearSolver, values: &[f64], b: &mut [f64]) {
+    solver.factor(values).expect("regular");
+    b.iter_mut().for_each(|v| *v = 1.0);
+    solver.solve(b).expect("finite");
+}
+
+fn linear_solvers(c: &mut Criterion) {
+    let mut g = c.benchmark_group("linalg");
+    for n in [8, 16, 24, 32, 48, 64, 96] {
+        let (pattern, values) = circuit_matrix(n);
+        let mut b = vec![0.0; n];
+        for (name, choice) in [("dense", Choice::Dense), ("sparse", Choice::Sparse)] {
+            let mut solver = linalg::build(choice, n, &pattern).expect("analysed");
+            g.bench_function(format!("{name} n={n}"), |bench| {
+                bench.iter(|| factor_and_solve(solver.as_mut(), &values, &mut b))
+            });
+        }
+    }
+    g.finish();
+}
+
 fn benches(c: &mut Criterion) {
     c.bench_function("roberts_dns to 4e10", |b| b.iter(roberts));
     c.bench_function("heat2d 10x10 dense to 10.24", |b| {
@@ -55,5 +103,5 @@ fn benches(c: &mut Criterion) {
     slow.finish();
 }
 
-criterion_group!(solver, benches);
+criterion_group!(solver, benches, linear_solvers);
 criterion_main!(solver);

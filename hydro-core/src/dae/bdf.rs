@@ -16,6 +16,36 @@ use super::{DaeSystem, Options, SolveError, Stats, wrms};
 pub(crate) const MAXORD: usize = 5;
 const U: f64 = f64::EPSILON;
 
+/// The error weights 1/(rtol·|y| + atol) of `y` into `ewt`.
+fn weights(opts: &Options, y: &[f64], ewt: &mut [f64]) -> Result<(), SolveError> {
+    let rtol = opts.rtol;
+    let ok = if let [atol] = opts.atol[..] {
+        ewt.iter_mut().zip(y).fold(true, |ok, (w, y)| {
+            let d = rtol * y.abs() + atol;
+            *w = 1.0 / d;
+            ok & (d > 0.0)
+        })
+    } else {
+        ewt.iter_mut()
+            .zip(y)
+            .zip(&opts.atol)
+            .fold(true, |ok, ((w, y), atol)| {
+                let d = rtol * y.abs() + atol;
+                *w = 1.0 / d;
+                ok & (d > 0.0)
+            })
+    };
+    if ok {
+        return Ok(());
+    }
+    let i = (0..y.len())
+        .find(|&i| !ewt[i].is_finite() || ewt[i] <= 0.0)
+        .unwrap_or(0);
+    Err(SolveError::Input(format!(
+        "error weight of unknown {i} is zero (atol = 0 needs y != 0)"
+    )))
+}
+
 /// What one call of [`Ida::step`] achieved.
 #[derive(Clone, Debug, PartialEq)]
 pub enum StepOutcome {
@@ -66,6 +96,11 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) constraint_rr: Option<f64>,
     /// The next step is the first after a switch without restart.
     resumed: bool,
+    /// The predictor of the current step (y, y'), kept for Newton retries.
+    pub(crate) ypred: Vec<f64>,
+    pub(crate) yppred: Vec<f64>,
+    /// Scratch of length n for the step (Newton residuals, error estimates).
+    pub(crate) work: Vec<f64>,
 }
 
 impl<S: DaeSystem> Ida<S> {
@@ -165,6 +200,9 @@ impl<S: DaeSystem> Ida<S> {
             force_setup: true,
             constraint_rr: None,
             resumed: false,
+            ypred: vec![0.0; n],
+            yppred: vec![0.0; n],
+            work: vec![0.0; n],
         };
         ida.set_weights(y0)?;
         ida.init_roots()?;
@@ -197,21 +235,7 @@ impl<S: DaeSystem> Ida<S> {
     }
 
     pub(crate) fn set_weights(&mut self, y: &[f64]) -> Result<(), SolveError> {
-        for i in 0..self.n {
-            let atol = if self.opts.atol.len() == 1 {
-                self.opts.atol[0]
-            } else {
-                self.opts.atol[i]
-            };
-            let w = self.opts.rtol * y[i].abs() + atol;
-            if w <= 0.0 {
-                return Err(SolveError::Input(format!(
-                    "error weight of unknown {i} is zero (atol = 0 needs y != 0)"
-                )));
-            }
-            self.ewt[i] = 1.0 / w;
-        }
-        Ok(())
+        weights(&self.opts, y, &mut self.ewt)
     }
 
     pub(crate) fn norm(&self, v: &[f64]) -> f64 {
@@ -344,7 +368,7 @@ impl<S: DaeSystem> Ida<S> {
         if h == 0.0 {
             h = 1e-6;
         }
-        let ypnorm = self.norm(&self.phi[1].clone());
+        let ypnorm = self.norm(&self.phi[1]);
         if ypnorm > 0.5 / h {
             h = 0.5 / ypnorm;
         }
@@ -380,7 +404,7 @@ impl<S: DaeSystem> Ida<S> {
         if !self.first_step_done {
             self.initial_step(tout, tstop);
         } else {
-            self.set_weights(&self.phi[0].clone())?;
+            weights(&self.opts, &self.phi[0], &mut self.ewt)?;
             if let Some(ts) = tstop
                 && (self.tn + self.h - ts) * self.h > 0.0
             {
@@ -452,17 +476,14 @@ impl<S: DaeSystem> Ida<S> {
     }
 
     pub(crate) fn predict(&mut self) {
-        for i in 0..self.n {
-            let mut y = 0.0;
-            let mut yp = 0.0;
-            for j in 0..=self.k {
-                y += self.phi[j][i];
-                if j > 0 {
-                    yp += self.gamma[j] * self.phi[j][i];
-                }
+        self.yy.copy_from_slice(&self.phi[0]);
+        self.yp.iter_mut().for_each(|v| *v = 0.0);
+        for j in 1..=self.k {
+            let g = self.gamma[j];
+            for ((y, yp), p) in self.yy.iter_mut().zip(&mut self.yp).zip(&self.phi[j]) {
+                *y += p;
+                *yp += g * p;
             }
-            self.yy[i] = y;
-            self.yp[i] = yp;
         }
     }
 
@@ -559,11 +580,10 @@ impl<S: DaeSystem> Ida<S> {
         let mut errkm1 = 0.0;
         let mut errkm2 = 0.0;
         if k > 1 {
-            let mut delta: Vec<f64> = self.phi[k]
-                .iter()
-                .zip(&self.ee)
-                .map(|(a, b)| a + b)
-                .collect();
+            let mut delta = std::mem::take(&mut self.work);
+            for ((d, a), b) in delta.iter_mut().zip(&self.phi[k]).zip(&self.ee) {
+                *d = a + b;
+            }
             errkm1 = self.sigma[k - 1] * self.err_norm(&delta);
             let terkm1 = k as f64 * errkm1;
             if k > 2 {
@@ -578,6 +598,7 @@ impl<S: DaeSystem> Ida<S> {
             } else if terkm1 <= 0.5 * terk {
                 knew = k - 1;
             }
+            self.work = delta;
         }
         let err_knew = if knew == k - 1 { errkm1 } else { errk };
         (
@@ -624,13 +645,12 @@ impl<S: DaeSystem> Ida<S> {
             }
             let mut errkp1 = 0.0;
             let action = action.unwrap_or_else(|| {
-                let delta: Vec<f64> = self
-                    .ee
-                    .iter()
-                    .zip(&self.phi[k + 1])
-                    .map(|(a, b)| a - b)
-                    .collect();
+                let mut delta = std::mem::take(&mut self.work);
+                for ((d, a), b) in delta.iter_mut().zip(&self.ee).zip(&self.phi[k + 1]) {
+                    *d = a - b;
+                }
                 errkp1 = self.err_norm(&delta) / (k as f64 + 2.0);
+                self.work = delta;
                 let terkp1 = (k as f64 + 2.0) * errkp1;
                 if k == 1 {
                     if terkp1 >= 0.5 * terk {
@@ -674,15 +694,15 @@ impl<S: DaeSystem> Ida<S> {
         // Save ee for a possible order increase, then update the history.
         let ku = self.kused;
         if ku < self.opts.max_order {
-            let ee = self.ee.clone();
-            self.phi[ku + 1].copy_from_slice(&ee);
+            self.phi[ku + 1].copy_from_slice(&self.ee);
         }
-        for i in 0..self.n {
-            self.phi[ku][i] += self.ee[i];
+        for (p, e) in self.phi[ku].iter_mut().zip(&self.ee) {
+            *p += e;
         }
         for j in (0..ku).rev() {
-            for i in 0..self.n {
-                self.phi[j][i] += self.phi[j + 1][i];
+            let (lo, hi) = self.phi.split_at_mut(j + 1);
+            for (p, q) in lo[j].iter_mut().zip(&hi[0]) {
+                *p += q;
             }
         }
     }

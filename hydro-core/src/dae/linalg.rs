@@ -1,19 +1,25 @@
 //! Linear solvers for the Newton iteration matrix, behind one interface.
 //!
-//! The matrix arrives as values over a fixed (row, column) pattern. Dense LU
-//! (nalgebra, partial pivoting) serves small systems; faer's sparse LU with
-//! its symbolic factorisation computed once and a numeric factorisation per
-//! Jacobian update serves large ones. The switch point, 32 unknowns, comes
-//! from the benchmark in the project notes (dense and faer sparse break even
-//! near n = 30 on circuit-like matrices) and can be overridden with
-//! [`Choice`]. Solutions are checked for NaN and infinity, since faer's sparse
-//! LU does not report numerical singularity.
+//! The matrix arrives as values over a fixed (row, column) pattern. A dense
+//! LU with partial pivoting (in place, in storage kept for the run) serves
+//! small systems; faer's sparse LU serves large ones, with the symbolic
+//! analysis (COLAMD ordering, elimination tree) done once and only the
+//! numeric factorisation per Jacobian update, into storage and workspace
+//! kept for the run. Neither allocates after construction. The switch
+//! point, [`DENSE_LIMIT`] unknowns, is the break-even measured on this
+//! machine (`cargo bench -p hydro-core --bench solver -- linalg`, one
+//! factorisation and one solve of a circuit-like matrix: dense 1.7 µs
+//! against sparse 2.3 µs at 32 unknowns, 3.5 against 4.2 at 48, 9.7
+//! against 4.4 at 64; the dense elimination skips zero multipliers, which
+//! is what moved the break-even up from about 24 with nalgebra's LU) and
+//! can be overridden with [`Choice`] (`SimOptions::linear_solver`). Solutions are checked
+//! for NaN and infinity, since faer's sparse LU does not report numerical
+//! singularity.
 
-use faer::linalg::solvers::SolveCore;
-use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
-use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
-use faer::{Conj, MatMut};
-use nalgebra::DMatrix;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::sparse::linalg::lu::{LuRef, NumericLu, SymbolicLu, factorize_symbolic_lu};
+use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
+use faer::{Conj, MatMut, Par};
 
 /// Which linear solver a run uses.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -28,7 +34,7 @@ pub enum Choice {
 }
 
 /// Largest system that [`Choice::Auto`] solves densely.
-pub const DENSE_LIMIT: usize = 32;
+pub const DENSE_LIMIT: usize = 48;
 
 /// The matrix could not be factorised or the solution is not finite.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -61,11 +67,15 @@ pub fn build(
     })
 }
 
-/// Dense LU with partial pivoting.
+/// Dense LU with partial pivoting, column-major, factorised in place.
 pub struct DenseLu {
     pattern: Vec<(usize, usize)>,
     n: usize,
-    lu: Option<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+    /// The factors L (unit lower, below the diagonal) and U, column-major.
+    lu: Vec<f64>,
+    /// Row interchanged with row k at step k.
+    pivots: Vec<usize>,
+    factored: bool,
 }
 
 impl DenseLu {
@@ -74,42 +84,102 @@ impl DenseLu {
         DenseLu {
             pattern: pattern.to_vec(),
             n,
-            lu: None,
+            lu: vec![0.0; n * n],
+            pivots: vec![0; n],
+            factored: false,
         }
     }
 }
 
 impl LinearSolver for DenseLu {
     fn factor(&mut self, values: &[f64]) -> Result<(), Singular> {
-        let mut a = DMatrix::<f64>::zeros(self.n, self.n);
+        let n = self.n;
+        self.factored = false;
+        self.lu.iter_mut().for_each(|v| *v = 0.0);
         for (&(r, c), v) in self.pattern.iter().zip(values) {
-            a[(r, c)] += v;
+            self.lu[c * n + r] += v;
         }
-        let lu = a.lu();
-        if !lu.is_invertible() {
-            self.lu = None;
-            return Err(Singular);
+        for k in 0..n {
+            // pivot: the largest magnitude in column k at or below the diagonal
+            let col = &self.lu[k * n..(k + 1) * n];
+            let (p, big) = (k..n)
+                .map(|i| (i, col[i].abs()))
+                .fold((k, -1.0), |a, b| if b.1 > a.1 { b } else { a });
+            if big == 0.0 || !big.is_finite() {
+                return Err(Singular);
+            }
+            self.pivots[k] = p;
+            if p != k {
+                for j in 0..n {
+                    self.lu.swap(j * n + k, j * n + p);
+                }
+            }
+            let (left, right) = self.lu.split_at_mut((k + 1) * n);
+            let colk = &mut left[k * n..];
+            let d = colk[k];
+            for v in &mut colk[k + 1..] {
+                *v /= d;
+            }
+            // rank-one update of the trailing columns
+            for colj in right.chunks_exact_mut(n) {
+                let a = colj[k];
+                if a != 0.0 {
+                    for (x, l) in colj[k + 1..].iter_mut().zip(&colk[k + 1..]) {
+                        *x -= a * l;
+                    }
+                }
+            }
         }
-        self.lu = Some(lu);
+        self.factored = true;
         Ok(())
     }
 
     fn solve(&mut self, b: &mut [f64]) -> Result<(), Singular> {
-        let lu = self.lu.as_ref().ok_or(Singular)?;
-        let mut v = nalgebra::DVectorViewMut::from_slice(b, self.n);
-        if !lu.solve_mut(&mut v) || b.iter().any(|x| !x.is_finite()) {
+        if !self.factored {
+            return Err(Singular);
+        }
+        let n = self.n;
+        for k in 0..n {
+            b.swap(k, self.pivots[k]);
+        }
+        // L y = b (unit diagonal), column by column
+        for k in 0..n {
+            let bk = b[k];
+            if bk != 0.0 {
+                for (x, l) in b[k + 1..].iter_mut().zip(&self.lu[k * n + k + 1..(k + 1) * n]) {
+                    *x -= bk * l;
+                }
+            }
+        }
+        // U x = y, column by column from the last
+        for k in (0..n).rev() {
+            b[k] /= self.lu[k * n + k];
+            let bk = b[k];
+            if bk != 0.0 {
+                for (x, u) in b[..k].iter_mut().zip(&self.lu[k * n..k * n + k]) {
+                    *x -= bk * u;
+                }
+            }
+        }
+        if b.iter().any(|x| !x.is_finite()) {
             return Err(Singular);
         }
         Ok(())
     }
 }
 
-/// faer sparse LU: one symbolic analysis, numeric refactorisation per update.
+/// faer sparse LU: one symbolic analysis, numeric refactorisation per
+/// update into storage kept for the run.
 pub struct SparseLu {
     symbolic: SymbolicSparseColMat<usize>,
-    argsort: faer::sparse::Argsort<usize>,
+    /// For each pattern entry, the index of its value in column storage.
+    position: Vec<usize>,
+    values: Vec<f64>,
     lu_symbolic: SymbolicLu<usize>,
-    lu: Option<Lu<usize, f64>>,
+    numeric: NumericLu<usize, f64>,
+    factor_mem: MemBuffer,
+    solve_mem: MemBuffer,
+    factored: bool,
     n: usize,
 }
 
@@ -118,14 +188,31 @@ impl SparseLu {
     pub fn new(n: usize, pattern: &[(usize, usize)]) -> Result<Self, Singular> {
         let pairs: Vec<Pair<usize, usize>> =
             pattern.iter().map(|&(r, c)| Pair::new(r, c)).collect();
-        let (symbolic, argsort) =
+        let (symbolic, _) =
             SymbolicSparseColMat::try_new_from_indices(n, n, &pairs).map_err(|_| Singular)?;
-        let lu_symbolic = SymbolicLu::try_new(symbolic.as_ref()).map_err(|_| Singular)?;
+        let position = pattern
+            .iter()
+            .map(|&(r, c)| {
+                let start = symbolic.col_ptr()[c];
+                let rows = &symbolic.row_idx()[start..symbolic.col_ptr()[c + 1]];
+                rows.binary_search(&r).map(|k| start + k).map_err(|_| Singular)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let lu_symbolic =
+            factorize_symbolic_lu(symbolic.as_ref(), Default::default()).map_err(|_| Singular)?;
+        let factor_mem = MemBuffer::new(
+            lu_symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()),
+        );
+        let solve_mem = MemBuffer::new(lu_symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
         Ok(SparseLu {
+            values: vec![0.0; symbolic.row_idx().len()],
             symbolic,
-            argsort,
+            position,
             lu_symbolic,
-            lu: None,
+            numeric: NumericLu::new(),
+            factor_mem,
+            solve_mem,
+            factored: false,
             n,
         })
     }
@@ -133,19 +220,32 @@ impl SparseLu {
 
 impl LinearSolver for SparseLu {
     fn factor(&mut self, values: &[f64]) -> Result<(), Singular> {
-        let a = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, values)
+        self.factored = false;
+        self.values.iter_mut().for_each(|v| *v = 0.0);
+        for (&p, v) in self.position.iter().zip(values) {
+            self.values[p] += v;
+        }
+        let a = SparseColMatRef::new(self.symbolic.as_ref(), &self.values);
+        self.lu_symbolic
+            .factorize_numeric_lu(
+                &mut self.numeric,
+                a,
+                Par::Seq,
+                MemStack::new(&mut self.factor_mem),
+                Default::default(),
+            )
             .map_err(|_| Singular)?;
-        self.lu = Some(
-            Lu::try_new_with_symbolic(self.lu_symbolic.clone(), a.as_ref())
-                .map_err(|_| Singular)?,
-        );
+        self.factored = true;
         Ok(())
     }
 
     fn solve(&mut self, b: &mut [f64]) -> Result<(), Singular> {
-        let lu = self.lu.as_ref().ok_or(Singular)?;
+        if !self.factored {
+            return Err(Singular);
+        }
+        let lu = LuRef::new_unchecked(&self.lu_symbolic, &self.numeric);
         let rhs = MatMut::from_column_major_slice_mut(b, self.n, 1);
-        lu.solve_in_place_with_conj(Conj::No, rhs);
+        lu.solve_in_place_with_conj(Conj::No, rhs, Par::Seq, MemStack::new(&mut self.solve_mem));
         if b.iter().any(|x| !x.is_finite()) {
             return Err(Singular);
         }

@@ -41,8 +41,8 @@ impl<S: DaeSystem> Ida<S> {
     /// Solves the corrector equation; on success `yy`, `yp`, `ee` hold the corrected step.
     pub(crate) fn correct(&mut self) -> Result<(), SolveError> {
         self.predict();
-        let ypred = self.yy.clone();
-        let yppred = self.yp.clone();
+        self.ypred.copy_from_slice(&self.yy);
+        self.yppred.copy_from_slice(&self.yp);
         let mut call_setup = self.force_setup;
         self.cjratio = if self.cjold > 0.0 {
             self.cj / self.cjold
@@ -59,11 +59,15 @@ impl<S: DaeSystem> Ida<S> {
         let mut retried = false;
         loop {
             self.ee.iter_mut().for_each(|v| *v = 0.0);
-            self.yy.copy_from_slice(&ypred);
-            self.yp.copy_from_slice(&yppred);
+            self.yy.copy_from_slice(&self.ypred);
+            self.yp.copy_from_slice(&self.yppred);
             if call_setup {
-                let (y, yp) = (self.yy.clone(), self.yp.clone());
-                self.setup_matrix(&y, &yp, self.cj)?;
+                self.stats.jacobian_evals += 1;
+                self.sys
+                    .jacobian(self.tn, &self.yy, &self.yp, self.cj, &mut self.jvals);
+                self.lin
+                    .factor(&self.jvals)
+                    .map_err(|_| SolveError::Singular { t: self.tn })?;
                 self.cjold = self.cj;
                 self.cjratio = 1.0;
                 self.ss = 20.0;
@@ -86,7 +90,13 @@ impl<S: DaeSystem> Ida<S> {
 
     fn newton_iterate(&mut self) -> Result<(), SolveError> {
         let n = self.n;
-        let mut r = vec![0.0; n];
+        let mut r = std::mem::take(&mut self.work);
+        let result = self.newton_loop(n, &mut r);
+        self.work = r;
+        result
+    }
+
+    fn newton_loop(&mut self, n: usize, r: &mut [f64]) -> Result<(), SolveError> {
         let mut oldnrm = 0.0;
         let toldel = 1e-4 * EPCON;
         for m in 0..MAXIT {
@@ -94,25 +104,26 @@ impl<S: DaeSystem> Ida<S> {
             self.stats.residual_evals += 1;
             let failed = self
                 .sys
-                .residual(self.tn, &self.yy, &self.yp, &mut r)
+                .residual(self.tn, &self.yy, &self.yp, r)
                 .is_err()
                 || r.iter().any(|v| !v.is_finite());
             if failed {
                 return Err(self.conv_error());
             }
             self.lin
-                .solve(&mut r)
+                .solve(r)
                 .map_err(|_| SolveError::Singular { t: self.tn })?;
             if self.cjratio != 1.0 {
                 let s = 2.0 / (1.0 + self.cjratio);
                 r.iter_mut().for_each(|v| *v *= s);
             }
+            let cj = self.cj;
             for i in 0..n {
                 self.ee[i] -= r[i];
                 self.yy[i] -= r[i];
-                self.yp[i] -= self.cj * r[i];
+                self.yp[i] -= cj * r[i];
             }
-            let delnrm = self.norm(&r);
+            let delnrm = self.norm(r);
             if m == 0 {
                 oldnrm = delnrm;
                 if delnrm <= 1e-4 * toldel {

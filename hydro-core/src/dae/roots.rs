@@ -18,6 +18,11 @@ pub(crate) struct RootState {
     tlo: f64,
     glo: Vec<f64>,
     recheck: bool,
+    /// Buffers kept between steps: the functions at the step's end, the
+    /// interpolated solution they are evaluated at.
+    ghi: Vec<f64>,
+    y: Vec<f64>,
+    yp: Vec<f64>,
 }
 
 impl RootState {
@@ -26,6 +31,9 @@ impl RootState {
             tlo: t,
             glo: vec![0.0; n],
             recheck: false,
+            ghi: vec![0.0; n],
+            y: Vec::new(),
+            yp: Vec::new(),
         }
     }
 }
@@ -36,13 +44,23 @@ fn changed(lo: f64, hi: f64) -> bool {
 
 impl<S: DaeSystem> Ida<S> {
     fn g_at(&mut self, t: f64) -> Vec<f64> {
-        let mut y = vec![0.0; self.n];
-        let mut yp = vec![0.0; self.n];
-        self.solution_at(t, &mut y, &mut yp);
         let mut g = vec![0.0; self.sys.n_roots()];
-        self.stats.root_evals += 1;
-        self.sys.roots(t, &y, &yp, &mut g);
+        self.g_into(t, &mut g);
         g
+    }
+
+    /// The root functions at `t` on the interpolated solution, into `g`.
+    fn g_into(&mut self, t: f64, g: &mut [f64]) {
+        let (mut y, mut yp) = (
+            std::mem::take(&mut self.roots.y),
+            std::mem::take(&mut self.roots.yp),
+        );
+        y.resize(self.n, 0.0);
+        yp.resize(self.n, 0.0);
+        self.solution_at(t, &mut y, &mut yp);
+        self.stats.root_evals += 1;
+        self.sys.roots(t, &y, &yp, g);
+        (self.roots.y, self.roots.yp) = (y, yp);
     }
 
     pub(crate) fn init_roots(&mut self) -> Result<(), SolveError> {
@@ -56,7 +74,7 @@ impl<S: DaeSystem> Ida<S> {
         self.roots = RootState {
             tlo: self.tn,
             glo: g,
-            recheck: false,
+            ..RootState::new(self.sys.n_roots(), self.tn)
         };
         Ok(())
     }
@@ -73,7 +91,7 @@ impl<S: DaeSystem> Ida<S> {
         self.roots = RootState {
             tlo: t,
             glo: g,
-            recheck: false,
+            ..RootState::new(self.sys.n_roots(), t)
         };
     }
 
@@ -90,7 +108,9 @@ impl<S: DaeSystem> Ida<S> {
             return Ok(None);
         }
         let thi = self.tn;
-        let ghi = self.g_at(thi);
+        let mut ghi = std::mem::take(&mut self.roots.ghi);
+        ghi.resize(self.sys.n_roots(), 0.0);
+        self.g_into(thi, &mut ghi);
         let any = self
             .roots
             .glo
@@ -106,7 +126,7 @@ impl<S: DaeSystem> Ida<S> {
                 return Ok(Some(StepOutcome::Root(tlo, dirs)));
             }
             self.roots.tlo = thi;
-            self.roots.glo = ghi;
+            self.roots.ghi = std::mem::replace(&mut self.roots.glo, ghi);
             return Ok(None);
         }
         let (troot, groot) = self.illinois(self.roots.tlo, self.roots.glo.clone(), thi, ghi);
