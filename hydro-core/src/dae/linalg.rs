@@ -146,7 +146,10 @@ impl LinearSolver for DenseLu {
         for k in 0..n {
             let bk = b[k];
             if bk != 0.0 {
-                for (x, l) in b[k + 1..].iter_mut().zip(&self.lu[k * n + k + 1..(k + 1) * n]) {
+                for (x, l) in b[k + 1..]
+                    .iter_mut()
+                    .zip(&self.lu[k * n + k + 1..(k + 1) * n])
+                {
                     *x -= bk * l;
                 }
             }
@@ -195,7 +198,9 @@ impl SparseLu {
             .map(|&(r, c)| {
                 let start = symbolic.col_ptr()[c];
                 let rows = &symbolic.row_idx()[start..symbolic.col_ptr()[c + 1]];
-                rows.binary_search(&r).map(|k| start + k).map_err(|_| Singular)
+                rows.binary_search(&r)
+                    .map(|k| start + k)
+                    .map_err(|_| Singular)
             })
             .collect::<Result<Vec<_>, _>>()?;
         let lu_symbolic =

@@ -102,10 +102,7 @@ impl<S: DaeSystem> Ida<S> {
         for m in 0..MAXIT {
             self.stats.newton_iters += 1;
             self.stats.residual_evals += 1;
-            let failed = self
-                .sys
-                .residual(self.tn, &self.yy, &self.yp, r)
-                .is_err()
+            let failed = self.sys.residual(self.tn, &self.yy, &self.yp, r).is_err()
                 || r.iter().any(|v| !v.is_finite());
             if failed {
                 return Err(self.conv_error());

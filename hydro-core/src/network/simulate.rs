@@ -146,7 +146,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     let mut next_out = opts.output_step.map(|dt| opts.t0 + dt);
     let mut recent_events: Vec<f64> = Vec::new();
     // the switch a step goes on from without restart, until that step succeeds
-    let mut resumed: Option<(f64, Vec<f64>, Vec<f64>, Vec<i32>)> = None;
+    let mut resumed: Option<Switch> = None;
     // a stop time counts as reached within this distance (round-off of the step sum)
     let reach = 1e-12 * (opts.t1 - opts.t0).abs().max(opts.t1.abs());
     for stop in stops {
@@ -160,10 +160,10 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                 // mode the state leaves at once, a branch undefined past
                 // its surface): restart at the switch instead
                 Err(_) if resumed.is_some() => {
-                    let Some((t, yy, yyp, dirs)) = resumed.take() else {
+                    let Some(Switch { t, y, yp, dirs }) = resumed.take() else {
                         unreachable!("checked by the guard")
                     };
-                    if let Err(e) = restart_at_event(&mut ida, t, &yy, &yyp, &dirs, first_out) {
+                    if let Err(e) = restart_at_event(&mut ida, t, &y, &yp, &dirs, first_out) {
                         return Err(fail(results, t, describe(&ida, e)));
                     }
                     continue;
@@ -221,7 +221,12 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                     && before_stop
                     && switch_without_restart(&mut ida, t, &yy, &yyp, r_before)
                 {
-                    resumed = Some((t, yy, yyp, dirs));
+                    resumed = Some(Switch {
+                        t,
+                        y: yy,
+                        yp: yyp,
+                        dirs,
+                    });
                     continue;
                 }
                 if let Err(e) = restart_at_event(&mut ida, t, &yy, &yyp, &dirs, first_out) {
@@ -244,6 +249,15 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     }
     results.stats = ida.stats;
     Ok(results)
+}
+
+/// A switch the integrator went on from without restart: where, the
+/// state there, and the relations that crossed.
+struct Switch {
+    t: f64,
+    y: Vec<f64>,
+    yp: Vec<f64>,
+    dirs: Vec<i32>,
 }
 
 /// How far, at most, a switch may move the corrector's solution to go on
