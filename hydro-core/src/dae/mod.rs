@@ -142,6 +142,10 @@ pub struct Stats {
     pub root_evals: usize,
     /// Located roots (events).
     pub roots: usize,
+    /// Events followed by a consistent re-initialisation and a BDF restart
+    /// at order 1; the other roots switched without one (their residual
+    /// stayed continuous: see `network::simulate`).
+    pub restarts: usize,
 }
 
 /// Why a run stopped early.

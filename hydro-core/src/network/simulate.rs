@@ -4,9 +4,23 @@
 //! conditions (or the steady state, per the Solver Configuration block),
 //! iterate modes until they agree with the state (event iteration), then
 //! step. Source discontinuities are hit exactly as stop times and followed
-//! by a restart; a located zero crossing switches the mode of its relation,
-//! re-initialises consistently and restarts the BDF at order 1.
+//! by a restart. A located zero crossing switches the mode of its relation;
+//! then one of two things happens:
+//! - **a continuous switch** (the residual with the new modes equals the
+//!   residual with the old ones at the root, to [`CONTINUOUS_SWITCH`] of the
+//!   error tolerance, and no event action changed a discrete value): the
+//!   integrator goes on from the root with its history
+//!   ([`Ida::resume_at`]), no re-initialisation. The orifice law at its
+//!   critical pressure, the tube regimes, ramps, saturations, dead zones
+//!   and valve openings switch this way: the state is consistent for both
+//!   laws at the root, so nothing is lost, and the error test guards the
+//!   kink the next steps see. If the first step after it fails, the switch
+//!   is restarted after all.
+//! - **a discontinuous one** (a contact force with damping, an event action,
+//!   a root at a stop time): re-initialise consistently and restart the BDF
+//!   at order 1 ([`Stats::restarts`](crate::dae::Stats::restarts) counts them).
 
+use crate::dae::linalg::Choice;
 use crate::dae::{DaeSystem, Ida, InitMode, Options, SolveError, StepOutcome};
 use crate::results::Results;
 
@@ -31,6 +45,9 @@ pub struct SimOptions {
     pub chatter_events: usize,
     /// Window for chattering detection \[s\].
     pub chatter_window: f64,
+    /// Linear solver of the Newton iteration (dense up to
+    /// [`DENSE_LIMIT`](crate::dae::linalg::DENSE_LIMIT) unknowns, sparse above, by default).
+    pub linear_solver: Choice,
 }
 
 impl Default for SimOptions {
@@ -44,6 +61,7 @@ impl Default for SimOptions {
             output_step: None,
             chatter_events: 100,
             chatter_window: 1e-9,
+            linear_solver: Choice::Auto,
         }
     }
 }
@@ -85,6 +103,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         hmax: opts.max_step,
         constraint_tol: net.settings().constraint_tolerance,
         function_scaling: net.settings().function_scaling,
+        linear_solver: opts.linear_solver,
         ..Options::default()
     };
     let fail = |results: Results, t: f64, reason: String| SimError {
@@ -301,6 +320,7 @@ fn restart_at_event(
     dirs: &[i32],
     first_out: f64,
 ) -> Result<(), SolveError> {
+    ida.stats.restarts += 1;
     ida.system_mut().held = dirs.iter().map(|d| *d != 0).collect();
     let restarted = restart(ida, t, y, yp, t + first_out);
     ida.system_mut().held.iter_mut().for_each(|h| *h = false);

@@ -1,0 +1,34 @@
+//! The switching-at-scale benchmark: a Segmented Pipeline of N segments
+//! from rest between a 0 -> 2 MPa sine source and an orifice to tank, over
+//! 0.1 s (`examples/long_pipeline.rs`), outputs every 0.1 ms. Run with
+//! `cargo bench -p hydro --bench pipeline`; the counters of each size are
+//! printed by `cargo run --release --example long_pipeline -- N`.
+
+#[allow(dead_code)]
+#[path = "../examples/long_pipeline.rs"]
+mod long_pipeline;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use hydro::prelude::*;
+
+fn run(n: i64) {
+    let opts = SimOptions {
+        t1: 0.1,
+        output_step: Some(1e-4),
+        ..SimOptions::default()
+    };
+    let net = long_pipeline::circuit(n, false).build().expect("builds");
+    simulate(net, &opts).expect("runs");
+}
+
+fn pipeline(c: &mut Criterion) {
+    let mut g = c.benchmark_group("long_pipeline");
+    g.sample_size(10);
+    for n in [10, 50, 100, 200] {
+        g.bench_function(format!("N={n}"), |b| b.iter(|| run(n)));
+    }
+    g.finish();
+}
+
+criterion_group!(benches, pipeline);
+criterion_main!(benches);
