@@ -7,8 +7,8 @@
 //! and 4000 as the pressure wave travels down the line, so the number of
 //! zero crossings grows with N. Values this example chooses: the pipeline's
 //! defaults (d = 1 cm, L = 5 m), an orifice of 0.1 cm² (Cd = 0.7), the
-//! default fluid. Run as `cargo run --release --example long_pipeline -- N`
-//! (N = 50 by default); prints the solver counters and writes
+//! default fluid. Run as `cargo run --release --example long_pipeline -- N
+//! [T1]` (N = 50 and T1 = 0.1 s by default); prints the solver counters and writes
 //! `out/long_pipeline.{csv,png}`.
 
 use std::error::Error;
@@ -62,8 +62,12 @@ fn main() -> Result<(), Box<dyn Error>> {
         Some(a) => a.parse()?,
         None => 50,
     };
+    let t1: f64 = match std::env::args().nth(2) {
+        Some(a) => a.parse()?,
+        None => 0.1,
+    };
     let start = std::time::Instant::now();
-    let r = run(n, 0.1)?;
+    let r = run(n, t1)?;
     let elapsed = start.elapsed();
     let s = r.stats;
     println!(
