@@ -9,23 +9,14 @@
 mod long_pipeline;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use hydro::prelude::*;
-
-fn run(n: i64) {
-    let opts = SimOptions {
-        t1: 0.1,
-        output_step: Some(1e-4),
-        ..SimOptions::default()
-    };
-    let net = long_pipeline::circuit(n, false).build().expect("builds");
-    simulate(net, &opts).expect("runs");
-}
 
 fn pipeline(c: &mut Criterion) {
     let mut g = c.benchmark_group("long_pipeline");
     g.sample_size(10);
     for n in [10, 50, 100, 200] {
-        g.bench_function(format!("N={n}"), |b| b.iter(|| run(n)));
+        g.bench_function(format!("N={n}"), |b| {
+            b.iter(|| long_pipeline::run(n, 0.1, Some(1e-4)).expect("runs"))
+        });
     }
     g.finish();
 }

@@ -18,8 +18,8 @@ use hydro::core::plot::{Panel, Series, plot};
 use hydro::core::results::Results;
 use hydro::prelude::*;
 
-/// The circuit with `n` segments; started from rest unless `steady`.
-pub fn circuit(n: i64, steady: bool) -> Circuit {
+/// The circuit with `n` segments, at rest.
+pub fn circuit(n: i64) -> Circuit {
     let mut c = Circuit::new();
     let sine = c.add(
         "sine",
@@ -41,20 +41,18 @@ pub fn circuit(n: i64, steady: bool) -> Circuit {
     c.connect(pipe.B, orifice.A);
     c.connect(orifice.B, tank.A);
     c.connect(fluid.A, pipe.A);
-    if steady {
-        let config = c.add("config", SolverConfiguration::default().steady_state(true));
-        c.connect(config.A, pipe.A);
-    }
     c
 }
 
-/// Simulates the line of `n` segments from rest over `t1` seconds.
-pub fn run(n: i64, t1: f64) -> Result<Results, Box<dyn Error>> {
+/// Simulates the line of `n` segments from rest over `t1` seconds, with
+/// outputs every `output_step` (every step if `None`).
+pub fn run(n: i64, t1: f64, output_step: Option<f64>) -> Result<Results, Box<dyn Error>> {
     let opts = SimOptions {
         t1,
+        output_step,
         ..SimOptions::default()
     };
-    Ok(simulate(circuit(n, false).build()?, &opts)?)
+    Ok(simulate(circuit(n).build()?, &opts)?)
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
@@ -67,7 +65,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         None => 0.1,
     };
     let start = std::time::Instant::now();
-    let r = run(n, t1)?;
+    let r = run(n, t1, None)?;
     let elapsed = start.elapsed();
     let s = r.stats;
     println!(

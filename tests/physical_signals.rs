@@ -332,4 +332,8 @@ fn integrated_dead_zone_follows_its_piecewise_exact_solution() {
         assert!((x - exact).abs() < 1e-7, "t {t}: {x} vs {exact}");
     }
     assert_eq!(r.stats.roots, 2, "two mode switches");
+    assert_eq!(
+        r.stats.restarts, 0,
+        "neither restarts: the output is continuous"
+    );
 }

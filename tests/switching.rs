@@ -1,9 +1,9 @@
 //! What the solver does at a switch: a relation whose two laws agree on its
 //! surface switches without a restart, one that makes the residual jump
-//! restarts, and the answers stay those of the laws (checked against
-//! solutions worked by hand).
+//! restarts, and the answers stay those of the laws. (The dead zone into an
+//! integrator, exact through two switches without a restart, is in
+//! `physical_signals.rs`.)
 
-mod common;
 #[allow(dead_code)]
 #[path = "../examples/translational_hardstop.rs"]
 mod hardstop;
@@ -11,55 +11,9 @@ mod hardstop;
 #[path = "../examples/long_pipeline.rs"]
 mod long_pipeline;
 
-use hydro::prelude::*;
-
-#[test]
-fn a_dead_zone_switches_without_a_restart_and_stays_exact() {
-    // u = t − 2 through the dead zone (±0.5) into an integrator: the output
-    // is continuous at both edges, only its slope jumps
-    let mut c = Circuit::new();
-    let u = c.add(
-        "u",
-        Source::new(Signal::Ramp {
-            slope: 1.0,
-            start: 0.0,
-            offset: -2.0,
-        }),
-    );
-    let dz = c.add("dz", PsDeadZone::default());
-    let int = c.add("int", PsIntegrator::default());
-    c.connect_signal(u.Y, dz.I);
-    c.connect_signal(dz.O, int.I);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 4.0,
-            output_step: Some(0.01),
-            rtol: 1e-9,
-            atol: 1e-12,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
-    assert_eq!(r.stats.roots, 2, "two mode switches");
-    assert_eq!(r.stats.restarts, 0, "neither restarts");
-    // x = t²/2 − 1.5t up to 1.5 s, flat to 2.5 s, then + (t − 2.5)²/2
-    let x_15 = 1.5f64.powi(2) / 2.0 - 1.5 * 1.5;
-    for (t, x) in r.time.iter().zip(r.get("int.O").unwrap()) {
-        let exact = if *t < 1.5 {
-            t * t / 2.0 - 1.5 * t
-        } else if *t <= 2.5 {
-            x_15
-        } else {
-            x_15 + (t - 2.5).powi(2) / 2.0
-        };
-        assert!((x - exact).abs() < 1e-7, "t {t}: {x} vs {exact}");
-    }
-}
-
 #[test]
 fn tube_regime_switches_along_a_line_do_not_restart() {
-    let r = long_pipeline::run(10, 0.1).unwrap();
+    let r = long_pipeline::run(10, 0.1, None).unwrap();
     assert!(r.stats.roots > 10, "{} crossings", r.stats.roots);
     assert_eq!(r.stats.restarts, 0);
     // the orifice at the end obeys its law at every output: q = Cd·A·√(2p/ρ)

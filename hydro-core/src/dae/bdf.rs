@@ -205,7 +205,7 @@ impl<S: DaeSystem> Ida<S> {
             work: vec![0.0; n],
         };
         ida.set_weights(y0)?;
-        ida.init_roots()?;
+        ida.init_roots();
         Ok(ida)
     }
 
@@ -262,8 +262,8 @@ impl<S: DaeSystem> Ida<S> {
         self.force_setup = true;
         self.resumed = false;
         self.set_weights(y)?;
-        self.roots = super::roots::RootState::new(self.sys.n_roots(), t);
-        self.init_roots()
+        self.init_roots();
+        Ok(())
     }
 
     /// Goes on from `t` in the last step, [t_n − h_used, t_n], as if that
@@ -289,11 +289,6 @@ impl<S: DaeSystem> Ida<S> {
         // where the step began) leaves no step to keep
         if !self.first_step_done || d < 0.0 || d >= 0.999 * self.hused {
             return false;
-        }
-        if d == 0.0 {
-            self.resumed = true;
-            self.restart_roots();
-            return true;
         }
         let k = self.kused.max(1);
         // nodes x_0 = t, x_m = t_{n−m} = t_n − psi[m−1]; values of the polynomial there
@@ -331,7 +326,7 @@ impl<S: DaeSystem> Ida<S> {
         self.ns = 0;
         self.k = 1;
         self.resumed = true;
-        self.restart_roots();
+        self.init_roots();
         true
     }
 
@@ -539,19 +534,20 @@ impl<S: DaeSystem> Ida<S> {
                     h: self.h,
                 });
             }
-            // after a switch without restart the history spans a kink: the
-            // estimate, not a fixed factor, says how far h must come down
-            let floor = if self.resumed { 1e-3 } else { 0.25 };
+            // the ratio the error estimate asks for at the new order, at least `floor`
+            let estimated = |k: usize, floor: f64| {
+                (0.9 * (2.0 * err_knew + 1e-4).powf(-1.0 / (k as f64 + 1.0))).clamp(floor, 0.9)
+            };
             let eta = match nef {
+                // after a switch without restart the history spans a kink:
+                // the estimate, not a fixed factor, says how far h must come down
                 _ if self.resumed => {
                     self.k = if nef >= 3 { 1 } else { knew };
-                    let e = 0.9 * (2.0 * err_knew + 1e-4).powf(-1.0 / (self.k as f64 + 1.0));
-                    e.clamp(floor, 0.9)
+                    estimated(self.k, 1e-3)
                 }
                 1 => {
                     self.k = knew;
-                    let e = 0.9 * (2.0 * err_knew + 1e-4).powf(-1.0 / (self.k as f64 + 1.0));
-                    e.clamp(floor, 0.9)
+                    estimated(self.k, 0.25)
                 }
                 2 => {
                     self.k = knew;

@@ -62,12 +62,11 @@ impl<S: DaeSystem> Ida<S> {
             self.yy.copy_from_slice(&self.ypred);
             self.yp.copy_from_slice(&self.yppred);
             if call_setup {
-                self.stats.jacobian_evals += 1;
-                self.sys
-                    .jacobian(self.tn, &self.yy, &self.yp, self.cj, &mut self.jvals);
-                self.lin
-                    .factor(&self.jvals)
-                    .map_err(|_| SolveError::Singular { t: self.tn })?;
+                // the predictor, lent to the one setup routine (no copy)
+                let (y, yp) = (std::mem::take(&mut self.yy), std::mem::take(&mut self.yp));
+                let setup = self.setup_matrix(&y, &yp, self.cj);
+                (self.yy, self.yp) = (y, yp);
+                setup?;
                 self.cjold = self.cj;
                 self.cjratio = 1.0;
                 self.ss = 20.0;

@@ -63,25 +63,10 @@ impl<S: DaeSystem> Ida<S> {
         (self.roots.y, self.roots.yp) = (y, yp);
     }
 
-    pub(crate) fn init_roots(&mut self) -> Result<(), SolveError> {
-        if self.sys.n_roots() == 0 {
-            return Ok(());
-        }
-        let (y, yp) = (self.phi[0].clone(), self.phi[1].clone());
-        let mut g = vec![0.0; self.sys.n_roots()];
-        self.stats.root_evals += 1;
-        self.sys.roots(self.tn, &y, &yp, &mut g);
-        self.roots = RootState {
-            tlo: self.tn,
-            glo: g,
-            ..RootState::new(self.sys.n_roots(), self.tn)
-        };
-        Ok(())
-    }
-
-    /// Root finding starts afresh at the current time, on the interpolated
-    /// solution with the current modes (after a switch without restart).
-    pub(crate) fn restart_roots(&mut self) {
+    /// Root finding starts afresh at the current time, on the solution
+    /// there with the current modes (at the start, after a restart, after a
+    /// switch without restart).
+    pub(crate) fn init_roots(&mut self) {
         let t = self.tn;
         let g = if self.sys.n_roots() == 0 {
             Vec::new()

@@ -225,21 +225,18 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                 ida.solution_at(t, &mut y, &mut yp);
                 let (yy, yyp) = (y.clone(), yp.clone());
                 let before = ida.system().modes();
+                // a switch at a stop time restarts there anyway: it is held
+                // through that restart; elsewhere the residual before the
+                // switch is what the one after it is compared with
                 let mut r_before = vec![0.0; n];
-                let evaluated = ida
-                    .system_mut()
-                    .residual(t, &yy, &yyp, &mut r_before)
-                    .is_ok();
+                let evaluated = t < stop - reach
+                    && ida
+                        .system_mut()
+                        .residual(t, &yy, &yyp, &mut r_before)
+                        .is_ok();
                 ida.system_mut().set_modes_at_event(t, &yy, &yyp, &dirs);
                 let acted = ida.system_mut().run_event_actions(t, &yy, &yyp, &before);
-                // a switch at a stop time restarts there anyway: it is held
-                // through that restart
-                let before_stop = t < stop - reach;
-                if evaluated
-                    && !acted
-                    && before_stop
-                    && switch_without_restart(&mut ida, t, &yy, &yyp, r_before)
-                {
+                if evaluated && !acted && switch_without_restart(&mut ida, t, &yy, &yyp, r_before) {
                     resumed = Some(Switch {
                         t,
                         y: yy,
@@ -287,7 +284,7 @@ const CONTINUOUS_SWITCH: f64 = 1e-3;
 /// of the residual the new modes make at the root, `r_before` (with the
 /// old modes) against the residual with the new ones, moves the solution
 /// by less than [`CONTINUOUS_SWITCH`] of the error tolerance. Then the
-/// integrator goes on from the root with its history and order
+/// integrator goes on from the root with its history, at order 1
 /// ([`Ida::resume_at`]); the laws are those of the new modes from there.
 /// Returns false (nothing changed but the modes) when a restart is needed.
 fn switch_without_restart(
