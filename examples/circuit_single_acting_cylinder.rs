@@ -27,8 +27,8 @@ pub const SUPPLY: f64 = 10e6;
 /// Return spring rate [N/m].
 pub const SPRING: f64 = 5e4;
 
-/// Builds and runs the demo over `t1` seconds.
-pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+/// The demo circuit (see the module's documentation for its values).
+pub fn circuit() -> Circuit {
     let mut c = Circuit::new();
     let supply = c.add("supply_pressure", Source::new(Signal::Constant(SUPPLY)));
     let pump = c.add("supply", IdealHydraulicPressureSource::default());
@@ -70,12 +70,21 @@ pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
     c.connect(spring.C, frame.R);
     c.connect(load.M, damper.R);
     c.connect(damper.C, frame.R);
-    let opts = SimOptions {
+    c
+}
+
+/// The demo's run options over `t1` seconds.
+pub fn options(t1: f64) -> SimOptions {
+    SimOptions {
         t1,
         output_step: Some(5e-3),
         ..SimOptions::default()
-    };
-    Ok(simulate(c.build()?, &opts)?)
+    }
+}
+
+/// Builds and runs the demo over `t1` seconds.
+pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+    Ok(simulate(circuit().build()?, &options(t1))?)
 }
 
 fn main() -> Result<(), Box<dyn Error>> {

@@ -29,8 +29,8 @@ pub const REFERENCE: f64 = 0.05;
 /// Pump drive speed [rad/s].
 pub const PUMP_SPEED: f64 = 188.0;
 
-/// Builds and runs the demo over `t1` seconds.
-pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+/// The demo circuit (see the module's documentation for its values).
+pub fn circuit() -> Circuit {
     let mut c = Circuit::new();
     // pump unit
     let speed = c.add("pump_speed", Source::new(Signal::Constant(PUMP_SPEED)));
@@ -88,12 +88,21 @@ pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
     c.connect_signal(error.O, gain.I);
     c.connect_signal(gain.O, actuator.I);
     c.connect_signal(actuator.O, valve.S);
-    let opts = SimOptions {
+    c
+}
+
+/// The demo's run options over `t1` seconds.
+pub fn options(t1: f64) -> SimOptions {
+    SimOptions {
         t1,
         output_step: Some(2e-3),
         ..SimOptions::default()
-    };
-    Ok(simulate(c.build()?, &opts)?)
+    }
+}
+
+/// Builds and runs the demo over `t1` seconds.
+pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+    Ok(simulate(circuit().build()?, &options(t1))?)
 }
 
 fn main() -> Result<(), Box<dyn Error>> {

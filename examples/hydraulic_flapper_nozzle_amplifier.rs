@@ -38,8 +38,8 @@ pub const PISTON_AREA: f64 = 1e-4;
 /// Spool centring spring [N/m].
 pub const SPRING: f64 = 1e5;
 
-/// Builds and runs the demo over `t1` seconds.
-pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+/// The demo circuit (see the module's documentation for its values).
+pub fn circuit() -> Circuit {
     let mut c = Circuit::new();
     let supply_p = c.add("supply_pressure", Source::new(Signal::Constant(SUPPLY)));
     let supply = c.add("supply", IdealHydraulicPressureSource::default());
@@ -111,12 +111,21 @@ pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
         c.connect(piston.R, spool.M);
         c.connect(piston.C, frame.R);
     }
-    let opts = SimOptions {
+    c
+}
+
+/// The demo's run options over `t1` seconds.
+pub fn options(t1: f64) -> SimOptions {
+    SimOptions {
         t1,
         output_step: Some(2e-3),
         ..SimOptions::default()
-    };
-    Ok(simulate(c.build()?, &opts)?)
+    }
+}
+
+/// Builds and runs the demo over `t1` seconds.
+pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+    Ok(simulate(circuit().build()?, &options(t1))?)
 }
 
 fn main() -> Result<(), Box<dyn Error>> {

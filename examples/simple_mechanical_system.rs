@@ -29,8 +29,8 @@ pub const SPRING: f64 = 1e4;
 /// Damping [N·s/m].
 pub const DAMPING: f64 = 100.0;
 
-/// Builds and runs the demo over `t1` seconds.
-pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+/// The demo circuit (see the module's documentation for its values).
+pub fn circuit() -> Circuit {
     let mut c = Circuit::new();
     let torque = c.add(
         "torque",
@@ -63,14 +63,23 @@ pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
     c.connect(shaft.C, frame_rot.R);
     c.connect(position.R, load.M);
     c.connect(position.C, frame.R);
-    let opts = SimOptions {
+    c
+}
+
+/// The demo's run options over `t1` seconds.
+pub fn options(t1: f64) -> SimOptions {
+    SimOptions {
         t1,
         output_step: Some(1e-3),
         rtol: 1e-7,
         atol: 1e-10,
         ..SimOptions::default()
-    };
-    Ok(simulate(c.build()?, &opts)?)
+    }
+}
+
+/// Builds and runs the demo over `t1` seconds.
+pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+    Ok(simulate(circuit().build()?, &options(t1))?)
 }
 
 fn main() -> Result<(), Box<dyn Error>> {

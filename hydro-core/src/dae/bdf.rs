@@ -10,16 +10,32 @@
 //! project notes, so that our counters can be compared with IDA's.
 
 use super::linalg::{self, LinearSolver};
-use super::{DaeSystem, Options, SolveError, Stats, wrms};
+use super::{DaeSystem, ErrorTest, Options, SolveError, Stats, wrms};
 
 /// Highest supported order.
 pub(crate) const MAXORD: usize = 5;
 const U: f64 = f64::EPSILON;
 
-/// The error weights 1/(rtol·|y| + atol) of `y` into `ewt`.
-fn weights(opts: &Options, y: &[f64], ewt: &mut [f64]) -> Result<(), SolveError> {
+/// The error weights 1/(rtol·|y| + atol) of `y` into `ewt`; with
+/// `scale`, 1/(rtol·max(|y|, scale) + atol).
+fn weights(
+    opts: &Options,
+    y: &[f64],
+    scale: Option<&[f64]>,
+    ewt: &mut [f64],
+) -> Result<(), SolveError> {
     let rtol = opts.rtol;
-    let ok = if let [atol] = opts.atol[..] {
+    let atol = |i: usize| opts.atol.get(i).copied().unwrap_or(opts.atol[0]);
+    let ok = if let Some(scale) = scale {
+        ewt.iter_mut()
+            .zip(y.iter().zip(scale))
+            .enumerate()
+            .fold(true, |ok, (i, (w, (y, s)))| {
+                let d = rtol * y.abs().max(*s) + atol(i);
+                *w = 1.0 / d;
+                ok & (d > 0.0)
+            })
+    } else if let [atol] = opts.atol[..] {
         ewt.iter_mut().zip(y).fold(true, |ok, (w, y)| {
             let d = rtol * y.abs() + atol;
             *w = 1.0 / d;
@@ -44,6 +60,78 @@ fn weights(opts: &Options, y: &[f64], ewt: &mut [f64]) -> Result<(), SolveError>
     Err(SolveError::Input(format!(
         "error weight of unknown {i} is zero (atol = 0 needs y != 0)"
     )))
+}
+
+/// What [`ErrorTest::EquationScaled`] keeps: the pattern entries that lie
+/// in equations without a derivative (found from dF/dy and dF/dy' at the
+/// start), and the scale each algebraic unknown is measured against,
+/// refreshed with the iteration matrix.
+pub(crate) struct TermScale {
+    /// (pattern index, row, column) of each entry in an equation free of y'.
+    entries: Vec<(usize, usize, usize)>,
+    /// Per unknown: differential (never rescaled).
+    differential: Vec<bool>,
+    /// Per equation: its largest term |∂F/∂y_j · y_j| (scratch).
+    row_max: Vec<f64>,
+    /// Per unknown: the scale in its error weight (0 until the first matrix).
+    scale: Vec<f64>,
+    /// The error-test weights from the scales.
+    ewt: Vec<f64>,
+}
+
+impl TermScale {
+    fn new<S: DaeSystem>(
+        sys: &mut S,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        pattern: &[(usize, usize)],
+        differential: &[bool],
+    ) -> Self {
+        let n = y.len();
+        let mut j0 = vec![0.0; pattern.len()];
+        let mut j1 = vec![0.0; pattern.len()];
+        sys.jacobian(t, y, yp, 0.0, &mut j0);
+        sys.jacobian(t, y, yp, 1.0, &mut j1);
+        let mut with_yp = vec![false; n];
+        for (i, &(r, _)) in pattern.iter().enumerate() {
+            with_yp[r] |= j1[i] != j0[i];
+        }
+        TermScale {
+            entries: pattern
+                .iter()
+                .enumerate()
+                .filter(|(_, (r, _))| !with_yp[*r])
+                .map(|(i, &(r, c))| (i, r, c))
+                .collect(),
+            differential: differential.to_vec(),
+            row_max: vec![0.0; n],
+            scale: vec![0.0; n],
+            ewt: vec![0.0; n],
+        }
+    }
+
+    /// The scales from the iteration matrix's values `jvals` at `y`: an
+    /// algebraic unknown's is, over the derivative-free equations it is in,
+    /// the least ratio of the equation's largest term to its own
+    /// coefficient (on these equations the matrix is dF/dy whatever cj).
+    pub(crate) fn refresh(&mut self, jvals: &[f64], y: &[f64]) {
+        self.row_max.iter_mut().for_each(|v| *v = 0.0);
+        for &(i, r, c) in &self.entries {
+            self.row_max[r] = self.row_max[r].max((jvals[i] * y[c]).abs());
+        }
+        self.scale.iter_mut().for_each(|v| *v = f64::INFINITY);
+        for &(i, r, c) in &self.entries {
+            if !self.differential[c] && jvals[i] != 0.0 {
+                self.scale[c] = self.scale[c].min(self.row_max[r] / jvals[i].abs());
+            }
+        }
+        for v in &mut self.scale {
+            if !v.is_finite() {
+                *v = 0.0;
+            }
+        }
+    }
 }
 
 /// What one call of [`Ida::step`] achieved.
@@ -87,6 +175,7 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) jvals: Vec<f64>,
     pub(crate) differential: Vec<bool>,
     mask: Option<Vec<bool>>,
+    pub(crate) term_scale: Option<TermScale>,
     /// Counters.
     pub stats: Stats,
     pub(crate) roots: super::roots::RootState,
@@ -106,7 +195,7 @@ pub struct Ida<S: DaeSystem> {
 impl<S: DaeSystem> Ida<S> {
     /// Prepares a run from (t0, y0, y'0); call `calc_ic` first if they are not consistent.
     pub fn new(
-        sys: S,
+        mut sys: S,
         t0: f64,
         y0: &[f64],
         yp0: &[f64],
@@ -158,7 +247,9 @@ impl<S: DaeSystem> Ida<S> {
         let lin = linalg::build(opts.linear_solver, n, &pattern)
             .map_err(|_| SolveError::Singular { t: t0 })?;
         let differential = sys.differential();
-        let mask = opts.suppress_alg.then(|| differential.clone());
+        let mask = (opts.error_test == ErrorTest::Differential).then(|| differential.clone());
+        let term_scale = (opts.error_test == ErrorTest::EquationScaled)
+            .then(|| TermScale::new(&mut sys, t0, y0, yp0, &pattern, &differential));
         let n_roots = sys.n_roots();
         let mut phi = vec![vec![0.0; n]; MAXORD + 1];
         phi[0].copy_from_slice(y0);
@@ -194,6 +285,7 @@ impl<S: DaeSystem> Ida<S> {
             jvals: vec![0.0; pattern.len()],
             differential,
             mask,
+            term_scale,
             stats: Stats::default(),
             roots: super::roots::RootState::new(n_roots, t0),
             first_step_done: false,
@@ -235,15 +327,19 @@ impl<S: DaeSystem> Ida<S> {
     }
 
     pub(crate) fn set_weights(&mut self, y: &[f64]) -> Result<(), SolveError> {
-        weights(&self.opts, y, &mut self.ewt)
+        weights(&self.opts, y, None, &mut self.ewt)
     }
 
     pub(crate) fn norm(&self, v: &[f64]) -> f64 {
         wrms(v, &self.ewt, None)
     }
 
+    /// The norm of the local error test: IDA's weights, or those of
+    /// [`ErrorTest::EquationScaled`] (which the corrector's convergence
+    /// test does not use: algebraic constraints stay converged to IDA's).
     fn err_norm(&self, v: &[f64]) -> f64 {
-        wrms(v, &self.ewt, self.mask.as_deref())
+        let ewt = self.term_scale.as_ref().map_or(&self.ewt, |ts| &ts.ewt);
+        wrms(v, ewt, self.mask.as_deref())
     }
 
     /// Restarts from a new consistent state after an event: history discarded, order 1.
@@ -399,12 +495,15 @@ impl<S: DaeSystem> Ida<S> {
         if !self.first_step_done {
             self.initial_step(tout, tstop);
         } else {
-            weights(&self.opts, &self.phi[0], &mut self.ewt)?;
+            weights(&self.opts, &self.phi[0], None, &mut self.ewt)?;
             if let Some(ts) = tstop
                 && (self.tn + self.h - ts) * self.h > 0.0
             {
                 self.h = (ts - self.tn) * (1.0 - 4.0 * U);
             }
+        }
+        if let Some(ts) = &mut self.term_scale {
+            weights(&self.opts, &self.phi[0], Some(&ts.scale), &mut ts.ewt)?;
         }
         if self.stats.steps >= self.opts.max_steps {
             return Err(SolveError::TooManySteps(self.opts.max_steps, self.tn));

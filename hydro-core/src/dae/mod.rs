@@ -83,8 +83,8 @@ pub struct Options {
     pub hmax: f64,
     /// Maximum BDF order (1 to 5).
     pub max_order: usize,
-    /// Exclude algebraic unknowns from the local error test (IDA's suppressalg).
-    pub suppress_alg: bool,
+    /// How the local error test measures the unknowns.
+    pub error_test: ErrorTest,
     /// Maximum number of steps per call to the integrator.
     pub max_steps: usize,
     /// Relative tolerance on the residual of every equation once the initial
@@ -111,7 +111,7 @@ impl Default for Options {
             atol: vec![1e-6],
             hmax: f64::INFINITY,
             max_order: 5,
-            suppress_alg: false,
+            error_test: ErrorTest::All,
             max_steps: 500_000,
             constraint_tol: 1e-9,
             function_scaling: false,
@@ -119,6 +119,30 @@ impl Default for Options {
             constraints: None,
         }
     }
+}
+
+/// How the local error test measures the unknowns (error weights
+/// 1/(rtol·|y| + atol), IDA's, unless said otherwise).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ErrorTest {
+    /// Every unknown, against its own size (IDA's default).
+    #[default]
+    All,
+    /// The differential unknowns only (IDA's `suppressalg`).
+    Differential,
+    /// Every unknown, an algebraic one against the size of the equations
+    /// that determine it: its weight is 1/(rtol·max(|y|, s) + atol), with
+    /// s, over the derivative-free equations it is in, the least ratio of
+    /// the equation's largest term to the unknown's coefficient there
+    /// (refreshed with the iteration matrix). An unknown that is the small
+    /// difference of large terms (a spool's 2 mN inertial force between
+    /// 700 N of pressure and spring forces) cannot be more accurate than
+    /// those terms, which the tolerance on the states makes about
+    /// rtol·700 N; measured against its own size it fails steps whose
+    /// states are accurate (the Flapper-Nozzle demo: 10,731 error-test
+    /// failures in 10,994 steps, 287 steps with this test at the same
+    /// accuracy). An unknown as large as its terms keeps IDA's weight.
+    EquationScaled,
 }
 
 /// Work counters, named as IDA names them.

@@ -67,6 +67,9 @@ impl<S: DaeSystem> Ida<S> {
                 let setup = self.setup_matrix(&y, &yp, self.cj);
                 (self.yy, self.yp) = (y, yp);
                 setup?;
+                if let Some(ts) = &mut self.term_scale {
+                    ts.refresh(&self.jvals, &self.yy);
+                }
                 self.cjold = self.cj;
                 self.cjratio = 1.0;
                 self.ss = 20.0;

@@ -21,7 +21,7 @@
 //!   at order 1 ([`Stats::restarts`](crate::dae::Stats::restarts) counts them).
 
 use crate::dae::linalg::Choice;
-use crate::dae::{DaeSystem, Ida, InitMode, Options, SolveError, StepOutcome};
+use crate::dae::{DaeSystem, ErrorTest, Ida, InitMode, Options, SolveError, StepOutcome};
 use crate::results::Results;
 
 use super::Network;
@@ -48,6 +48,11 @@ pub struct SimOptions {
     /// Linear solver of the Newton iteration (dense up to
     /// [`DENSE_LIMIT`](crate::dae::linalg::DENSE_LIMIT) unknowns, sparse above, by default).
     pub linear_solver: Choice,
+    /// How the local error test measures the unknowns:
+    /// [`ErrorTest::EquationScaled`] by default (an algebraic unknown
+    /// against the size of the equations that determine it);
+    /// [`ErrorTest::All`] is IDA's own test.
+    pub error_test: ErrorTest,
 }
 
 impl Default for SimOptions {
@@ -62,6 +67,7 @@ impl Default for SimOptions {
             chatter_events: 100,
             chatter_window: 1e-9,
             linear_solver: Choice::Auto,
+            error_test: ErrorTest::EquationScaled,
         }
     }
 }
@@ -104,6 +110,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         constraint_tol: net.settings().constraint_tolerance,
         function_scaling: net.settings().function_scaling,
         linear_solver: opts.linear_solver,
+        error_test: opts.error_test,
         ..Options::default()
     };
     let fail = |results: Results, t: f64, reason: String| SimError {
@@ -166,6 +173,8 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     let mut recent_events: Vec<f64> = Vec::new();
     // the switch a step goes on from without restart, until that step succeeds
     let mut resumed: Option<Switch> = None;
+    // the last point a failed step was recovered from by a restart
+    let mut recovered_at: Option<f64> = None;
     // a stop time counts as reached within this distance (round-off of the step sum)
     let reach = 1e-12 * (opts.t1 - opts.t0).abs().max(opts.t1.abs());
     for stop in stops {
@@ -183,6 +192,24 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                         unreachable!("checked by the guard")
                     };
                     if let Err(e) = restart_at_event(&mut ida, t, &y, &yp, &dirs, first_out) {
+                        return Err(fail(results, t, describe(&ida, e)));
+                    }
+                    continue;
+                }
+                // the corrector or the error test gave up: once per point
+                // reached, settle the state there by a consistent
+                // re-initialisation (its Newton iterates to convergence
+                // with a fresh matrix, where the corrector has four
+                // iterations) and go on from there
+                Err(SolveError::Convergence { .. } | SolveError::ErrorTest { .. })
+                    if recovered_at != Some(ida.time()) =>
+                {
+                    let t = ida.time();
+                    recovered_at = Some(t);
+                    ida.solution_at(t, &mut y, &mut yp);
+                    let (yy, yyp) = (y.clone(), yp.clone());
+                    ida.stats.restarts += 1;
+                    if let Err(e) = restart(&mut ida, t, &yy, &yyp, t + first_out) {
                         return Err(fail(results, t, describe(&ida, e)));
                     }
                     continue;
