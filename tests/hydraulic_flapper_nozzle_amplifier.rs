@@ -9,6 +9,8 @@ mod common;
 mod demo;
 
 use common::at;
+use hydro::core::dae::ErrorTest;
+use hydro::prelude::*;
 
 #[test]
 fn control_pressures_and_spool_follow_the_bridge() {
@@ -31,5 +33,39 @@ fn control_pressures_and_spool_follow_the_bridge() {
             (got / spool - 1.0).abs() < 1e-2,
             "t {t}: spool {got} vs {spool}"
         );
+    }
+}
+
+#[test]
+fn the_spools_inertial_force_does_not_fail_the_steps() {
+    // the spool's inertial force is the 2 mN difference of 700 N pressure
+    // and spring forces: measured against its own size (IDA's test) it
+    // failed almost every step; against its equation's terms it does not,
+    // and both runs agree to their tolerance
+    let run = |test| {
+        let opts = SimOptions {
+            error_test: test,
+            ..demo::options(2.0)
+        };
+        simulate(demo::circuit().build().unwrap(), &opts).unwrap()
+    };
+    let (scaled, ida) = (run(ErrorTest::EquationScaled), run(ErrorTest::All));
+    assert!(
+        ida.stats.error_test_fails * 10 > ida.stats.steps * 9,
+        "{:?}",
+        ida.stats
+    );
+    assert!(
+        scaled.stats.steps * 10 < ida.stats.steps,
+        "{:?}",
+        scaled.stats
+    );
+    let (a, b) = (
+        scaled.get("spool_sensor.P").unwrap(),
+        ida.get("spool_sensor.P").unwrap(),
+    );
+    let range = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x - y).abs() < 1e-3 * range, "{x} vs {y}");
     }
 }

@@ -802,3 +802,29 @@ impl<S: DaeSystem> Ida<S> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::TermScale;
+
+    #[test]
+    fn an_algebraic_unknown_is_scaled_by_its_equations_largest_term() {
+        // row 0: f + k·x − A·p = 0 (a force balance: 2 mN between 700 N
+        // terms); row 1: 2·f − g = 0 with g = 10 (terms 4 mN and 10)
+        let mut ts = TermScale {
+            entries: vec![(0, 0, 0), (1, 0, 1), (2, 0, 2), (3, 1, 0), (4, 1, 3)],
+            differential: vec![false, true, true, false],
+            row_max: vec![0.0; 4],
+            scale: vec![0.0; 4],
+            ewt: vec![0.0; 4],
+        };
+        let jvals = [1.0, 1e5, -1e-4, 2.0, -1.0];
+        let y = [2e-3, 7e-3, 7e6, 10.0];
+        ts.refresh(&jvals, &y);
+        // f: least of 700/1 (row 0) and 10/2 (row 1); g: 10/1; states: none
+        assert_eq!(ts.scale, vec![5.0, 0.0, 0.0, 10.0]);
+        ts.entries.truncate(3);
+        ts.refresh(&jvals, &y);
+        assert_eq!(ts.scale, vec![700.0, 0.0, 0.0, 0.0]);
+    }
+}
