@@ -3,6 +3,7 @@
 //! instead; one that the circuit's constraints override is reported.
 
 use hydro::component;
+use hydro::core::dae::{Ida, InitMode, Options};
 use hydro::prelude::*;
 
 component! {
@@ -92,4 +93,53 @@ fn a_start_value_that_a_source_overrides_is_reported() {
         "{}",
         r.warnings[0]
     );
+}
+
+#[test]
+fn the_consistent_start_costs_the_same_on_a_second_and_on_a_century() {
+    // a 1e-4 m³ chamber of pure liquid (E = 1.5e9 Pa) at 0 Pa, charged
+    // from 1 MPa through 1e10 Pa·s/m³: q = 1e6/1e10 and dp/dt = E/V·q
+    let (p_s, r, vol, e) = (1e6, 1e10, 1e-4, 1.5e9);
+    for span in [1.0, 3.2e9] {
+        let mut c = Circuit::new();
+        let level = c.add("level", Source::new(Signal::Constant(p_s)));
+        let source = c.add("source", IdealHydraulicPressureSource::default());
+        let resistance = c.add("r", LinearHydraulicResistance::default().resistance(r));
+        let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(vol));
+        let tank = c.add("tank", HydraulicReference);
+        let fluid = c.add(
+            "fluid",
+            CustomHydraulicFluid::default()
+                .bulk_modulus(e)
+                .trapped_air(0.0),
+        );
+        c.connect_signal(level.Y, source.S);
+        c.connect(source.T, tank.A);
+        c.connect(source.P, resistance.A);
+        c.connect(resistance.B, chamber.A);
+        c.connect(fluid.A, chamber.A);
+        let net = c.build().unwrap();
+        let p = net.names().iter().position(|n| n == "chamber.p").unwrap();
+        let y0 = net.start();
+        let yp0 = vec![0.0; y0.len()];
+        let opts = Options {
+            exact_ic_jacobian: true,
+            ..Options::default()
+        };
+        let mut ida = Ida::new(net, 0.0, &y0, &yp0, opts).unwrap();
+        ida.calc_ic(InitMode::Derivatives, 1e-3 * span).unwrap();
+        let (mut y, mut yp) = (vec![0.0; y0.len()], vec![0.0; y0.len()]);
+        ida.solution_at(0.0, &mut y, &mut yp);
+        let by_hand = e / vol * p_s / r;
+        assert!(
+            (yp[p] / by_hand - 1.0).abs() < 1e-9,
+            "span {span}: dp/dt {} vs {by_hand}",
+            yp[p]
+        );
+        assert!(
+            ida.stats.jacobian_evals <= 4,
+            "span {span}: {:?}",
+            ida.stats
+        );
+    }
 }

@@ -185,6 +185,8 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) constraint_rr: Option<f64>,
     /// The next step is the first after a switch without restart.
     resumed: bool,
+    /// The initialisation's Newton uses the exact matrix (a retry).
+    pub(crate) ic_exact: bool,
     /// The predictor of the current step (y, y'), kept for Newton retries.
     pub(crate) ypred: Vec<f64>,
     pub(crate) yppred: Vec<f64>,
@@ -292,6 +294,7 @@ impl<S: DaeSystem> Ida<S> {
             force_setup: true,
             constraint_rr: None,
             resumed: false,
+            ic_exact: false,
             ypred: vec![0.0; n],
             yppred: vec![0.0; n],
             work: vec![0.0; n],

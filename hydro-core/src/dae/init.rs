@@ -167,14 +167,28 @@ impl<S: DaeSystem> Ida<S> {
         let alg: Vec<bool> = self.differential.iter().map(|d| !d).collect();
         let (y0, yp0) = (y.to_vec(), yp.to_vec());
         let mut last = None;
-        for _ in 0..5 {
-            match self.ic_newton(y, yp, 1.0 / hic, &alg, 10) {
-                Ok(()) => return Ok(()),
+        // with `exact_ic_jacobian`, the exact matrix first (IDA's fails
+        // when h_ic is long against the circuit, and shrinking h_ic tenfold
+        // at a time cost tens of Jacobians on a long interval, then gave
+        // up with the derivatives unsolved); then IDA's matrix, h_ic ten
+        // times shorter after each failure
+        self.ic_exact = self.opts.exact_ic_jacobian;
+        let mut attempts = 0;
+        while attempts < 5 {
+            let solved = self.ic_newton(y, yp, 1.0 / hic, &alg, 10);
+            match solved {
+                Ok(()) => {
+                    self.ic_exact = false;
+                    return Ok(());
+                }
                 Err(e) => {
                     last = Some(e);
                     y.copy_from_slice(&y0);
                     yp.copy_from_slice(&yp0);
-                    hic *= 0.1;
+                    if !std::mem::take(&mut self.ic_exact) {
+                        hic *= 0.1;
+                        attempts += 1;
+                    }
                 }
             }
         }
@@ -197,7 +211,16 @@ impl<S: DaeSystem> Ida<S> {
         let r_start = max_abs(&r);
         // more matrix refreshes than IDA's 4: a far start (a quadratic loss from q ≈ 0) needs full Newton
         for _jac in 0..20 {
-            self.setup_matrix(y, yp, cj)?;
+            // the exact matrix is singular where a differential unknown is
+            // held by an algebraic equation in this mode (a rigid chamber's
+            // wall deformation, dd = 0): IDA's then
+            let exact = self.ic_exact
+                && cj > 0.0
+                && !solve_y.iter().all(|s| *s)
+                && self.setup_exact_ic_matrix(y, yp, cj, solve_y).is_ok();
+            if !exact {
+                self.setup_matrix(y, yp, cj)?;
+            }
             self.eval_res(y, yp, &mut r)?;
             self.lin
                 .solve(&mut r)
@@ -274,6 +297,44 @@ impl<S: DaeSystem> Ida<S> {
             return Ok(());
         }
         Err(SolveError::Initialization(self.residual_message(y, yp)))
+    }
+
+    /// The exact Jacobian of the initialisation's Newton in its unknowns
+    /// (y_i where `solve_y[i]`, else y'_i/cj): dF/dy on the first columns,
+    /// cj·dF/dy' on the others, from two evaluations. IDA's matrix
+    /// dF/dy + cj·dF/dy' also carries dF/dy on the columns of held
+    /// unknowns, which is small beside cj·dF/dy' only while h_ic = 1/cj
+    /// is short against the circuit's time constants; exact, the Newton
+    /// converges whatever h_ic (a 1e11 s interval as a 1 s one).
+    fn setup_exact_ic_matrix(
+        &mut self,
+        y: &[f64],
+        yp: &[f64],
+        cj: f64,
+        solve_y: &[bool],
+    ) -> Result<(), SolveError> {
+        let pattern = self.sys.pattern();
+        let mut dy = vec![0.0; pattern.len()];
+        self.stats.jacobian_evals += 1;
+        self.sys.jacobian(self.tn, y, yp, 0.0, &mut dy);
+        self.sys.jacobian(self.tn, y, yp, cj, &mut self.jvals);
+        // an equation of held unknowns only, with no derivative (a rigid
+        // chamber's wall deformation dd = 0, in a law that has der(dd)
+        // elsewhere) would be an empty row: it keeps IDA's entries
+        let mut free_row = vec![false; self.n];
+        for (k, &(i, j)) in pattern.iter().enumerate() {
+            free_row[i] |= self.jvals[k] != dy[k] || (solve_y[j] && dy[k] != 0.0);
+        }
+        for (k, &(i, j)) in pattern.iter().enumerate() {
+            if solve_y[j] {
+                self.jvals[k] = dy[k];
+            } else if free_row[i] {
+                self.jvals[k] -= dy[k];
+            }
+        }
+        self.lin
+            .factor(&self.jvals)
+            .map_err(|_| SolveError::Singular { t: self.tn })
     }
 
     /// The fraction of the Newton step `delta` that keeps every solved-for

@@ -85,6 +85,14 @@ pub struct Options {
     pub max_order: usize,
     /// How the local error test measures the unknowns.
     pub error_test: ErrorTest,
+    /// The initialisation's Newton (YA_YDP_INIT) first tries its exact
+    /// Jacobian, dF/dy' on the columns of the differential unknowns, then
+    /// IDA's matrix dF/dy + dF/dy'/h_ic (h_ic = 1e-3 of the first output
+    /// interval, shrunk tenfold after each failure). IDA's matrix is right
+    /// only while h_ic is short against the system's time constants: on a
+    /// long interval it fails (the start of a 1e11 s run cost 104
+    /// Jacobians on 7 unknowns and left dp/dt = 0).
+    pub exact_ic_jacobian: bool,
     /// Maximum number of steps per call to the integrator.
     pub max_steps: usize,
     /// Relative tolerance on the residual of every equation once the initial
@@ -112,6 +120,7 @@ impl Default for Options {
             hmax: f64::INFINITY,
             max_order: 5,
             error_test: ErrorTest::All,
+            exact_ic_jacobian: false,
             max_steps: 500_000,
             constraint_tol: 1e-9,
             function_scaling: false,

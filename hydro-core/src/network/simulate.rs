@@ -111,6 +111,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         function_scaling: net.settings().function_scaling,
         linear_solver: opts.linear_solver,
         error_test: opts.error_test,
+        exact_ic_jacobian: true,
         ..Options::default()
     };
     let fail = |results: Results, t: f64, reason: String| SimError {
@@ -166,6 +167,12 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         }
         ida.solution_at(opts.t0, &mut y, &mut yp);
     }
+    // restarts keep IDA's initialisation matrix: their h_ic is 1e-3 of the
+    // output step, short against the circuit, and there a re-solve to full
+    // convergence moved the algebraic unknowns back across a relation the
+    // event held (a 2-way valve circuit then chattered: 4,089 restarts
+    // instead of none)
+    ida.opts.exact_ic_jacobian = false;
     results.push(opts.t0, &y);
     let mut stops = ida.system().time_events(opts.t0, opts.t1);
     stops.push(opts.t1);
