@@ -18,6 +18,11 @@ fn pipeline(c: &mut Criterion) {
             b.iter(|| long_pipeline::run(n, 0.1, Some(1e-4)).expect("runs"))
         });
     }
+    // the first 5 ms of a 1000-segment line from rest: most of it
+    // unexcited (the case subnormal values made 4x dearer a step)
+    g.bench_function("N=1000 first 5 ms", |b| {
+        b.iter(|| long_pipeline::run(1000, 0.005, Some(1e-4)).expect("runs"))
+    });
     g.finish();
 }
 

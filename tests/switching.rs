@@ -37,3 +37,20 @@ fn a_contact_with_damping_restarts() {
     let r = hardstop::run(1.0).unwrap();
     assert!(r.stats.restarts > 0 && r.stats.restarts <= r.stats.roots);
 }
+
+#[test]
+fn a_line_at_rest_keeps_no_subnormal_value() {
+    // ahead of the wave the solution is zero; the linear solve's coupling
+    // spreads each correction over the whole line, decaying segment by
+    // segment, and without the solver's flush of negligible corrections
+    // (below 1e-290) the unexcited part fell into the subnormal range
+    let r = long_pipeline::run(200, 0.002, None).unwrap();
+    let mut values = 0;
+    for name in r.names() {
+        for v in r.get(name).unwrap() {
+            assert!(!v.is_subnormal(), "{name}: {v:e}");
+            values += 1;
+        }
+    }
+    assert!(values > 1000);
+}

@@ -14,6 +14,27 @@ const EPCON: f64 = 0.33;
 const MAXIT: usize = 4;
 const DCJ: f64 = 0.25;
 
+/// Corrections below this size are set to zero: 280 orders of magnitude
+/// below any tolerance, and above the subnormal range (2.2e-308), whose
+/// arithmetic costs x86 tens to hundreds of cycles an operation.
+const NEGLIGIBLE: f64 = 1e-290;
+
+/// Sets the entries of a Newton correction below [`NEGLIGIBLE`] to zero.
+/// In a line at rest the linear solve's coupling spreads every correction
+/// over the whole line, decaying geometrically segment by segment; the
+/// unexcited part's values then fall into the subnormal range and stay
+/// there, in y and in every difference of the BDF history (2,500 of the
+/// 6,000 values of a 1000-segment line): its step cost 3.7 ms instead of
+/// 1 ms. Flushed, an unexcited value stays exactly zero until the wave
+/// reaches it; the counters of the run do not change.
+fn flush_negligible(r: &mut [f64]) {
+    for v in r {
+        if v.abs() < NEGLIGIBLE {
+            *v = 0.0;
+        }
+    }
+}
+
 impl<S: DaeSystem> Ida<S> {
     /// Re-evaluates and factorises the iteration matrix at the current iterate.
     pub(crate) fn setup_matrix(
@@ -116,6 +137,7 @@ impl<S: DaeSystem> Ida<S> {
                 let s = 2.0 / (1.0 + self.cjratio);
                 r.iter_mut().for_each(|v| *v *= s);
             }
+            flush_negligible(r);
             let cj = self.cj;
             for i in 0..n {
                 self.ee[i] -= r[i];
