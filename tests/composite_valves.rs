@@ -201,10 +201,10 @@ fn a_segmented_pipeline_without_segments_is_refused_by_name() {
         panic!("a pipeline of 0 segments was built")
     };
     let msg = e.to_string();
+    // one mistake, one message: a refused array length expands nothing, so
+    // no index-out-of-range complaint about `inertia[1]` follows it
     assert!(
-        msg.contains("`pipe`")
-            && msg.contains("segments >= 1")
-            && msg.contains("`inertia[1]` (elements 0..=0)"),
+        msg.contains("`pipe`") && msg.contains("segments >= 1") && !msg.contains("inertia"),
         "{msg}"
     );
 }

@@ -193,22 +193,81 @@ impl Signal {
         }
     }
 
-    /// Checks the signal's own parameters.
+    /// Checks the signal's own parameters: every number finite, a pulse's
+    /// period positive and its width within 0..100 %, a repeating
+    /// sequence's times from 0 and increasing.
     pub fn validate(&self) -> Result<(), String> {
+        self.check()
+            .map_err(|e| format!("{}: {}", e.param, e.message))
+    }
+
+    /// [`Signal::validate`], naming the parameter.
+    fn check(&self) -> Result<(), ParamError> {
+        let bad = |param: &str, message: &str| {
+            Err(ParamError {
+                param: param.into(),
+                message: message.into(),
+            })
+        };
+        let finite = |named: &[(&str, f64)]| match named.iter().find(|(_, v)| !v.is_finite()) {
+            Some((param, v)) => bad(param, &format!("must be a finite number, not {v}")),
+            None => Ok(()),
+        };
         match self {
-            Signal::Pulse { period, width, .. }
-                if period.is_nan() || *period <= 0.0 || !(0.0..=100.0).contains(width) =>
-            {
-                Err("a pulse needs period > 0 and width within 0..100 %".into())
-            }
-            Signal::Repeating { times, values } => {
-                Curve::new(times, values, Method::Linear, Extrapolation::FromLastPoint)?;
-                if times[0] != 0.0 {
-                    return Err("a repeating sequence's times start at 0".into());
+            Signal::Constant(v) => finite(&[("value", *v)]),
+            Signal::Step {
+                time,
+                before,
+                after,
+            } => finite(&[("time", *time), ("before", *before), ("after", *after)]),
+            Signal::Ramp {
+                slope,
+                start,
+                offset,
+            } => finite(&[("slope", *slope), ("start", *start), ("offset", *offset)]),
+            Signal::Sine {
+                amplitude,
+                frequency,
+                phase,
+                bias,
+            } => finite(&[
+                ("amplitude", *amplitude),
+                ("frequency", *frequency),
+                ("phase", *phase),
+                ("bias", *bias),
+            ]),
+            Signal::Pulse {
+                amplitude,
+                period,
+                width,
+                delay,
+            } => {
+                finite(&[
+                    ("amplitude", *amplitude),
+                    ("period", *period),
+                    ("width", *width),
+                    ("delay", *delay),
+                ])?;
+                if *period <= 0.0 {
+                    return bad("period", "a pulse needs period > 0");
+                }
+                if !(0.0..=100.0).contains(width) {
+                    return bad("width", "a pulse's width is 0 to 100 % of its period");
                 }
                 Ok(())
             }
-            _ => Ok(()),
+            Signal::Repeating { times, values } => {
+                if let Err(e) =
+                    Curve::new(times, values, Method::Linear, Extrapolation::FromLastPoint)
+                {
+                    return bad("times", &e);
+                }
+                if times[0] != 0.0 {
+                    return bad("times", "a repeating sequence's times start at 0");
+                }
+                Ok(())
+            }
+            Signal::Table(_) | Signal::Function(..) => Ok(()),
         }
     }
 
@@ -329,17 +388,7 @@ impl Block for Source {
         &SOURCE_INFO
     }
     fn prepare(&mut self) -> Result<(), Vec<ParamError>> {
-        match &self.signal {
-            Signal::Pulse { period, width, .. }
-                if period.is_nan() || *period <= 0.0 || !(0.0..=100.0).contains(width) =>
-            {
-                Err(vec![ParamError {
-                    param: "period".into(),
-                    message: "a pulse needs period > 0 and width within 0..100 %".into(),
-                }])
-            }
-            _ => Ok(()),
-        }
+        self.signal.check().map_err(|e| vec![e])
     }
     fn start(&self, y: &mut [f64]) {
         y[0] = self.signal.value(0.0);

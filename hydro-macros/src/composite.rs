@@ -519,6 +519,12 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
     // error naming the part, not a panic: the composite then adds nothing
     let index_guard = if def.components.iter().any(|p| p.array.is_some()) {
         quote! {
+            // array lengths come from parameters: a refused one (N = 0, or
+            // beyond its bound) expands nothing
+            if !errs.is_empty() {
+                circuit.defer_errors(name, errs);
+                return #ports_name { #(#placeholders)* };
+            }
             let mut bad: ::std::vec::Vec<::std::string::String> = ::std::vec::Vec::new();
             #(#index_checks)*
             if !bad.is_empty() {

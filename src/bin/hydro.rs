@@ -1,23 +1,57 @@
 //! The `hydro` command: `hydro blocks [--json]` lists the block library.
+//! Help goes to stdout (exit 0), a usage error to stderr (exit 2); a
+//! closed pipe (`hydro blocks | head`) ends the listing quietly.
+
+use std::io::Write;
 
 use hydro::core::component::ParamDefault;
 use hydro::lib::catalog::catalog;
 
+const USAGE: &str = "usage: hydro blocks [--json]\n\n\
+    blocks         the block library: name and library path of every block\n\
+    blocks --json  the same with ports and parameters, as JSON\n";
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.first().map(String::as_str) != Some("blocks") {
-        eprintln!("usage: hydro blocks [--json]");
-        std::process::exit(2);
+    let code = match args.first().map(String::as_str) {
+        Some("-h" | "--help" | "help") => emit(USAGE),
+        Some("blocks") if args[1..].iter().all(|a| a == "--json") => emit(&blocks(args.len() > 1)),
+        _ => {
+            eprint!("{USAGE}");
+            2
+        }
+    };
+    std::process::exit(code);
+}
+
+/// Writes `text` to stdout: exit code 0, also when the reader has gone
+/// away (a closed pipe), 1 on another write error.
+fn emit(text: &str) -> i32 {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => 0,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => 0,
+        Err(e) => {
+            eprintln!("hydro: {e}");
+            1
+        }
     }
-    let json = args.iter().any(|a| a == "--json");
+}
+
+/// The listing: aligned names and library paths, or JSON.
+fn blocks(json: bool) -> String {
+    let entries = catalog();
+    if !json {
+        let width = entries.iter().map(|e| e.name.len()).max().unwrap_or(0);
+        return entries
+            .iter()
+            .map(|e| format!("{:<width$}  {}\n", e.name, e.library))
+            .collect();
+    }
     let mut out = Vec::new();
-    for entry in catalog() {
+    for entry in entries {
         let (name, path) = (entry.name, entry.library);
         let info = entry.info;
-        if !json {
-            println!("{name:<34} {path}");
-            continue;
-        }
         let mut ports: Vec<serde_json::Value> = info
             .nodes
             .iter()
@@ -49,10 +83,5 @@ fn main() {
             .collect();
         out.push(serde_json::json!({"name": name, "library": path, "type": info.name, "ports": ports, "parameters": params}));
     }
-    if json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&serde_json::json!({"blocks": out})).unwrap_or_default()
-        );
-    }
+    serde_json::to_string_pretty(&serde_json::json!({"blocks": out})).unwrap_or_default() + "\n"
 }

@@ -45,6 +45,10 @@ pub enum BuildError {
     /// Two Solver Configuration blocks.
     #[error("more than one Solver Configuration block: {}", .0.join(", "))]
     TwoSolverConfigurations(Vec<String>),
+    /// A port handle that is not one of this circuit's (from another
+    /// circuit, or made by hand with a bad index).
+    #[error("{0} is not a port of this circuit (a handle from another circuit?)")]
+    ForeignPort(String),
     /// Equations and unknowns cannot be matched one to one.
     #[error("structurally singular system: no equation determines {}; {} equations are left over ({})", .unknowns.join(", "), .equations.len(), .equations.join(", "))]
     StructurallySingular {
@@ -64,6 +68,8 @@ pub struct Circuit {
     deferred: Vec<(String, Vec<ParamError>)>,
     port_names: Vec<(String, (BlockId, usize))>,
     output_names: Vec<(String, Output, &'static str)>,
+    /// Handles given to `connect`/`connect_signal` that are not this circuit's.
+    foreign: Vec<String>,
 }
 
 /// Anything a circuit holds under a name: a block, or a composite that adds its parts.
@@ -146,11 +152,39 @@ impl Circuit {
 
     /// Connects two conserving ports of one domain.
     pub fn connect<D: DomainType>(&mut self, a: Port<D>, b: Port<D>) {
+        for p in [&a, &b] {
+            let fits = self.blocks.get(p.block.0).is_some_and(|(_, blk)| {
+                blk.info()
+                    .nodes
+                    .get(p.index)
+                    .is_some_and(|n| n.domain == D::DOMAIN)
+            });
+            if !fits {
+                self.foreign
+                    .push(format!("port #{} of block #{}", p.index, p.block.0));
+            }
+        }
         self.links.push(((a.block, a.index), (b.block, b.index)));
     }
 
     /// Connects a signal output to a signal input.
     pub fn connect_signal(&mut self, from: Output, to: Input) {
+        let output_fits = self
+            .blocks
+            .get(from.block.0)
+            .is_some_and(|(_, b)| from.var < b.info().variables.len());
+        let input_fits = self
+            .blocks
+            .get(to.block.0)
+            .is_some_and(|(_, b)| to.index < b.info().inputs.len());
+        if !output_fits {
+            self.foreign
+                .push(format!("output #{} of block #{}", from.var, from.block.0));
+        }
+        if !input_fits {
+            self.foreign
+                .push(format!("input #{} of block #{}", to.index, to.block.0));
+        }
         self.signals.push((from, to));
     }
 
@@ -161,11 +195,16 @@ impl Circuit {
 
     /// Checks the circuit and assembles the network.
     pub fn build(mut self) -> Result<Network, BuildError> {
+        // a refused composite returns placeholder handles: its parameter
+        // errors say why, so they come before the handles' complaint
         if let Some((block, errors)) = self.deferred.first() {
             return Err(BuildError::Parameters {
                 block: block.clone(),
                 errors: errors.clone(),
             });
+        }
+        if let Some(port) = self.foreign.first() {
+            return Err(BuildError::ForeignPort(port.clone()));
         }
         // names and parameters
         for i in 0..self.blocks.len() {

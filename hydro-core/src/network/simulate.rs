@@ -21,7 +21,7 @@
 //!   at order 1 ([`Stats::restarts`](crate::dae::Stats::restarts) counts them).
 
 use crate::dae::linalg::Choice;
-use crate::dae::{DaeSystem, ErrorTest, Ida, InitMode, Options, SolveError, StepOutcome};
+use crate::dae::{DaeSystem, ErrorTest, Ida, InitMode, Options, SolveError, Stats, StepOutcome};
 use crate::results::Results;
 
 use super::Network;
@@ -72,6 +72,66 @@ impl Default for SimOptions {
     }
 }
 
+/// Most output points a run records when `output_step` is given.
+pub const MAX_OUTPUTS: f64 = 1e8;
+
+impl SimOptions {
+    /// Checks the options before a run; the error names the option.
+    pub fn validate(&self) -> Result<(), String> {
+        let finite = [
+            ("t0", self.t0),
+            ("t1", self.t1),
+            ("rtol", self.rtol),
+            ("atol", self.atol),
+        ];
+        if let Some((name, v)) = finite.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(format!("`{name}` must be a finite number, not {v}"));
+        }
+        if self.t1 <= self.t0 {
+            return Err(format!(
+                "`t1` ({:e} s) must be after `t0` ({:e} s)",
+                self.t1, self.t0
+            ));
+        }
+        if self.rtol < 0.0 || self.atol < 0.0 || self.rtol == 0.0 && self.atol == 0.0 {
+            return Err(format!(
+                "`rtol` ({:e}) and `atol` ({:e}) must be non-negative, not both zero",
+                self.rtol, self.atol
+            ));
+        }
+        if self.max_step.is_nan() || self.max_step <= 0.0 {
+            return Err(format!(
+                "`max_step` must be positive (infinite for no limit), not {:e}",
+                self.max_step
+            ));
+        }
+        if let Some(dt) = self.output_step {
+            if !dt.is_finite() || dt <= 0.0 {
+                return Err(format!(
+                    "`output_step` must be a positive number of seconds, not {dt:e}"
+                ));
+            }
+            let points = (self.t1 - self.t0) / dt;
+            if points > MAX_OUTPUTS {
+                return Err(format!(
+                    "`output_step` {dt:e} s over {:e} s would record {points:.1e} points; at most \
+                     {MAX_OUTPUTS:.0e}",
+                    self.t1 - self.t0
+                ));
+            }
+        }
+        if self.chatter_events == 0 || !self.chatter_window.is_finite() || self.chatter_window < 0.0
+        {
+            return Err(format!(
+                "`chatter_events` ({}) must be at least 1 and `chatter_window` ({:e} s) finite and \
+                 non-negative",
+                self.chatter_events, self.chatter_window
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// A run that stopped before its end: what was computed, and why.
 #[derive(thiserror::Error)]
 #[error("simulation stopped at t = {t:e} s: {reason}")]
@@ -99,6 +159,20 @@ impl std::fmt::Debug for SimError {
 /// Simulates `net` over `[t0, t1]`.
 pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     let mut results = Results::new(&net);
+    if let Err(e) = opts.validate() {
+        return Err(SimError {
+            t: opts.t0,
+            reason: format!("bad option: {e}"),
+            partial: Box::new(results),
+        });
+    }
+    if net.names().is_empty() {
+        return Err(SimError {
+            t: opts.t0,
+            reason: "the circuit has no unknowns: nothing to simulate".into(),
+            partial: Box::new(results),
+        });
+    }
     let steady = net.settings().steady_state;
     let y0 = net.start();
     let n = y0.len();
@@ -114,21 +188,25 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         exact_ic_jacobian: true,
         ..Options::default()
     };
-    let fail = |results: Results, t: f64, reason: String| SimError {
-        t,
-        reason,
-        partial: Box::new(results),
+    // a run that stops returns what it computed, with the solver's counters
+    let fail = |mut results: Results, stats: Stats, t: f64, reason: String| {
+        results.stats = stats;
+        SimError {
+            t,
+            reason,
+            partial: Box::new(results),
+        }
     };
     // a circuit whose index could not be reduced is refused: its results
     // would not be trustworthy
     if let Some(note) = net.index_diagnostic() {
-        return Err(fail(results, opts.t0, note));
+        return Err(fail(results, Stats::default(), opts.t0, note));
     }
     let mut net = net;
     net.set_modes(opts.t0, &y0, &yp0);
     let mut ida = match Ida::new(net, opts.t0, &y0, &yp0, solver_opts) {
         Ok(i) => i,
-        Err(e) => return Err(fail(results, opts.t0, e.to_string())),
+        Err(e) => return Err(fail(results, Stats::default(), opts.t0, e.to_string())),
     };
     let first_out = opts
         .output_step
@@ -140,12 +218,12 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         InitMode::Derivatives
     };
     if let Err(e) = initialize(&mut ida, mode, opts.t0 + first_out) {
-        return Err(fail(results, opts.t0, e.to_string()));
+        return Err(fail(results, ida.stats, opts.t0, e.to_string()));
     }
     if !steady {
         match hold_start_values(&mut ida, &y0, opts, opts.t0 + first_out) {
             Ok(w) => results.warnings = w,
-            Err(e) => return Err(fail(results, opts.t0, e.to_string())),
+            Err(e) => return Err(fail(results, ida.stats, opts.t0, e.to_string())),
         }
     }
     let mut y = vec![0.0; n];
@@ -163,7 +241,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
             .reinit(opts.t0, &y, &yp)
             .and_then(|()| initialize(&mut ida, mode, opts.t0 + first_out));
         if let Err(e) = settled {
-            return Err(fail(results, opts.t0, e.to_string()));
+            return Err(fail(results, ida.stats, opts.t0, e.to_string()));
         }
         ida.solution_at(opts.t0, &mut y, &mut yp);
     }
@@ -199,7 +277,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                         unreachable!("checked by the guard")
                     };
                     if let Err(e) = restart_at_event(&mut ida, t, &y, &yp, &dirs, first_out) {
-                        return Err(fail(results, t, describe(&ida, e)));
+                        return Err(fail(results, ida.stats, t, describe(&ida, e)));
                     }
                     continue;
                 }
@@ -217,11 +295,11 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                     let (yy, yyp) = (y.clone(), yp.clone());
                     ida.stats.restarts += 1;
                     if let Err(e) = restart(&mut ida, t, &yy, &yyp, t + first_out) {
-                        return Err(fail(results, t, describe(&ida, e)));
+                        return Err(fail(results, ida.stats, t, describe(&ida, e)));
                     }
                     continue;
                 }
-                Err(e) => return Err(fail(results, ida.time(), describe(&ida, e))),
+                Err(e) => return Err(fail(results, ida.stats, ida.time(), describe(&ida, e))),
             };
             let t_now = match &outcome {
                 StepOutcome::Step(t) => *t,
@@ -248,6 +326,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                 if recent_events.len() > opts.chatter_events {
                     return Err(fail(
                         results,
+                        ida.stats,
                         t,
                         format!(
                             "chattering: {} events within {:e} s",
@@ -280,7 +359,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
                     continue;
                 }
                 if let Err(e) = restart_at_event(&mut ida, t, &yy, &yyp, &dirs, first_out) {
-                    return Err(fail(results, t, describe(&ida, e)));
+                    return Err(fail(results, ida.stats, t, describe(&ida, e)));
                 }
                 ida.solution_at(t, &mut y, &mut yp);
                 results.push(t, &y);
@@ -291,7 +370,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
             ida.solution_at(stop, &mut y, &mut yp);
             let (yy, yyp) = (y.clone(), yp.clone());
             if let Err(e) = restart(&mut ida, stop, &yy, &yyp, stop + first_out) {
-                return Err(fail(results, stop, describe(&ida, e)));
+                return Err(fail(results, ida.stats, stop, describe(&ida, e)));
             }
             ida.solution_at(stop, &mut y, &mut yp);
             results.push(stop, &y);

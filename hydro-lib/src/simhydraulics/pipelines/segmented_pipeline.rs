@@ -11,7 +11,9 @@
 //! Constant Volume Chambers (d, length L/N, the wall model). The manual's
 //! "Pipe cross section type" is a copy error: the block is circular only.
 //! The manual's rule for N: N > 4L·ω/(π·c) for the highest frequency ω of
-//! interest (c the speed of sound).
+//! interest (c the speed of sound). The manual sets no upper bound; hydro
+//! refuses N above 100,000 (600,000 unknowns), where a run no longer fits
+//! memory and time, instead of expanding without end.
 //!
 //! Parts are arrays whose length is the parameter N (`tube[0..=N]`,
 //! `inertia[0..=N]`, `chamber[1..=N]`), named `name.tube0`, `name.inertia0`,
@@ -56,6 +58,7 @@ component! {
         }
         checks {
             segments >= 1;
+            segments <= 100000;
             diameter > 0.0;
             length > 0.0;
         }

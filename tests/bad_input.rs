@@ -1,0 +1,242 @@
+//! Bad input gets an error that names what is wrong, never a panic or a
+//! hang: run options, signal parameters, port handles, a circuit with
+//! nothing to solve, a composite's array length, the command line.
+
+use std::io::Read;
+use std::process::{Command, Stdio};
+
+use hydro::core::network::BuildError;
+use hydro::prelude::*;
+
+/// A chamber charged through an orifice from a constant source.
+fn charge(level: Signal) -> Circuit {
+    let mut c = Circuit::new();
+    let s = c.add("level", Source::new(level));
+    let src = c.add("source", IdealHydraulicPressureSource::default());
+    let orifice = c.add("orifice", FixedOrifice::default());
+    let chamber = c.add("chamber", ConstantVolumeChamber::default());
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", HydraulicFluid::default());
+    c.connect_signal(s.Y, src.S);
+    c.connect(src.T, tank.A);
+    c.connect(src.P, orifice.A);
+    c.connect(orifice.B, chamber.A);
+    c.connect(fluid.A, chamber.A);
+    c
+}
+
+#[test]
+fn bad_run_options_are_refused_by_name() {
+    let base = SimOptions {
+        t1: 1.0,
+        ..SimOptions::default()
+    };
+    let cases = [
+        (
+            SimOptions {
+                output_step: Some(0.0),
+                ..base.clone()
+            },
+            "output_step",
+        ),
+        (
+            SimOptions {
+                output_step: Some(-1e-3),
+                ..base.clone()
+            },
+            "output_step",
+        ),
+        (
+            SimOptions {
+                output_step: Some(1e-9),
+                ..base.clone()
+            },
+            "output_step",
+        ),
+        (
+            SimOptions {
+                output_step: Some(f64::NAN),
+                ..base.clone()
+            },
+            "output_step",
+        ),
+        (
+            SimOptions {
+                t1: -1.0,
+                ..base.clone()
+            },
+            "t1",
+        ),
+        (
+            SimOptions {
+                t1: f64::NAN,
+                ..base.clone()
+            },
+            "t1",
+        ),
+        (
+            SimOptions {
+                t1: f64::INFINITY,
+                ..base.clone()
+            },
+            "t1",
+        ),
+        (
+            SimOptions {
+                t0: f64::NAN,
+                ..base.clone()
+            },
+            "t0",
+        ),
+        (
+            SimOptions {
+                max_step: 0.0,
+                ..base.clone()
+            },
+            "max_step",
+        ),
+        (
+            SimOptions {
+                max_step: f64::NAN,
+                ..base.clone()
+            },
+            "max_step",
+        ),
+        (
+            SimOptions {
+                rtol: -1e-4,
+                ..base.clone()
+            },
+            "rtol",
+        ),
+        (
+            SimOptions {
+                chatter_events: 0,
+                ..base.clone()
+            },
+            "chatter_events",
+        ),
+    ];
+    for (opts, name) in cases {
+        let net = charge(Signal::Constant(1e6)).build().unwrap();
+        let err = simulate(net, &opts).unwrap_err();
+        assert!(
+            err.reason.contains(&format!("`{name}`")),
+            "{opts:?}: {}",
+            err.reason
+        );
+        assert!(err.partial.time.is_empty());
+    }
+}
+
+#[test]
+fn a_signal_that_is_not_a_number_is_refused_by_block_and_parameter() {
+    for (signal, param) in [
+        (Signal::Constant(f64::NAN), "value"),
+        (
+            Signal::Step {
+                time: f64::NAN,
+                before: 0.0,
+                after: 1e6,
+            },
+            "time",
+        ),
+        (
+            Signal::Sine {
+                amplitude: 1e6,
+                frequency: f64::INFINITY,
+                phase: 0.0,
+                bias: 0.0,
+            },
+            "frequency",
+        ),
+    ] {
+        match charge(signal).build() {
+            Err(BuildError::Parameters { block, errors }) => {
+                assert_eq!(block, "level");
+                assert_eq!(errors[0].param, param, "{errors:?}");
+            }
+            other => panic!("{param}: {:?}", other.err()),
+        }
+    }
+}
+
+#[test]
+fn a_port_of_another_circuit_is_refused() {
+    let mut other = Circuit::new();
+    let _ = other.add("a", HydraulicReference);
+    let _ = other.add("b", HydraulicReference);
+    let stray = other.add("c", FixedOrifice::default());
+    let mut c = Circuit::new();
+    let tank = c.add("tank", HydraulicReference);
+    c.connect(stray.B, tank.A);
+    assert!(
+        matches!(c.build(), Err(BuildError::ForeignPort(_))),
+        "a handle of block #2 in a circuit of one block"
+    );
+}
+
+#[test]
+fn a_circuit_with_nothing_to_solve_says_so() {
+    let mut c = Circuit::new();
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", HydraulicFluid::default());
+    c.connect(fluid.A, tank.A);
+    let net = c.build().unwrap();
+    let err = simulate(net, &SimOptions::default()).unwrap_err();
+    assert!(err.reason.contains("no unknowns"), "{}", err.reason);
+}
+
+#[test]
+fn an_absurd_segment_count_is_refused_without_expanding() {
+    for n in [0, 100_001, i64::MAX] {
+        let mut c = Circuit::new();
+        let pipe = c.add("pipe", SegmentedPipeline::default().segments(n));
+        let tank = c.add("tank", HydraulicReference);
+        let fluid = c.add("fluid", HydraulicFluid::default());
+        c.connect(pipe.A, tank.A);
+        c.connect(pipe.B, tank.A);
+        c.connect(fluid.A, tank.A);
+        match c.build() {
+            Err(BuildError::Parameters { block, errors }) => {
+                assert_eq!(block, "pipe");
+                assert!(
+                    errors.iter().any(|e| e.param == "segments"),
+                    "{n}: {errors:?}"
+                );
+            }
+            other => panic!("{n}: {:?}", other.err()),
+        }
+    }
+}
+
+#[test]
+fn the_command_ends_quietly_on_a_closed_pipe_and_helps_on_stdout() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hydro"))
+        .arg("blocks")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 16];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    // the reader is gone: the listing must end without a panic
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "{:?}", out.status);
+    assert!(
+        !String::from_utf8_lossy(&out.stderr).contains("panicked"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let help = Command::new(env!("CARGO_BIN_EXE_hydro"))
+        .arg("--help")
+        .output()
+        .unwrap();
+    assert!(help.status.success());
+    assert!(String::from_utf8_lossy(&help.stdout).contains("hydro blocks"));
+    let wrong = Command::new(env!("CARGO_BIN_EXE_hydro"))
+        .arg("bogus")
+        .output()
+        .unwrap();
+    assert_eq!(wrong.status.code(), Some(2));
+}
