@@ -240,3 +240,50 @@ fn the_command_ends_quietly_on_a_closed_pipe_and_helps_on_stdout() {
         .unwrap();
     assert_eq!(wrong.status.code(), Some(2));
 }
+
+hydro::component! {
+    /// A composite that contains itself twice (not a library block): its
+    /// expansion would never end, and doubles at every level.
+    pub Recursive {
+        nodes {
+            /// Inlet.
+            A: hydraulic,
+            /// Outlet.
+            B: hydraulic,
+        }
+        parameters {
+            /// Resistance.
+            r: 1e10 "Pa*s/m^3",
+        }
+        components {
+            first: Recursive { r: r },
+            second: Recursive { r: r },
+            leak: LinearHydraulicResistance { resistance: r },
+        }
+        connections {
+            connect(A, first.A);
+            connect(first.B, second.A);
+            connect(second.B, B);
+            connect(A, leak.A);
+            connect(leak.B, B);
+        }
+    }
+}
+
+#[test]
+fn a_composite_that_contains_itself_is_refused() {
+    let mut c = Circuit::new();
+    let r = c.add("loop", Recursive::default());
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", HydraulicFluid::default());
+    c.connect(r.A, tank.A);
+    c.connect(r.B, tank.A);
+    c.connect(fluid.A, tank.A);
+    match c.build() {
+        Err(BuildError::Parameters { block, errors }) => {
+            assert_eq!(block, "loop");
+            assert!(errors[0].message.contains("contains itself"), "{errors:?}");
+        }
+        other => panic!("{:?}", other.err()),
+    }
+}

@@ -632,6 +632,19 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         impl ::hydro_core::network::Addable for #name {
             type Ports = #ports_name;
             fn add_to(self, circuit: &mut ::hydro_core::network::Circuit, name: &str) -> #ports_name {
+                // a composite that contains itself, directly or through
+                // another, is refused instead of recursing without end
+                if !circuit.enter_composite(name) {
+                    return #ports_name { #(#placeholders)* };
+                }
+                let ports = self.expand(circuit, name);
+                circuit.leave_composite();
+                ports
+            }
+        }
+
+        impl #name {
+            fn expand(self, circuit: &mut ::hydro_core::network::Circuit, name: &str) -> #ports_name {
                 let mut errs = self.errors.clone();
                 #(#checks)*
                 #(#ranges)*

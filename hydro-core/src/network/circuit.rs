@@ -70,6 +70,10 @@ pub struct Circuit {
     output_names: Vec<(String, Output, &'static str)>,
     /// Handles given to `connect`/`connect_signal` that are not this circuit's.
     foreign: Vec<String>,
+    /// Composites being expanded, outermost first.
+    expanding: Vec<String>,
+    /// Composites nested too deep once: nothing more expands.
+    too_deep: bool,
 }
 
 /// Anything a circuit holds under a name: a block, or a composite that adds its parts.
@@ -135,6 +139,41 @@ impl Circuit {
     /// inside) takes the declared unit.
     pub fn name_output(&mut self, name: &str, output: Output, unit: &'static str) {
         self.output_names.push((name.to_string(), output, unit));
+    }
+
+    /// Deepest nesting of composites inside composites.
+    pub const MAX_NESTING: usize = 64;
+
+    /// A composite starts expanding its parts under `name`; false (and an
+    /// error for [`Circuit::build`]) when composites nest deeper than
+    /// [`Circuit::MAX_NESTING`], which only one that contains itself does.
+    pub fn enter_composite(&mut self, name: &str) -> bool {
+        if self.too_deep {
+            return false;
+        }
+        if self.expanding.len() >= Self::MAX_NESTING {
+            self.too_deep = true;
+            let outer = self.expanding.first().cloned().unwrap_or_default();
+            self.defer_errors(
+                &outer,
+                vec![ParamError {
+                    param: "parts".into(),
+                    message: format!(
+                        "composites nest more than {} deep (at `{name}`): a composite contains \
+                         itself",
+                        Self::MAX_NESTING
+                    ),
+                }],
+            );
+            return false;
+        }
+        self.expanding.push(name.to_string());
+        true
+    }
+
+    /// The composite last entered is expanded.
+    pub fn leave_composite(&mut self) {
+        self.expanding.pop();
     }
 
     /// Records parameter errors of a composite, reported by [`Circuit::build`].
