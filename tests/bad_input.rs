@@ -287,3 +287,34 @@ fn a_composite_that_contains_itself_is_refused() {
         other => panic!("{:?}", other.err()),
     }
 }
+
+#[test]
+fn an_option_index_past_its_list_is_refused_by_name() {
+    // options are stored as indices in public fields: set by hand, a bad
+    // one is refused before anything reads it (a composite's too)
+    let mut orifice = VariableOrifice::default();
+    orifice.orientation = 7;
+    let mut table = PsLookupTable1d::default();
+    table.method = 9;
+    let mut c = Circuit::new();
+    let _ = c.add("orifice", orifice);
+    let _ = c.add("table", table);
+    match c.build() {
+        Err(BuildError::Parameters { block, errors }) => {
+            assert!(block == "orifice" || block == "table", "{block}");
+            assert!(errors[0].message.starts_with("option index"), "{errors:?}");
+        }
+        other => panic!("{:?}", other.err()),
+    }
+    let mut cylinder = DoubleActingHydraulicCylinder::default();
+    cylinder.orientation = 5;
+    let mut c = Circuit::new();
+    let _ = c.add("cylinder", cylinder);
+    match c.build() {
+        Err(BuildError::Parameters { block, errors }) => {
+            assert_eq!(block, "cylinder");
+            assert_eq!(errors[0].param, "orientation", "{errors:?}");
+        }
+        other => panic!("{:?}", other.err()),
+    }
+}

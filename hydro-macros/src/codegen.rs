@@ -460,9 +460,29 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
     let mut setters = Vec::new();
     let mut infos = Vec::new();
     let mut values = Vec::new();
+    // an option is stored as its index: one set by hand past the list is
+    // refused by name, before any check or part reads it
+    let mut checks = Vec::new();
     for (k, p) in def.params.iter().enumerate() {
         let pn = &p.name;
         let ps = pn.to_string();
+        if let ParamKind::Enum { options, .. } = &p.kind {
+            let n = options.len();
+            let list = options
+                .iter()
+                .enumerate()
+                .map(|(i, o)| format!("{i}: \"{}\"", o.value()))
+                .collect::<Vec<_>>()
+                .join(", ");
+            checks.push(quote! {
+                if self.#pn >= #n {
+                    errs.push(::hydro_core::component::ParamError {
+                        param: #ps.into(),
+                        message: format!("option index {} is not one of {}", self.#pn, #list),
+                    });
+                }
+            });
+        }
         let unit = m.param_units[k];
         let unit_str = match &p.kind {
             ParamKind::Scalar { unit: Some(u), .. }
@@ -591,7 +611,6 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
     }
 
     // checks
-    let mut checks = Vec::new();
     for (c, src) in &def.checks {
         let t = check_tokens(def, c)?;
         let param = first_param(def, c).unwrap_or_default();

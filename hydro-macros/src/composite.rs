@@ -519,12 +519,6 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
     // error naming the part, not a panic: the composite then adds nothing
     let index_guard = if def.components.iter().any(|p| p.array.is_some()) {
         quote! {
-            // array lengths come from parameters: a refused one (N = 0, or
-            // beyond its bound) expands nothing
-            if !errs.is_empty() {
-                circuit.defer_errors(name, errs);
-                return #ports_name { #(#placeholders)* };
-            }
             let mut bad: ::std::vec::Vec<::std::string::String> = ::std::vec::Vec::new();
             #(#index_checks)*
             if !bad.is_empty() {
@@ -648,6 +642,13 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                 let mut errs = self.errors.clone();
                 #(#checks)*
                 #(#ranges)*
+                // refused parameters (an option index past its list, an
+                // array length N = 0 or beyond its bound) expand nothing:
+                // the parts would read them
+                if !errs.is_empty() {
+                    circuit.defer_errors(name, errs);
+                    return #ports_name { #(#placeholders)* };
+                }
                 #index_guard
                 circuit.defer_errors(name, errs);
                 #(#parts)*
