@@ -352,6 +352,17 @@ impl<'a> Lowerer<'a> {
                     continue;
                 }
             };
+            if branches.iter().any(|(v, _, _)| *v == var) {
+                self.err(
+                    b.var.span(),
+                    format!(
+                        "`{}` already carries a branch: declared twice, its flow would count \
+                         twice (or, reversed, cancel)",
+                        b.var
+                    ),
+                );
+                continue;
+            }
             let mut domain = None;
             let mut ends = [None, None];
             for (k, end) in [&b.from, &b.to].into_iter().enumerate() {

@@ -1,0 +1,16 @@
+use hydro_macros::component;
+
+component! {
+    pub T {
+        nodes { A: hydraulic, B: hydraulic }
+        parameters { area: 1e-4 "m^2" }
+        fluid { rho }
+        variables { q: 0.0 "m^3/s" }
+        branches { q: A.q -> B.q; q: B.q -> A.q; }
+        equations {
+            A.p - B.p == rho * q * q / area^2;
+        }
+    }
+}
+
+fn main() {}
