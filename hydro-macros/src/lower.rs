@@ -237,6 +237,14 @@ impl<'a> Lowerer<'a> {
                 ),
             }
         }
+        // checks compare parameters: both sides of each comparison must
+        // agree in dimension (`resistance > area` is a mistake); lowered
+        // into a scratch arena, since only the dimensions are wanted
+        let arena = std::mem::take(&mut self.arena);
+        for (check, _) in &def.checks {
+            self.check_dim(check);
+        }
+        self.arena = arena;
         // slots: nodes, inputs, variables, outputs
         for n in &def.nodes {
             match domain_vars(&n.domain.to_string()) {
@@ -622,6 +630,39 @@ impl<'a> Lowerer<'a> {
                 );
                 Cond::Static(Rel::Eq, self.arena.num(0.0), self.arena.num(0.0))
             }
+        }
+    }
+
+    /// The dimension of a parameter check's expression, after checking
+    /// that both sides of each comparison in it agree. A call (`len`,
+    /// `increasing`, `sqrt`, ...), a table or an option is of no known
+    /// dimension, which agrees with any.
+    fn check_dim(&mut self, e: &Expr) -> Dim {
+        match e {
+            Expr::Paren(x) | Expr::Neg(x, _) => self.check_dim(x),
+            Expr::Not(x, _) => {
+                self.check_dim(x);
+                None
+            }
+            Expr::Binary(op, a, b, span) => {
+                let (da, db) = (self.check_dim(a), self.check_dim(b));
+                match op {
+                    BinOp::And | BinOp::Or => None,
+                    _ if relation(*op).is_some() => {
+                        self.same_dim(*span, da, db, "the two sides of the check");
+                        None
+                    }
+                    BinOp::Add | BinOp::Sub => self.same_dim(*span, da, db, "the terms of the sum"),
+                    BinOp::Mul => combine(da, db, false),
+                    BinOp::Div => combine(da, db, true),
+                    _ => None,
+                }
+            }
+            Expr::Name(n) if matches!(self.syms.get(&n.to_string()), Some(Sym::Scalar(..))) => {
+                self.expr(e).1
+            }
+            Expr::Num(..) => None,
+            _ => None,
         }
     }
 
