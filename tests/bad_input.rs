@@ -318,3 +318,42 @@ fn an_option_index_past_its_list_is_refused_by_name() {
         other => panic!("{:?}", other.err()),
     }
 }
+
+#[test]
+fn a_gas_free_chamber_drawn_below_vacuum_follows_its_law() {
+    // 1e-6 m³/s drawn from 1e-4 m³ of pure liquid (E = 1.5e9 Pa): the
+    // manual's law gives E at every pressure when there is no gas, so
+    // p = −E·q·t/V, past −1 atm at 6.8 ms (the mixture law's r is not a
+    // number there, and once made the whole modulus NaN)
+    let (e, vol, q) = (1.5e9, 1e-4, 1e-6);
+    let mut c = Circuit::new();
+    let rate = c.add("rate", Source::new(Signal::Constant(q)));
+    let pump = c.add("pump", IdealHydraulicFlowRateSource::default());
+    let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(vol));
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add(
+        "fluid",
+        CustomHydraulicFluid::default()
+            .bulk_modulus(e)
+            .trapped_air(0.0),
+    );
+    c.connect_signal(rate.Y, pump.S);
+    c.connect(pump.T, chamber.A);
+    c.connect(pump.P, tank.A);
+    c.connect(fluid.A, chamber.A);
+    let opts = SimOptions {
+        t1: 0.02,
+        output_step: Some(1e-3),
+        ..SimOptions::default()
+    };
+    let r = simulate(c.build().unwrap(), &opts).unwrap();
+    let p = r.get("chamber.p").unwrap();
+    for (t, p) in r.time.iter().zip(&p) {
+        let by_hand = -e * q * t / vol;
+        assert!(
+            (p - by_hand).abs() <= 1e-6 * by_hand.abs() + 1.0,
+            "t {t}: {p} vs {by_hand}"
+        );
+    }
+    assert!(p[p.len() - 1] < -2.0 * 101_325.0);
+}

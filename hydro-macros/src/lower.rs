@@ -1144,7 +1144,8 @@ impl<'a> Lowerer<'a> {
         }
     }
 
-    /// E = β·(1 + α·r)/(1 + α·r·β/(n·(p_a + p))), r = (p_a/(p_a + p))^(1/n), with the loop's β and α.
+    /// E = β·(1 + α·r)/(1 + α·r·β/(n·(p_a + p))), r = (p_a/(p_a + p))^(1/n), with the loop's β and α;
+    /// E = β when α = 0.
     fn mixture(&mut self, p: Id, n: Id) -> Id {
         self.fluid_used = true;
         let a = &mut self.arena;
@@ -1163,7 +1164,12 @@ impl<'a> Lowerer<'a> {
         let npabs = a.mul(n, pabs);
         let q = a.div(arb, npabs);
         let den = a.sum(one, q);
-        a.div(num, den)
+        let mixture = a.div(num, den);
+        // without gas the law is E = β at every pressure, below −p_a too,
+        // where r (a power of a negative ratio) is not a number
+        let zero = a.num(0.0);
+        let gas_free = Cond::Static(Rel::Eq, alpha, zero);
+        a.add(Node::Select(gas_free, beta, mixture))
     }
 
     /// `interp1(xs, ys, x, method, extrapolation)`, `interp2(xs, ys, zs, x, y, method, extrapolation)`.
