@@ -357,3 +357,29 @@ fn a_gas_free_chamber_drawn_below_vacuum_follows_its_law() {
     }
     assert!(p[p.len() - 1] < -2.0 * 101_325.0);
 }
+
+#[test]
+fn a_value_that_is_not_a_number_is_named() {
+    // function sources are not checked ahead: one that is NaN from the
+    // start is named by its output; one that turns NaN in the run by its
+    // equation, with the results up to there and the solver's counters
+    let nan = Signal::Function(std::sync::Arc::new(|_| f64::NAN), vec![]);
+    let err = simulate(charge(nan).build().unwrap(), &SimOptions::default()).unwrap_err();
+    assert!(
+        err.reason.contains("`level.Y`") && err.reason.contains("NaN"),
+        "{}",
+        err.reason
+    );
+    let later = Signal::Function(
+        std::sync::Arc::new(|t| if t < 0.5 { 1e6 } else { f64::NAN }),
+        vec![],
+    );
+    let err = simulate(charge(later).build().unwrap(), &SimOptions::default()).unwrap_err();
+    assert!(
+        err.reason.contains("`level`") && err.reason.contains("NaN"),
+        "{}",
+        err.reason
+    );
+    assert!(err.t > 0.4 && err.t <= 0.5, "{}", err.t);
+    assert!(err.partial.stats.steps > 0, "{:?}", err.partial.stats);
+}

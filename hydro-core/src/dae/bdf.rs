@@ -211,6 +211,14 @@ impl<S: DaeSystem> Ida<S> {
                 yp0.len()
             )));
         }
+        if let Some(i) = (0..n).find(|&i| !y0[i].is_finite() || !yp0[i].is_finite()) {
+            return Err(SolveError::Input(format!(
+                "the start value of {} is {} (derivative {})",
+                sys.unknown_name(i),
+                y0[i],
+                yp0[i]
+            )));
+        }
         if opts.rtol.is_nan() || opts.rtol < 0.0 || opts.atol.iter().any(|a| a.is_nan() || *a < 0.0)
         {
             return Err(SolveError::Input("tolerances must be non-negative".into()));

@@ -453,13 +453,21 @@ impl<S: DaeSystem> Ida<S> {
 
     fn eval_res(&mut self, y: &[f64], yp: &[f64], r: &mut [f64]) -> Result<(), SolveError> {
         self.stats.residual_evals += 1;
-        let bad = self.sys.residual(self.tn, y, yp, r).is_err() || r.iter().any(|v| !v.is_finite());
-        if bad {
-            return Err(SolveError::Initialization(
-                "the residual cannot be evaluated at the initial values".into(),
-            ));
+        if let Err(e) = self.sys.residual(self.tn, y, yp, r) {
+            return Err(SolveError::Initialization(format!(
+                "the residual cannot be evaluated at the initial values: {}",
+                e.0
+            )));
         }
-        Ok(())
+        match r.iter().position(|v| !v.is_finite()) {
+            Some(i) => Err(SolveError::Initialization(format!(
+                "{} is {} at the initial values (a NaN or infinite input, a division by \
+                 zero, a logarithm or root of a negative number)",
+                self.sys.equation_name(i),
+                r[i]
+            ))),
+            None => Ok(()),
+        }
     }
 
     fn residual_message(&mut self, y: &[f64], yp: &[f64]) -> String {

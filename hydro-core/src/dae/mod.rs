@@ -66,6 +66,10 @@ pub trait DaeSystem {
     fn mode_contradicts(&self, _k: usize, _g: f64) -> bool {
         false
     }
+    /// A readable name of unknown `i`, for messages.
+    fn unknown_name(&self, i: usize) -> String {
+        format!("unknown {i}")
+    }
     /// A readable name of equation `i`, for error messages.
     fn equation_name(&self, i: usize) -> String {
         format!("equation {i}")

@@ -125,10 +125,19 @@ impl<S: DaeSystem> Ida<S> {
         for m in 0..MAXIT {
             self.stats.newton_iters += 1;
             self.stats.residual_evals += 1;
-            let failed = self.sys.residual(self.tn, &self.yy, &self.yp, r).is_err()
-                || r.iter().any(|v| !v.is_finite());
-            if failed {
-                return Err(self.conv_error());
+            let failed = match self.sys.residual(self.tn, &self.yy, &self.yp, r) {
+                Err(e) => Some(e.0),
+                Ok(()) => r
+                    .iter()
+                    .position(|v| !v.is_finite())
+                    .map(|i| format!("{} is {} at the iterate", self.sys.equation_name(i), r[i])),
+            };
+            if let Some(detail) = failed {
+                return Err(SolveError::Convergence {
+                    t: self.tn,
+                    h: self.h,
+                    detail: Some(detail),
+                });
             }
             self.lin
                 .solve(r)
@@ -153,7 +162,7 @@ impl<S: DaeSystem> Ida<S> {
             } else {
                 let rate = (delnrm / oldnrm).powf(1.0 / m as f64);
                 if rate > 0.9 || !rate.is_finite() {
-                    return Err(self.conv_error());
+                    return Err(self.slow_error(r));
                 }
                 self.ss = rate / (1.0 - rate);
             }
@@ -161,7 +170,29 @@ impl<S: DaeSystem> Ida<S> {
                 return Ok(());
             }
         }
-        Err(self.conv_error())
+        Err(self.slow_error(r))
+    }
+
+    /// A corrector that converges too slowly, naming the unknown that took
+    /// the largest last correction `r` (weighted).
+    fn slow_error(&self, r: &[f64]) -> SolveError {
+        let worst = r
+            .iter()
+            .zip(&self.ewt)
+            .map(|(d, w)| (d * w).abs())
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i);
+        SolveError::Convergence {
+            t: self.tn,
+            h: self.h,
+            detail: worst.map(|i| {
+                format!(
+                    "the corrector does not settle; its largest correction is in {}",
+                    self.sys.unknown_name(i)
+                )
+            }),
+        }
     }
 
     /// IDA's treatment of inequality constraints after a converged
@@ -203,13 +234,5 @@ impl<S: DaeSystem> Ida<S> {
             h: self.h,
             detail: Some("the corrected step breaks an inequality constraint".into()),
         })
-    }
-
-    fn conv_error(&self) -> SolveError {
-        SolveError::Convergence {
-            t: self.tn,
-            h: self.h,
-            detail: None,
-        }
     }
 }

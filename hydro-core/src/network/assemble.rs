@@ -844,6 +844,9 @@ impl DaeSystem for Network {
         Network::equation_name(self, i)
     }
 
+    fn unknown_name(&self, i: usize) -> String {
+        format!("`{}`", self.names()[i])
+    }
     fn mode_contradicts(&self, k: usize, g: f64) -> bool {
         self.ops
             .get(k)
