@@ -49,6 +49,9 @@ pub enum BuildError {
     /// circuit, or made by hand with a bad index).
     #[error("{0} is not a port of this circuit (a handle from another circuit?)")]
     ForeignPort(String),
+    /// Two nodes of different domains connected by index.
+    #[error("`{0}` is {1} and `{2}` is {3}: they cannot be connected")]
+    DomainMismatch(String, &'static str, String, &'static str),
     /// Equations and unknowns cannot be matched one to one.
     #[error("structurally singular system: no equation determines {}; {} equations are left over ({})", .unknowns.join(", "), .equations.len(), .equations.join(", "))]
     StructurallySingular {
@@ -126,6 +129,49 @@ impl Circuit {
         let id = BlockId(self.blocks.len());
         self.blocks.push((name.to_string(), Box::new(block)));
         C::ports(id)
+    }
+
+    /// Adds a block given as a trait object (a catalog entry's `make`, a
+    /// block read from a model file); its nodes are addressed by index
+    /// with [`Circuit::connect_nodes`], its signals with
+    /// [`Circuit::connect_signal`].
+    pub fn add_dyn(&mut self, name: &str, block: Box<dyn Block>) -> BlockId {
+        let id = BlockId(self.blocks.len());
+        self.blocks.push((name.to_string(), block));
+        id
+    }
+
+    /// Connects node `a_node` of block `a` to node `b_node` of block `b`
+    /// (indices into the blocks' `info().nodes`), checked now: both must
+    /// exist and be of one domain. What typed ports check at compile time.
+    pub fn connect_nodes(
+        &mut self,
+        a: BlockId,
+        a_node: usize,
+        b: BlockId,
+        b_node: usize,
+    ) -> Result<(), BuildError> {
+        let node = |id: BlockId, k: usize| {
+            self.blocks
+                .get(id.0)
+                .and_then(|(name, blk)| blk.info().nodes.get(k).map(|n| (name, n)))
+        };
+        let (Some((na, da)), Some((nb, db))) = (node(a, a_node), node(b, b_node)) else {
+            return Err(BuildError::ForeignPort(format!(
+                "node #{a_node} of block #{} or node #{b_node} of block #{}",
+                a.0, b.0
+            )));
+        };
+        if da.domain != db.domain {
+            return Err(BuildError::DomainMismatch(
+                format!("{na}.{}", da.name),
+                da.domain.name(),
+                format!("{nb}.{}", db.name),
+                db.domain.name(),
+            ));
+        }
+        self.links.push(((a, a_node), (b, b_node)));
+        Ok(())
     }
 
     /// Names a composite's conserving port (`cyl.A`), so results can address `cyl.A.p`.

@@ -48,6 +48,8 @@ pub struct SimOptions {
     /// Linear solver of the Newton iteration (dense up to
     /// [`DENSE_LIMIT`](crate::dae::linalg::DENSE_LIMIT) unknowns, sparse above, by default).
     pub linear_solver: Choice,
+    /// Most steps a run may take before it stops with an error.
+    pub max_steps: usize,
     /// How the local error test measures the unknowns:
     /// [`ErrorTest::EquationScaled`] by default (an algebraic unknown
     /// against the size of the equations that determine it);
@@ -67,6 +69,7 @@ impl Default for SimOptions {
             chatter_events: 100,
             chatter_window: 1e-9,
             linear_solver: Choice::Auto,
+            max_steps: 500_000,
             error_test: ErrorTest::EquationScaled,
         }
     }
@@ -119,6 +122,9 @@ impl SimOptions {
                     self.t1 - self.t0
                 ));
             }
+        }
+        if self.max_steps == 0 {
+            return Err("`max_steps` must be at least 1".into());
         }
         if self.chatter_events == 0 || !self.chatter_window.is_finite() || self.chatter_window < 0.0
         {
@@ -185,6 +191,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         function_scaling: net.settings().function_scaling,
         linear_solver: opts.linear_solver,
         error_test: opts.error_test,
+        max_steps: opts.max_steps,
         exact_ic_jacobian: true,
         ..Options::default()
     };
