@@ -5,6 +5,7 @@
 use std::io::Read;
 use std::process::{Command, Stdio};
 
+use hydro::core::component::{Input, Port, domain::Hydraulic};
 use hydro::core::network::BuildError;
 use hydro::prelude::*;
 
@@ -382,4 +383,76 @@ fn a_value_that_is_not_a_number_is_named() {
     );
     assert!(err.t > 0.4 && err.t <= 0.5, "{}", err.t);
     assert!(err.partial.stats.steps > 0, "{:?}", err.partial.stats);
+}
+
+#[test]
+fn the_variable_orifice_checks_the_tables_its_parameterization_uses() {
+    let orifice = |o: VariableOrifice| {
+        let mut c = Circuit::new();
+        let x = c.add("x", Source::new(Signal::Constant(1e-3)));
+        let v = c.add("orifice", o);
+        let tank = c.add("tank", HydraulicReference);
+        let fluid = c.add("fluid", HydraulicFluid::default());
+        c.connect_signal(x.Y, v.S);
+        c.connect(v.A, tank.A);
+        c.connect(v.B, tank.A);
+        c.connect(fluid.A, tank.A);
+        c.build()
+    };
+    let table = || VariableOrifice::default().parameterization("By area vs. opening table");
+    assert!(orifice(table()).is_ok());
+    // the manual: at least three values, areas positive
+    let two = table().openings(vec![0.0, 1e-3]).areas(vec![1e-12, 1e-5]);
+    let negative = table().areas(vec![1e-12, -4e-12, 1e-5, 1.02e-5]);
+    for (o, param) in [(two, "openings"), (negative, "areas")] {
+        match orifice(o) {
+            Err(BuildError::Parameters { block, errors }) => {
+                assert_eq!(block, "orifice");
+                assert_eq!(errors[0].param, param, "{errors:?}");
+            }
+            other => panic!("{param}: {:?}", other.err()),
+        }
+    }
+}
+
+/// Adds a valve to a circuit: its two ports and its command input.
+type AddValve = dyn Fn(&mut Circuit) -> (Port<Hydraulic>, Port<Hydraulic>, Input);
+
+#[test]
+fn valve_constraints_of_the_manual_are_refused_by_the_valves_name() {
+    let build = |add: &AddValve| {
+        let mut c = Circuit::new();
+        let (a, b, s) = add(&mut c);
+        let x = c.add("x", Source::new(Signal::Constant(1e-3)));
+        let tank = c.add("tank", HydraulicReference);
+        let fluid = c.add("fluid", HydraulicFluid::default());
+        c.connect_signal(x.Y, s);
+        c.connect(a, tank.A);
+        c.connect(b, tank.A);
+        c.connect(fluid.A, tank.A);
+        c.build()
+    };
+    let cases: [(&str, &str, &AddValve); 3] = [
+        ("valve", "area_max", &|c| {
+            let v = c.add("valve", TwoWayDirectionalValve::default().area_max(-5e-5));
+            (v.A, v.B, v.S)
+        }),
+        ("needle", "x0", &|c| {
+            let v = c.add("needle", NeedleValve::default().x0(-1e-4));
+            (v.A, v.B, v.S)
+        }),
+        ("poppet", "x0", &|c| {
+            let v = c.add("poppet", PoppetValve::default().x0(-1e-4));
+            (v.A, v.B, v.S)
+        }),
+    ];
+    for (name, param, add) in cases {
+        match build(add) {
+            Err(BuildError::Parameters { block, errors }) => {
+                assert_eq!(block, name);
+                assert_eq!(errors[0].param, param, "{errors:?}");
+            }
+            other => panic!("{name}: {:?}", other.err()),
+        }
+    }
 }

@@ -349,6 +349,10 @@ pub(crate) fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, 
                     let v = vec_arg(0)?;
                     quote!(::hydro_core::table::is_increasing(&self.#v))
                 }
+                "positive" => {
+                    let v = vec_arg(0)?;
+                    quote!(self.#v.iter().all(|x| *x > 0.0))
+                }
                 name @ ("abs" | "sqrt" | "sin" | "cos" | "tan" | "exp" | "log")
                     if args.len() == 1 =>
                 {

@@ -31,7 +31,7 @@
 //!             xs: [0.0, 1.0] "mm",               // vector
 //!             zs: [[1.0, 2.0], [3.0, 4.0]] "Pa", // matrix (rows)
 //!         }
-//!         checks { area > 0; increasing(xs); len(xs) == len(ys); }
+//!         checks { area > 0; increasing(xs); positive(ys); len(xs) == len(ys); }
 //!         fluid { rho, nu, beta, alpha }          // properties of the loop's fluid
 //!         variables { q: 0.0 "m^3/s", x: x0 "m" high }   // start (parameter expression), unit, priority
 //!         branches { q: A.q -> B.q; f: R.f -> *; }        // through variables; `*` = reference

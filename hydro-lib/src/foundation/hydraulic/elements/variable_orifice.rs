@@ -80,11 +80,17 @@ component! {
             cd > 0.0;
             re_cr > 0.0;
             area_leak > 0.0;
-            increasing(openings);
-            increasing(pressures);
-            len(openings) == len(areas);
-            rows(flows) == len(openings);
-            cols(flows) == len(pressures);
+            // the tables the parameterization uses: at least three points
+            // each, areas positive (the manual's constraints); the unused
+            // ones are not checked
+            len(openings) >= 3 || parameterization == "By maximum area and opening";
+            increasing(openings) || parameterization == "By maximum area and opening";
+            len(areas) == len(openings) || parameterization != "By area vs. opening table";
+            positive(areas) || parameterization != "By area vs. opening table";
+            len(pressures) >= 3 || parameterization != "By pressure-flow characteristic";
+            increasing(pressures) || parameterization != "By pressure-flow characteristic";
+            rows(flows) == len(openings) || parameterization != "By pressure-flow characteristic";
+            cols(flows) == len(pressures) || parameterization != "By pressure-flow characteristic";
         }
         variables {
             /// Flow rate from A to B.

@@ -61,6 +61,17 @@ macro_rules! spool_valve {
                     /// Leakage area.
                     area_leak: 1e-12 "m^2",
                 }
+                // the Variable Orifice's constraints, said here so that an
+                // error names the valve's parameter, not a hidden orifice
+                checks {
+                    area_max > 0.0;
+                    opening_max > 0.0;
+                    cd > 0.0;
+                    re_cr > 0.0;
+                    area_leak > 0.0;
+                    len(openings) >= 3 || parameterization == "By maximum area and opening";
+                    positive(areas) || parameterization != "By area vs. opening table";
+                }
                 components {
                     $($orifice: VariableOrifice {
                         parameterization: parameterization,

@@ -44,6 +44,7 @@ component! {
         checks {
             d_orifice > 0.0;
             cone_angle > 0.0 && cone_angle < PI;
+            x0 >= 0.0;
             cd > 0.0;
             re_cr > 0.0;
             area_leak > 0.0;
