@@ -317,6 +317,11 @@ impl<S: DaeSystem> Ida<S> {
         &self.sys
     }
 
+    /// The system, the integrator consumed.
+    pub fn into_system(self) -> S {
+        self.sys
+    }
+
     /// Mutable access to the system (e.g. to switch modes at an event, then [`Ida::reinit`]).
     pub fn system_mut(&mut self) -> &mut S {
         &mut self.sys

@@ -278,6 +278,20 @@ impl Network {
         self.balance_names.get(bal).cloned().unwrap_or_default()
     }
 
+    /// The row of block `name`'s first equation, if it has one.
+    pub fn block_row(&self, name: &str) -> Option<usize> {
+        self.row_owner
+            .iter()
+            .position(|&(bi, local)| local == 0 && self.blocks[bi].0 == name)
+    }
+
+    /// Whether block `name` is a signal [`Source`](crate::signal::Source).
+    pub fn is_source(&self, name: &str) -> bool {
+        self.blocks
+            .iter()
+            .any(|(n, b)| n == name && b.info().name == "Source")
+    }
+
     /// The unknown (or zero) behind each of block `bi`'s own variables.
     fn own_slots(&self, bi: usize) -> &[Slot] {
         let s = &self.slots[bi];

@@ -10,11 +10,13 @@ mod alias;
 mod assemble;
 mod circuit;
 mod index;
+mod linearize;
 mod simulate;
 
 pub use assemble::Network;
 pub use circuit::{Addable, BuildError, Circuit, Connectable};
 pub use index::IndexReduction;
+pub use linearize::{Complex, Linearization, Mode, OperatingPoint, StateSpace, linearize};
 pub use simulate::{SimError, SimOptions, simulate};
 
 /// Settings of the Solver Configuration block of a network.

@@ -1,0 +1,115 @@
+//! Linearisation at an operating point against closed forms: the
+//! hydraulic spring of a mass on a closed chamber, an RC charge, and the
+//! linear model's frequency response.
+
+use hydro::core::network::{Complex, OperatingPoint, linearize};
+use hydro::prelude::*;
+
+/// A mass `m` pushed by a converter of area `area` on a closed chamber of
+/// `vol` filled with pure liquid of modulus `e`, a damper `d` to the frame.
+fn mass_on_oil(m: f64, area: f64, vol: f64, e: f64, d: f64) -> Circuit {
+    let mut c = Circuit::new();
+    let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(vol));
+    let piston = c.add(
+        "piston",
+        TranslationalHydroMechanicalConverter::default().area(area),
+    );
+    let mass = c.add("mass", Mass::default().mass(m));
+    let damper = c.add("damper", TranslationalDamper::default().d(d));
+    let frame = c.add("frame", MechanicalTranslationalReference);
+    let fluid = c.add(
+        "fluid",
+        CustomHydraulicFluid::default()
+            .bulk_modulus(e)
+            .trapped_air(0.0),
+    );
+    c.connect(piston.A, chamber.A);
+    c.connect(fluid.A, chamber.A);
+    c.connect(piston.R, mass.M);
+    c.connect(piston.C, frame.R);
+    c.connect(damper.R, mass.M);
+    c.connect(damper.C, frame.R);
+    c
+}
+
+#[test]
+fn a_mass_on_a_closed_chamber_rings_at_its_hydraulic_spring() {
+    // ω² = E·A²/(V·m) = 1e4 for A = 1e-3 m², V = 1e-3 m³, m = 100 kg,
+    // E = 1e9 Pa; a damper d adds −d/(2m) to the real part
+    let (m, area, vol, e) = (100.0, 1e-3, 1e-3, 1e9);
+    for d in [0.0, 2000.0] {
+        let net = mass_on_oil(m, area, vol, e, d).build().unwrap();
+        let (mut net, point) = OperatingPoint::steady(net, 0.0).unwrap();
+        let lin = linearize(&mut net, &point, &[], &["mass.v"]).unwrap();
+        let modes = lin.modes().unwrap();
+        let w0 = (e * area * area / (vol * m)).sqrt();
+        assert!((w0 - 100.0).abs() < 1e-9);
+        let sigma = -d / (2.0 * m);
+        let wd = (w0 * w0 - sigma * sigma).sqrt();
+        let pair: Vec<_> = modes.iter().filter(|x| x.value.im.abs() > 1.0).collect();
+        assert_eq!(pair.len(), 2, "{modes:?}");
+        for x in pair {
+            assert!((x.value.re - sigma).abs() < 1e-6 * w0, "{:?}", x.value);
+            assert!((x.value.im.abs() - wd).abs() < 1e-6 * w0, "{:?}", x.value);
+            assert!((x.natural_frequency - w0).abs() < 1e-6 * w0);
+            assert!((x.damping - d / (2.0 * (e * area * area / vol * m).sqrt())).abs() < 1e-9);
+        }
+    }
+}
+
+#[test]
+fn an_rc_charge_has_one_eigenvalue_at_minus_one_over_tau_and_its_first_order_response() {
+    // a pure-liquid chamber (V/E) fed through a laminar resistance R from
+    // a pressure source: τ = R·V/E, G(jω) = 1/(1 + jωτ) from source to pressure
+    let (r, vol, e, p0) = (1e10, 1e-4, 1.5e9, 1e6);
+    let mut c = Circuit::new();
+    let level = c.add("level", Source::new(Signal::Constant(p0)));
+    let source = c.add("source", IdealHydraulicPressureSource::default());
+    let resistance = c.add("r", LinearHydraulicResistance::default().resistance(r));
+    let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(vol));
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add(
+        "fluid",
+        CustomHydraulicFluid::default()
+            .bulk_modulus(e)
+            .trapped_air(0.0),
+    );
+    c.connect_signal(level.Y, source.S);
+    c.connect(source.T, tank.A);
+    c.connect(source.P, resistance.A);
+    c.connect(resistance.B, chamber.A);
+    c.connect(fluid.A, chamber.A);
+    let (mut net, point) = OperatingPoint::steady(c.build().unwrap(), 0.0).unwrap();
+    let p = net.names().iter().position(|n| n == "chamber.p").unwrap();
+    assert!(
+        (point.y[p] - p0).abs() < 1e-3,
+        "steady pressure {}",
+        point.y[p]
+    );
+    let lin = linearize(&mut net, &point, &["level"], &["chamber.p"]).unwrap();
+    let tau = r * vol / e;
+    let modes = lin.modes().unwrap();
+    assert_eq!(modes.len(), 1, "{modes:?}");
+    assert!(
+        (modes[0].value.re * tau + 1.0).abs() < 1e-9,
+        "{:?}",
+        modes[0]
+    );
+    assert!(modes[0].value.im.abs() < 1e-9 / tau);
+    let omegas = [0.0, 1.0 / tau, 10.0 / tau];
+    let g = lin.frequency_response(0, 0, &omegas).unwrap();
+    for (w, g) in omegas.iter().zip(&g) {
+        let by_hand = Complex::new(1.0, 0.0) / Complex::new(1.0, w * tau);
+        assert!((g - by_hand).norm() < 1e-9, "ω {w}: {g} vs {by_hand}");
+    }
+    // the reduced form, in the one state: p' = (u − p)/τ
+    let ss = lin.reduced().unwrap();
+    assert_eq!(ss.states, vec![("chamber.p".to_string(), "Pa".to_string())]);
+    assert!((ss.a[(0, 0)] * tau + 1.0).abs() < 1e-9 && (ss.b[(0, 0)] * tau - 1.0).abs() < 1e-9);
+    assert!((ss.c[(0, 0)] - 1.0).abs() < 1e-12 && ss.d[(0, 0)].abs() < 1e-12);
+    // bad names are refused by name
+    let err = linearize(&mut net, &point, &["r"], &[]).unwrap_err();
+    assert!(err.contains("`r`"), "{err}");
+    let err = linearize(&mut net, &point, &[], &["nowhere.p"]).unwrap_err();
+    assert!(err.contains("`nowhere.p`"), "{err}");
+}
