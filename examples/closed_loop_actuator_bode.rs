@@ -1,0 +1,70 @@
+//! The Closed-Loop Electrohydraulic Actuator linearised where it settles:
+//! the demo run to 2 s (the rod held at 50 mm), the circuit linearised
+//! there from the reference to the rod position, its modes printed and its
+//! Bode plot written to `out/closed_loop_actuator_bode.{csv,png}` (the one
+//! in the README is `docs/closed_loop_actuator_bode.png`, a copy). Modes
+//! are frozen at the operating point (the valve's orifices, the pump's
+//! regulation), so the model is the small-signal one around it.
+
+use std::error::Error;
+use std::path::Path;
+
+use hydro::core::network::{OperatingPoint, linearize};
+use hydro::core::plot::{Panel, Series, plot};
+
+#[allow(dead_code)]
+#[path = "closed_loop_actuator.rs"]
+mod demo;
+
+fn main() -> Result<(), Box<dyn Error>> {
+    let run = demo::run(2.0)?;
+    let point = OperatingPoint::from_results(&run, 2.0)?;
+    let mut net = demo::circuit().build()?;
+    let lin = linearize(&mut net, &point, &["reference"], &["position.P"])?;
+    println!("modes at the settled position (rad/s, damping ratio):");
+    for m in lin.modes()? {
+        println!(
+            "  {:>12.4e} {:+12.4e}j   w_n {:>10.3e}   zeta {:>7.4}",
+            m.value.re, m.value.im, m.natural_frequency, m.damping
+        );
+    }
+    let freqs: Vec<f64> = (0..=200).map(|k| 10f64.powf(-1.0 + 4.0 * k as f64 / 200.0)).collect();
+    let omegas: Vec<f64> = freqs.iter().map(|f| 2.0 * std::f64::consts::PI * f).collect();
+    let g = lin.frequency_response(0, 0, &omegas)?;
+    let mag: Vec<f64> = g.iter().map(|z| 20.0 * z.norm().log10()).collect();
+    // the phase unwrapped: continuous through ±180°
+    let mut phase: Vec<f64> = Vec::with_capacity(g.len());
+    for z in &g {
+        let mut p = z.arg().to_degrees();
+        if let Some(last) = phase.last() {
+            p += 360.0 * ((last - p) / 360.0).round();
+        }
+        phase.push(p);
+    }
+    let logf: Vec<f64> = freqs.iter().map(|f| f.log10()).collect();
+    std::fs::create_dir_all("out")?;
+    let mut csv = String::from("frequency [Hz],magnitude [dB],phase [deg]\n");
+    for k in 0..freqs.len() {
+        csv += &format!("{},{},{}\n", freqs[k], mag[k], phase[k]);
+    }
+    std::fs::write("out/closed_loop_actuator_bode.csv", csv)?;
+    plot(
+        Path::new("out/closed_loop_actuator_bode.png"),
+        &[
+            Panel {
+                title: "Reference to rod position: magnitude",
+                x_label: "log10 frequency [Hz]",
+                y_label: "magnitude [dB]",
+                series: vec![Series::new("|G|", &logf, &mag)],
+            },
+            Panel {
+                title: "Reference to rod position: phase",
+                x_label: "log10 frequency [Hz]",
+                y_label: "phase [deg]",
+                series: vec![Series::new("arg G", &logf, &phase)],
+            },
+        ],
+    )?;
+    println!("wrote out/closed_loop_actuator_bode.csv and out/closed_loop_actuator_bode.png");
+    Ok(())
+}
