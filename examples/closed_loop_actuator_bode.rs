@@ -28,8 +28,13 @@ fn main() -> Result<(), Box<dyn Error>> {
             m.value.re, m.value.im, m.natural_frequency, m.damping
         );
     }
-    let freqs: Vec<f64> = (0..=200).map(|k| 10f64.powf(-1.0 + 4.0 * k as f64 / 200.0)).collect();
-    let omegas: Vec<f64> = freqs.iter().map(|f| 2.0 * std::f64::consts::PI * f).collect();
+    let freqs: Vec<f64> = (0..=200)
+        .map(|k| 10f64.powf(-1.0 + 4.0 * k as f64 / 200.0))
+        .collect();
+    let omegas: Vec<f64> = freqs
+        .iter()
+        .map(|f| 2.0 * std::f64::consts::PI * f)
+        .collect();
     let g = lin.frequency_response(0, 0, &omegas)?;
     let mag: Vec<f64> = g.iter().map(|z| 20.0 * z.norm().log10()).collect();
     // the phase unwrapped: continuous through ±180°

@@ -113,3 +113,85 @@ fn an_rc_charge_has_one_eigenvalue_at_minus_one_over_tau_and_its_first_order_res
     let err = linearize(&mut net, &point, &[], &["nowhere.p"]).unwrap_err();
     assert!(err.contains("`nowhere.p`"), "{err}");
 }
+
+#[test]
+fn a_segmented_pipeline_closed_at_one_end_rings_as_its_lumped_ladder() {
+    // N segments of a nearly inviscid pure liquid, the inlet held at a
+    // pressure, the outlet on a small closed chamber: the ladder of N + 1
+    // inertias L = ρ·(ℓ/(N+1))/A and N chambers C = (A·ℓ/N)/E (the
+    // block's own split), plus the end chamber, built here by hand
+    let (n, d, len, rho, e, v_end) = (5usize, 0.01, 5.0, 850.0, 1.5e9, 1e-6);
+    let mut c = Circuit::new();
+    let level = c.add("level", Source::new(Signal::Constant(1e5)));
+    let source = c.add("source", IdealHydraulicPressureSource::default());
+    let pipe = c.add(
+        "pipe",
+        SegmentedPipeline::default()
+            .segments(n as i64)
+            .diameter(d)
+            .length(len)
+            .length_eq(0.0),
+    );
+    let end = c.add("end", ConstantVolumeChamber::default().volume(v_end));
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add(
+        "fluid",
+        CustomHydraulicFluid::default()
+            .density(rho)
+            .viscosity(1e-12)
+            .bulk_modulus(e)
+            .trapped_air(0.0),
+    );
+    c.connect_signal(level.Y, source.S);
+    c.connect(source.T, tank.A);
+    c.connect(source.P, pipe.A);
+    c.connect(pipe.B, end.A);
+    c.connect(fluid.A, end.A);
+    let (mut net, point) = OperatingPoint::steady(c.build().unwrap(), 0.0).unwrap();
+    let lin = linearize(&mut net, &point, &[], &[]).unwrap();
+    let mut ours: Vec<f64> = lin
+        .modes()
+        .unwrap()
+        .iter()
+        .filter(|m| m.value.im > 0.0)
+        .map(|m| m.value.im)
+        .collect();
+    ours.sort_by(f64::total_cmp);
+    // the ladder, lossless: L·q' = Kᵀ·p, C·p' = −K·q with K the node-branch
+    // incidence (nodes 1..N and the end, branches q₀..q_N; the inlet
+    // held), so ω² are the eigenvalues of the symmetric
+    // C^(−1/2)·K·L⁻¹·Kᵀ·C^(−1/2)
+    let area = std::f64::consts::PI * d * d / 4.0;
+    let l = rho * (len / (n as f64 + 1.0)) / area;
+    let caps: Vec<f64> = (0..=n)
+        .map(|k| {
+            if k < n {
+                area * len / n as f64 / e
+            } else {
+                v_end / e
+            }
+        })
+        .collect();
+    let mut k = nalgebra::DMatrix::<f64>::zeros(n + 1, n + 1);
+    for b in 0..=n {
+        // branch b runs from node b (the inlet for b = 0) into node b + 1
+        k[(b, b)] += 1.0;
+        if b > 0 {
+            k[(b - 1, b)] -= 1.0;
+        }
+    }
+    let s = nalgebra::DMatrix::from_fn(n + 1, n + 1, |i, j| {
+        (0..=n).map(|b| k[(i, b)] * k[(j, b)] / l).sum::<f64>() / (caps[i] * caps[j]).sqrt()
+    });
+    let mut ladder: Vec<f64> = s
+        .symmetric_eigen()
+        .eigenvalues
+        .iter()
+        .map(|w2| w2.sqrt())
+        .collect();
+    ladder.sort_by(f64::total_cmp);
+    assert_eq!(ours.len(), ladder.len(), "{ours:?} vs {ladder:?}");
+    for (w, by_hand) in ours.iter().zip(&ladder) {
+        assert!((w / by_hand - 1.0).abs() < 1e-6, "{w} vs {by_hand} rad/s");
+    }
+}

@@ -123,6 +123,52 @@ pub struct Mode {
     pub damping: f64,
 }
 
+/// `a` balanced by a diagonal similarity D⁻¹·a·D (Osborne's iteration,
+/// scales powers of two, as LAPACK's `gebal`): the states of a circuit
+/// span units whose coefficients differ by twenty orders of magnitude (a
+/// pipe's 1/L of 4e-8 beside a small chamber's E/V of 1e15), and the QR
+/// iteration without balancing turned an LC ladder's imaginary pairs into
+/// real ones.
+fn balanced(mut a: DMatrix<f64>) -> DMatrix<f64> {
+    let n = a.nrows();
+    for _ in 0..100 {
+        let mut converged = true;
+        for i in 0..n {
+            let (mut c, mut r) = (0.0, 0.0);
+            for j in (0..n).filter(|&j| j != i) {
+                c += a[(j, i)].abs();
+                r += a[(i, j)].abs();
+            }
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let (s, mut f) = (c + r, 1.0);
+            let (mut c2, mut r2) = (c, r);
+            while c2 < r2 / 2.0 {
+                f *= 2.0;
+                c2 *= 2.0;
+                r2 /= 2.0;
+            }
+            while c2 >= r2 * 2.0 {
+                f /= 2.0;
+                c2 /= 2.0;
+                r2 *= 2.0;
+            }
+            if c2 + r2 < 0.95 * s {
+                converged = false;
+                for j in 0..n {
+                    a[(i, j)] /= f;
+                    a[(j, i)] *= f;
+                }
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    a
+}
+
 /// Linearises `net` at `point`, inputs by Source block name, outputs by
 /// unknown name (`block.var`, or an alias such as `chamber.A.p`).
 pub fn linearize(
@@ -298,18 +344,18 @@ impl Linearization {
     /// frequencies and damping ratios.
     pub fn modes(&self) -> Result<Vec<Mode>, String> {
         let ss = self.reduced()?;
-        let mut modes: Vec<Mode> =
-            ss.a.complex_eigenvalues()
-                .iter()
-                .map(|&value| {
-                    let w = value.norm();
-                    Mode {
-                        value,
-                        natural_frequency: w,
-                        damping: if w > 0.0 { -value.re / w } else { 1.0 },
-                    }
-                })
-                .collect();
+        let mut modes: Vec<Mode> = balanced(ss.a)
+            .complex_eigenvalues()
+            .iter()
+            .map(|&value| {
+                let w = value.norm();
+                Mode {
+                    value,
+                    natural_frequency: w,
+                    damping: if w > 0.0 { -value.re / w } else { 1.0 },
+                }
+            })
+            .collect();
         modes.sort_by(|x, y| x.natural_frequency.total_cmp(&y.natural_frequency));
         Ok(modes)
     }
