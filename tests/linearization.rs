@@ -195,3 +195,70 @@ fn a_segmented_pipeline_closed_at_one_end_rings_as_its_lumped_ladder() {
         assert!((w / by_hand - 1.0).abs() < 1e-6, "{w} vs {by_hand} rad/s");
     }
 }
+
+/// A chamber with entrained air (its modulus rises with pressure) charged
+/// through a resistance from `p0`, stepping by `step` at 1 ms.
+fn gas_charge(p0: f64, step: f64) -> Circuit {
+    let mut c = Circuit::new();
+    let level = c.add(
+        "level",
+        Source::new(Signal::Step {
+            time: 1e-3,
+            before: p0,
+            after: p0 + step,
+        }),
+    );
+    let source = c.add("source", IdealHydraulicPressureSource::default());
+    let resistance = c.add("r", LinearHydraulicResistance::default().resistance(1e10));
+    let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(1e-4));
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", CustomHydraulicFluid::default().trapped_air(0.05));
+    let config = c.add("config", SolverConfiguration::default().steady_state(true));
+    c.connect_signal(level.Y, source.S);
+    c.connect(source.T, tank.A);
+    c.connect(source.P, resistance.A);
+    c.connect(resistance.B, chamber.A);
+    c.connect(fluid.A, chamber.A);
+    c.connect(config.A, chamber.A);
+    c
+}
+
+#[test]
+fn the_linear_step_response_agrees_with_the_nonlinear_run_to_the_step_squared() {
+    // the gas makes the chamber's capacity depend on its pressure: the
+    // linear model around 0.2 MPa is exact only to first order in the step
+    let p0 = 2e5;
+    let (mut net, point) =
+        OperatingPoint::steady(gas_charge(p0, 0.0).build().unwrap(), 0.0).unwrap();
+    let lin = linearize(&mut net, &point, &["level"], &["chamber.p"]).unwrap();
+    let ss = lin.reduced().unwrap();
+    let times: Vec<f64> = (1..=40).map(|k| k as f64 * 2.5e-3).collect();
+    let unit = ss.step_response(0, 0, &times).unwrap();
+    let worst = |step: f64| {
+        let opts = SimOptions {
+            t1: 0.101,
+            output_step: Some(1e-4),
+            rtol: 1e-9,
+            atol: 1e-9,
+            ..SimOptions::default()
+        };
+        let r = simulate(gas_charge(p0, step).build().unwrap(), &opts).unwrap();
+        let p = r.get("chamber.p").unwrap();
+        times
+            .iter()
+            .zip(&unit)
+            .map(|(t, u)| {
+                let k = r
+                    .time
+                    .iter()
+                    .position(|s| (s - (t + 1e-3)).abs() < 1e-9)
+                    .unwrap();
+                (p[k] - p0 - step * u).abs()
+            })
+            .fold(0.0, f64::max)
+    };
+    let (e1, e2) = (worst(2e3), worst(4e3));
+    // the difference is second order: doubling the step quadruples it
+    assert!(e1 < 1e-2 * 2e3, "{e1}");
+    assert!((e2 / e1 - 4.0).abs() < 0.5, "{e1} {e2}: ratio {}", e2 / e1);
+}

@@ -262,6 +262,42 @@ pub struct StateSpace {
     pub states: Vec<(String, String)>,
 }
 
+impl StateSpace {
+    /// The response of output `output` to a unit step of input `input` at
+    /// t = 0, from rest, at `times` \[s\]: z(t) = C·x(t) + D with
+    /// x(t) = ∫₀ᵗ e^(A·s) ds·B, the integral as the upper right block of
+    /// the exponential of [[A, B], [0, 0]]·t (Van Loan), so that a
+    /// singular A (a free position) needs no special case.
+    pub fn step_response(
+        &self,
+        input: usize,
+        output: usize,
+        times: &[f64],
+    ) -> Result<Vec<f64>, String> {
+        let n = self.a.nrows();
+        if input >= self.b.ncols() || output >= self.c.nrows() {
+            return Err(format!(
+                "input {input} or output {output} out of {} inputs and {} outputs",
+                self.b.ncols(),
+                self.c.nrows()
+            ));
+        }
+        let mut big = DMatrix::zeros(n + 1, n + 1);
+        big.view_mut((0, 0), (n, n)).copy_from(&self.a);
+        for i in 0..n {
+            big[(i, n)] = self.b[(i, input)];
+        }
+        Ok(times
+            .iter()
+            .map(|t| {
+                let e = (&big * *t).exp();
+                (0..n).map(|i| self.c[(output, i)] * e[(i, n)]).sum::<f64>()
+                    + self.d[(output, input)]
+            })
+            .collect())
+    }
+}
+
 impl Linearization {
     /// The reduced form. With the equations that hold a derivative (the
     /// first rows) and those that do not, the states (the first columns)
