@@ -2,6 +2,8 @@
 //! hydraulic spring of a mass on a closed chamber, an RC charge, and the
 //! linear model's frequency response.
 
+mod common;
+
 use hydro::core::network::{Complex, OperatingPoint, linearize};
 use hydro::prelude::*;
 
@@ -62,23 +64,10 @@ fn an_rc_charge_has_one_eigenvalue_at_minus_one_over_tau_and_its_first_order_res
     // a pure-liquid chamber (V/E) fed through a laminar resistance R from
     // a pressure source: τ = R·V/E, G(jω) = 1/(1 + jωτ) from source to pressure
     let (r, vol, e, p0) = (1e10, 1e-4, 1.5e9, 1e6);
-    let mut c = Circuit::new();
-    let level = c.add("level", Source::new(Signal::Constant(p0)));
-    let source = c.add("source", IdealHydraulicPressureSource::default());
-    let resistance = c.add("r", LinearHydraulicResistance::default().resistance(r));
-    let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(vol));
-    let tank = c.add("tank", HydraulicReference);
-    let fluid = c.add(
-        "fluid",
-        CustomHydraulicFluid::default()
-            .bulk_modulus(e)
-            .trapped_air(0.0),
-    );
-    c.connect_signal(level.Y, source.S);
-    c.connect(source.T, tank.A);
-    c.connect(source.P, resistance.A);
-    c.connect(resistance.B, chamber.A);
-    c.connect(fluid.A, chamber.A);
+    let liquid = CustomHydraulicFluid::default()
+        .bulk_modulus(e)
+        .trapped_air(0.0);
+    let (c, _) = common::rc_charge(Signal::Constant(p0), r, vol, liquid);
     let (mut net, point) = OperatingPoint::steady(c.build().unwrap(), 0.0).unwrap();
     let p = net.names().iter().position(|n| n == "chamber.p").unwrap();
     assert!(
@@ -199,27 +188,15 @@ fn a_segmented_pipeline_closed_at_one_end_rings_as_its_lumped_ladder() {
 /// A chamber with entrained air (its modulus rises with pressure) charged
 /// through a resistance from `p0`, stepping by `step` at 1 ms.
 fn gas_charge(p0: f64, step: f64) -> Circuit {
-    let mut c = Circuit::new();
-    let level = c.add(
-        "level",
-        Source::new(Signal::Step {
-            time: 1e-3,
-            before: p0,
-            after: p0 + step,
-        }),
-    );
-    let source = c.add("source", IdealHydraulicPressureSource::default());
-    let resistance = c.add("r", LinearHydraulicResistance::default().resistance(1e10));
-    let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(1e-4));
-    let tank = c.add("tank", HydraulicReference);
-    let fluid = c.add("fluid", CustomHydraulicFluid::default().trapped_air(0.05));
+    let level = Signal::Step {
+        time: 1e-3,
+        before: p0,
+        after: p0 + step,
+    };
+    let gas = CustomHydraulicFluid::default().trapped_air(0.05);
+    let (mut c, chamber) = common::rc_charge(level, 1e10, 1e-4, gas);
     let config = c.add("config", SolverConfiguration::default().steady_state(true));
-    c.connect_signal(level.Y, source.S);
-    c.connect(source.T, tank.A);
-    c.connect(source.P, resistance.A);
-    c.connect(resistance.B, chamber.A);
-    c.connect(fluid.A, chamber.A);
-    c.connect(config.A, chamber.A);
+    c.connect(config.A, chamber);
     c
 }
 

@@ -2,6 +2,8 @@
 //! algebraic unknown is honoured by solving for a low-priority state
 //! instead; one that the circuit's constraints override is reported.
 
+mod common;
+
 use hydro::component;
 use hydro::core::dae::{Ida, InitMode, Options};
 use hydro::prelude::*;
@@ -101,23 +103,10 @@ fn the_consistent_start_costs_the_same_on_a_second_and_on_a_century() {
     // from 1 MPa through 1e10 Pa·s/m³: q = 1e6/1e10 and dp/dt = E/V·q
     let (p_s, r, vol, e) = (1e6, 1e10, 1e-4, 1.5e9);
     for span in [1.0, 3.2e9] {
-        let mut c = Circuit::new();
-        let level = c.add("level", Source::new(Signal::Constant(p_s)));
-        let source = c.add("source", IdealHydraulicPressureSource::default());
-        let resistance = c.add("r", LinearHydraulicResistance::default().resistance(r));
-        let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(vol));
-        let tank = c.add("tank", HydraulicReference);
-        let fluid = c.add(
-            "fluid",
-            CustomHydraulicFluid::default()
-                .bulk_modulus(e)
-                .trapped_air(0.0),
-        );
-        c.connect_signal(level.Y, source.S);
-        c.connect(source.T, tank.A);
-        c.connect(source.P, resistance.A);
-        c.connect(resistance.B, chamber.A);
-        c.connect(fluid.A, chamber.A);
+        let liquid = CustomHydraulicFluid::default()
+            .bulk_modulus(e)
+            .trapped_air(0.0);
+        let (c, _) = common::rc_charge(Signal::Constant(p_s), r, vol, liquid);
         let net = c.build().unwrap();
         let p = net.names().iter().position(|n| n == "chamber.p").unwrap();
         let y0 = net.start();

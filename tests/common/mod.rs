@@ -39,3 +39,32 @@ pub fn actuator_profile(u: f64) -> f64 {
         1.0
     }
 }
+
+/// A chamber of `vol` charged through a laminar resistance `r` from an
+/// ideal pressure source following `level`, in `fluid`: the RC circuit of
+/// several tests (τ = r·vol/E for a gas-free liquid). Returns the circuit
+/// and the chamber's port, for more blocks to join it.
+#[allow(dead_code)]
+pub fn rc_charge(
+    level: Signal,
+    r: f64,
+    vol: f64,
+    fluid: CustomHydraulicFluid,
+) -> (
+    Circuit,
+    hydro::core::component::Port<hydro::core::component::domain::Hydraulic>,
+) {
+    let mut c = Circuit::new();
+    let level = c.add("level", Source::new(level));
+    let source = c.add("source", IdealHydraulicPressureSource::default());
+    let resistance = c.add("r", LinearHydraulicResistance::default().resistance(r));
+    let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(vol));
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", fluid);
+    c.connect_signal(level.Y, source.S);
+    c.connect(source.T, tank.A);
+    c.connect(source.P, resistance.A);
+    c.connect(resistance.B, chamber.A);
+    c.connect(fluid.A, chamber.A);
+    (c, chamber.A)
+}
