@@ -23,9 +23,18 @@ fn main() -> Result<(), Box<dyn Error>> {
     let lin = linearize(&mut net, &point, &["reference"], &["position.P"])?;
     println!("modes at the settled position (rad/s, damping ratio):");
     for m in lin.modes()? {
+        let states: Vec<String> = m
+            .dominant
+            .iter()
+            .map(|(s, p)| format!("{s} {p:.2}"))
+            .collect();
         println!(
-            "  {:>12.4e} {:+12.4e}j   w_n {:>10.3e}   zeta {:>7.4}",
-            m.value.re, m.value.im, m.natural_frequency, m.damping
+            "  {:>12.4e} {:+12.4e}j   w_n {:>10.3e}   zeta {:>7.4}   {}",
+            m.value.re,
+            m.value.im,
+            m.natural_frequency,
+            m.damping,
+            states.join(", ")
         );
     }
     let freqs: Vec<f64> = (0..=200)

@@ -51,6 +51,14 @@ fn a_mass_on_a_closed_chamber_rings_at_its_hydraulic_spring() {
         let pair: Vec<_> = modes.iter().filter(|x| x.value.im.abs() > 1.0).collect();
         assert_eq!(pair.len(), 2, "{modes:?}");
         for x in pair {
+            // the oil column's spring and the mass share the mode evenly
+            let names: Vec<&str> = x.dominant.iter().map(|(n, _)| n.as_str()).collect();
+            assert!(
+                names.len() == 2 && names.contains(&"mass.v") && names.contains(&"chamber.p"),
+                "{:?}",
+                x.dominant
+            );
+            assert!(x.dominant.iter().all(|(_, p)| (p - 0.5).abs() < 1e-6));
             assert!((x.value.re - sigma).abs() < 1e-6 * w0, "{:?}", x.value);
             assert!((x.value.im.abs() - wd).abs() < 1e-6 * w0, "{:?}", x.value);
             assert!((x.natural_frequency - w0).abs() < 1e-6 * w0);

@@ -121,6 +121,11 @@ pub struct Mode {
     pub natural_frequency: f64,
     /// Damping ratio −Re λ / |λ|.
     pub damping: f64,
+    /// The states that take part in the mode, most first, with their
+    /// participation factors |vᵢ·wᵢ| (v, w its right and left
+    /// eigenvectors, normalised to sum 1; independent of the states'
+    /// units): those of at least 0.05.
+    pub dominant: Vec<(String, f64)>,
 }
 
 /// `a` balanced by a diagonal similarity D⁻¹·a·D (Osborne's iteration,
@@ -167,6 +172,45 @@ fn balanced(mut a: DMatrix<f64>) -> DMatrix<f64> {
         }
     }
     a
+}
+
+/// Participation factors of the states in eigenvalue `lambda` of `a`:
+/// |vᵢ·wᵢ| normalised to sum 1, the right and left eigenvectors v, w by
+/// inverse iteration at a shift a little off `lambda`. A similarity by a
+/// diagonal (the balancing) leaves them unchanged.
+fn participation(a: &DMatrix<f64>, lambda: Complex<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let nudge = 1e-9 * lambda.norm().max(1.0);
+    let shift = lambda + Complex::new(nudge, nudge);
+    let m = DMatrix::from_fn(n, n, |i, j| {
+        Complex::new(a[(i, j)], 0.0)
+            - if i == j {
+                shift
+            } else {
+                Complex::new(0.0, 0.0)
+            }
+    });
+    let iterate = |m: DMatrix<Complex<f64>>| {
+        let lu = m.lu();
+        let mut v = DVector::from_element(n, Complex::new(1.0, 0.0));
+        for _ in 0..3 {
+            match lu.solve(&v) {
+                Some(x) if x.norm() > 0.0 && x.norm().is_finite() => {
+                    v = &x / Complex::new(x.norm(), 0.0)
+                }
+                _ => break,
+            }
+        }
+        v
+    };
+    let (v, w) = (iterate(m.clone()), iterate(m.transpose()));
+    let p: Vec<f64> = (0..n).map(|i| (v[i] * w[i]).norm()).collect();
+    let total: f64 = p.iter().sum();
+    if total > 0.0 && total.is_finite() {
+        p.iter().map(|x| x / total).collect()
+    } else {
+        vec![0.0; n]
+    }
 }
 
 /// Linearises `net` at `point`, inputs by Source block name, outputs by
@@ -380,15 +424,25 @@ impl Linearization {
     /// frequencies and damping ratios.
     pub fn modes(&self) -> Result<Vec<Mode>, String> {
         let ss = self.reduced()?;
-        let mut modes: Vec<Mode> = balanced(ss.a)
+        let ab = balanced(ss.a);
+        let mut modes: Vec<Mode> = ab
             .complex_eigenvalues()
             .iter()
             .map(|&value| {
                 let w = value.norm();
+                let parts = participation(&ab, value);
+                let mut dominant: Vec<(String, f64)> = parts
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, p)| **p >= 0.05)
+                    .map(|(i, p)| (ss.states[i].0.clone(), *p))
+                    .collect();
+                dominant.sort_by(|x, y| y.1.total_cmp(&x.1));
                 Mode {
                     value,
                     natural_frequency: w,
                     damping: if w > 0.0 { -value.re / w } else { 1.0 },
+                    dominant,
                 }
             })
             .collect();
