@@ -10,7 +10,6 @@ use std::error::Error;
 use std::path::Path;
 
 use hydro::core::network::{OperatingPoint, linearize};
-use hydro::core::plot::{Panel, Series, plot};
 
 #[allow(dead_code)]
 #[path = "closed_loop_actuator.rs"]
@@ -40,45 +39,10 @@ fn main() -> Result<(), Box<dyn Error>> {
     let freqs: Vec<f64> = (0..=200)
         .map(|k| 10f64.powf(-1.0 + 4.0 * k as f64 / 200.0))
         .collect();
-    let omegas: Vec<f64> = freqs
-        .iter()
-        .map(|f| 2.0 * std::f64::consts::PI * f)
-        .collect();
-    let g = lin.frequency_response(0, 0, &omegas)?;
-    let mag: Vec<f64> = g.iter().map(|z| 20.0 * z.norm().log10()).collect();
-    // the phase unwrapped: continuous through ±180°
-    let mut phase: Vec<f64> = Vec::with_capacity(g.len());
-    for z in &g {
-        let mut p = z.arg().to_degrees();
-        if let Some(last) = phase.last() {
-            p += 360.0 * ((last - p) / 360.0).round();
-        }
-        phase.push(p);
-    }
-    let logf: Vec<f64> = freqs.iter().map(|f| f.log10()).collect();
+    let bode = lin.bode(0, 0, &freqs)?;
     std::fs::create_dir_all("out")?;
-    let mut csv = String::from("frequency [Hz],magnitude [dB],phase [deg]\n");
-    for k in 0..freqs.len() {
-        csv += &format!("{},{},{}\n", freqs[k], mag[k], phase[k]);
-    }
-    std::fs::write("out/closed_loop_actuator_bode.csv", csv)?;
-    plot(
-        Path::new("out/closed_loop_actuator_bode.png"),
-        &[
-            Panel {
-                title: "Reference to rod position: magnitude",
-                x_label: "log10 frequency [Hz]",
-                y_label: "magnitude [dB]",
-                series: vec![Series::new("|G|", &logf, &mag)],
-            },
-            Panel {
-                title: "Reference to rod position: phase",
-                x_label: "log10 frequency [Hz]",
-                y_label: "phase [deg]",
-                series: vec![Series::new("arg G", &logf, &phase)],
-            },
-        ],
-    )?;
+    std::fs::write("out/closed_loop_actuator_bode.csv", bode.to_csv())?;
+    bode.plot(Path::new("out/closed_loop_actuator_bode.png"))?;
     println!("wrote out/closed_loop_actuator_bode.csv and out/closed_loop_actuator_bode.png");
     Ok(())
 }

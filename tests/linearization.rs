@@ -99,6 +99,13 @@ fn an_rc_charge_has_one_eigenvalue_at_minus_one_over_tau_and_its_first_order_res
         let by_hand = Complex::new(1.0, 0.0) / Complex::new(1.0, w * tau);
         assert!((g - by_hand).norm() < 1e-9, "ω {w}: {g} vs {by_hand}");
     }
+    // the Bode table: −3 dB and −45° at the corner 1/(2πτ) Hz
+    let corner = 1.0 / (2.0 * std::f64::consts::PI * tau);
+    let bode = lin.bode(0, 0, &[corner / 100.0, corner]).unwrap();
+    assert!(bode.magnitude_db[0].abs() < 1e-3 && (bode.phase_deg[0] + 0.573).abs() < 1e-2);
+    assert!((bode.magnitude_db[1] + 10.0 * 2f64.log10()).abs() < 1e-9);
+    assert!((bode.phase_deg[1] + 45.0).abs() < 1e-9, "{:?}", bode.phase_deg);
+    assert!(bode.to_csv().starts_with("frequency [Hz],magnitude [dB],phase [deg]\n"));
     // the reduced form, in the one state: p' = (u − p)/τ
     let ss = lin.reduced().unwrap();
     assert_eq!(ss.states, vec![("chamber.p".to_string(), "Pa".to_string())]);

@@ -21,6 +21,7 @@ use nalgebra::{DMatrix, DVector};
 pub use nalgebra::Complex;
 
 use crate::dae::{DaeSystem, Ida, InitMode, Options};
+use crate::plot::{Panel, Series, plot};
 use crate::results::Results;
 
 use super::Network;
@@ -110,6 +111,60 @@ pub struct Linearization {
     pub inputs: Vec<String>,
     /// The outputs' names.
     pub outputs: Vec<String>,
+}
+
+/// A frequency response tabulated for a Bode plot.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bode {
+    /// Frequencies \[Hz\].
+    pub frequency: Vec<f64>,
+    /// Magnitudes \[dB\].
+    pub magnitude_db: Vec<f64>,
+    /// Phases \[deg\], unwrapped (continuous through ±180°).
+    pub phase_deg: Vec<f64>,
+    /// What it is from and to, for titles.
+    pub label: String,
+}
+
+impl Bode {
+    /// CSV: frequency \[Hz\], magnitude \[dB\], phase \[deg\].
+    pub fn to_csv(&self) -> String {
+        let mut csv = String::from("frequency [Hz],magnitude [dB],phase [deg]\n");
+        for k in 0..self.frequency.len() {
+            csv += &format!(
+                "{},{},{}\n",
+                self.frequency[k], self.magnitude_db[k], self.phase_deg[k]
+            );
+        }
+        csv
+    }
+
+    /// The two panels, magnitude over phase, against log10 of the
+    /// frequency, to `path` (`.svg` gives SVG, anything else PNG).
+    pub fn plot(&self, path: &std::path::Path) -> Result<(), String> {
+        let logf: Vec<f64> = self.frequency.iter().map(|f| f.log10()).collect();
+        let (mag_title, phase_title) = (
+            format!("{}: magnitude", self.label),
+            format!("{}: phase", self.label),
+        );
+        plot(
+            path,
+            &[
+                Panel {
+                    title: &mag_title,
+                    x_label: "log10 frequency [Hz]",
+                    y_label: "magnitude [dB]",
+                    series: vec![Series::new("|G|", &logf, &self.magnitude_db)],
+                },
+                Panel {
+                    title: &phase_title,
+                    x_label: "log10 frequency [Hz]",
+                    y_label: "phase [deg]",
+                    series: vec![Series::new("arg G", &logf, &self.phase_deg)],
+                },
+            ],
+        )
+    }
 }
 
 /// One eigenvalue of a linearised circuit.
@@ -448,6 +503,27 @@ impl Linearization {
             .collect();
         modes.sort_by(|x, y| x.natural_frequency.total_cmp(&y.natural_frequency));
         Ok(modes)
+    }
+
+    /// The Bode diagram from input `input` to output `output` at the
+    /// frequencies `hz` \[Hz\].
+    pub fn bode(&self, input: usize, output: usize, hz: &[f64]) -> Result<Bode, String> {
+        let omegas: Vec<f64> = hz.iter().map(|f| 2.0 * std::f64::consts::PI * f).collect();
+        let g = self.frequency_response(input, output, &omegas)?;
+        let mut phase_deg: Vec<f64> = Vec::with_capacity(g.len());
+        for z in &g {
+            let mut p = z.arg().to_degrees();
+            if let Some(last) = phase_deg.last() {
+                p += 360.0 * ((last - p) / 360.0).round();
+            }
+            phase_deg.push(p);
+        }
+        Ok(Bode {
+            frequency: hz.to_vec(),
+            magnitude_db: g.iter().map(|z| 20.0 * z.norm().log10()).collect(),
+            phase_deg,
+            label: format!("{} to {}", self.inputs[input], self.outputs[output]),
+        })
     }
 
     /// The frequency response from input `input` to output `output` at the

@@ -16,7 +16,7 @@ mod simulate;
 pub use assemble::Network;
 pub use circuit::{Addable, BuildError, Circuit, Connectable};
 pub use index::IndexReduction;
-pub use linearize::{Complex, Linearization, Mode, OperatingPoint, StateSpace, linearize};
+pub use linearize::{Bode, Complex, Linearization, Mode, OperatingPoint, StateSpace, linearize};
 pub use simulate::{SimError, SimOptions, simulate};
 
 /// Settings of the Solver Configuration block of a network.
