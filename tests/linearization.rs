@@ -104,8 +104,15 @@ fn an_rc_charge_has_one_eigenvalue_at_minus_one_over_tau_and_its_first_order_res
     let bode = lin.bode(0, 0, &[corner / 100.0, corner]).unwrap();
     assert!(bode.magnitude_db[0].abs() < 1e-3 && (bode.phase_deg[0] + 0.573).abs() < 1e-2);
     assert!((bode.magnitude_db[1] + 10.0 * 2f64.log10()).abs() < 1e-9);
-    assert!((bode.phase_deg[1] + 45.0).abs() < 1e-9, "{:?}", bode.phase_deg);
-    assert!(bode.to_csv().starts_with("frequency [Hz],magnitude [dB],phase [deg]\n"));
+    assert!(
+        (bode.phase_deg[1] + 45.0).abs() < 1e-9,
+        "{:?}",
+        bode.phase_deg
+    );
+    assert!(
+        bode.to_csv()
+            .starts_with("frequency [Hz],magnitude [dB],phase [deg]\n")
+    );
     // the reduced form, in the one state: p' = (u − p)/τ
     let ss = lin.reduced().unwrap();
     assert_eq!(ss.states, vec![("chamber.p".to_string(), "Pa".to_string())]);
