@@ -240,6 +240,25 @@ fn the_command_ends_quietly_on_a_closed_pipe_and_helps_on_stdout() {
         .output()
         .unwrap();
     assert_eq!(wrong.status.code(), Some(2));
+    // one block by name, any case; a misspelt one gets the nearest names
+    let one = Command::new(env!("CARGO_BIN_EXE_hydro"))
+        .args(["block", "fixed", "orifice"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&one.stdout);
+    assert!(one.status.success());
+    assert!(
+        text.contains("Orifice inlet.")
+            && text.contains("0.0001 m^2")
+            && text.contains("r0 = q - "),
+        "{text}"
+    );
+    let misspelt = Command::new(env!("CARGO_BIN_EXE_hydro"))
+        .args(["block", "Fixd Orifise"])
+        .output()
+        .unwrap();
+    assert_eq!(misspelt.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&misspelt.stderr).contains("did you mean Fixed Orifice"));
 }
 
 hydro::component! {

@@ -1,4 +1,6 @@
-//! The `hydro` command: `hydro blocks [--json]` lists the block library.
+//! The `hydro` command: `hydro blocks [--json]` lists the block library,
+//! `hydro block NAME` shows one block (ports, parameters with their
+//! defaults and units, options, equations).
 //! Help goes to stdout (exit 0), a usage error to stderr (exit 2); a
 //! closed pipe (`hydro blocks | head`) ends the listing quietly.
 
@@ -7,15 +9,24 @@ use std::io::Write;
 use hydro::core::component::ParamDefault;
 use hydro::lib::catalog::catalog;
 
-const USAGE: &str = "usage: hydro blocks [--json]\n\n\
+const USAGE: &str = "usage: hydro blocks [--json] | hydro block NAME\n\n\
     blocks         the block library: name and library path of every block\n\
-    blocks --json  the same with ports and parameters, as JSON\n";
+    blocks --json  the same with ports and parameters, as JSON\n\
+    block NAME     one block by its manual name (any case): its ports,\n\
+    \x20              parameters with defaults (SI), options and equations\n";
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let code = match args.first().map(String::as_str) {
         Some("-h" | "--help" | "help") => emit(USAGE),
         Some("blocks") if args[1..].iter().all(|a| a == "--json") => emit(&blocks(args.len() > 1)),
+        Some("block") if args.len() > 1 => match block(&args[1..].join(" ")) {
+            Ok(text) => emit(&text),
+            Err(e) => {
+                eprintln!("hydro: {e}");
+                1
+            }
+        },
         _ => {
             eprint!("{USAGE}");
             2
@@ -36,6 +47,105 @@ fn emit(text: &str) -> i32 {
             1
         }
     }
+}
+
+/// One block by its manual name, case-insensitive; a wrong name gets the
+/// closest names of the library.
+fn block(name: &str) -> Result<String, String> {
+    let entries = catalog();
+    let Some(entry) = entries.iter().find(|e| e.name.eq_ignore_ascii_case(name)) else {
+        let wanted = name.to_lowercase();
+        let mut near: Vec<(usize, &str)> = entries
+            .iter()
+            .map(|e| (distance(&wanted, &e.name.to_lowercase()), e.name))
+            .collect();
+        near.sort();
+        let names: Vec<&str> = near.iter().take(3).map(|(_, n)| *n).collect();
+        return Err(format!(
+            "no block `{name}`; did you mean {}? (`hydro blocks` lists them all)",
+            names.join(", ")
+        ));
+    };
+    let info = entry.info;
+    let mut out = format!("{} ({})\n{}\n", entry.name, entry.library, info.doc);
+    let mut section = |title: &str, lines: Vec<String>| {
+        if !lines.is_empty() {
+            out += &format!("\n{title}:\n");
+            for l in lines {
+                out += &format!("  {l}\n");
+            }
+        }
+    };
+    section(
+        "ports",
+        info.nodes
+            .iter()
+            .map(|n| format!("{:<6} {:<14} {}", n.name, n.domain.name(), n.doc))
+            .chain(
+                info.inputs
+                    .iter()
+                    .map(|s| format!("{:<6} {:<14} {}", s.name, format!("in [{}]", s.unit), s.doc)),
+            )
+            .chain(info.outputs.iter().map(|s| {
+                format!(
+                    "{:<6} {:<14} {}",
+                    s.name,
+                    format!("out [{}]", s.unit),
+                    s.doc
+                )
+            }))
+            .collect(),
+    );
+    section(
+        "parameters (defaults in SI)",
+        info.parameters
+            .iter()
+            .map(|p| {
+                let default = match p.default {
+                    ParamDefault::Scalar(v) => format!("{v} {}", p.unit),
+                    ParamDefault::Integer(v) => v.to_string(),
+                    ParamDefault::Vector(v) => format!("{v:?} {}", p.unit),
+                    ParamDefault::Matrix(m) => format!("{m:?} {}", p.unit),
+                    ParamDefault::Option(o) => format!("\"{o}\" of {:?}", p.options),
+                };
+                format!(
+                    "{:<16} {default}   {}",
+                    p.name,
+                    p.doc.lines().next().unwrap_or("")
+                )
+            })
+            .collect(),
+    );
+    if entry.make.is_none() {
+        out += "\na composite: its parts and connections are in its source\n";
+    } else if !info.equations_text.is_empty() {
+        // the residuals and the relations of the modes, not their derivatives
+        out += "\nequations (residuals r = 0; modes as relations):\n";
+        for line in info.equations_text.lines() {
+            if !line.starts_with(' ') && !line.starts_with("dt ") && !line.starts_with("slots") {
+                out += &format!("  {line}\n");
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Levenshtein distance, for the did-you-mean.
+fn distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for j in 0..b.len() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != b[j]))
+                .min(row[j] + 1)
+                .min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
 }
 
 /// The listing: aligned names and library paths, or JSON.
