@@ -213,8 +213,10 @@ fn an_absurd_segment_count_is_refused_without_expanding() {
 
 #[test]
 fn the_command_ends_quietly_on_a_closed_pipe_and_helps_on_stdout() {
+    // the JSON listing (about 120 kB) outgrows the pipe's buffer, so the
+    // command is still writing when the reader goes away
     let mut child = Command::new(env!("CARGO_BIN_EXE_hydro"))
-        .arg("blocks")
+        .args(["blocks", "--json"])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()

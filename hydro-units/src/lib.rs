@@ -20,7 +20,9 @@
 mod parse;
 mod registry;
 
-pub use registry::{Dimension, MAX_DIMS, Registry, Unit, UnitError, UnitInfo, default_registry};
+pub use registry::{
+    Dimension, MAX_DIMS, Registry, Unit, UnitError, UnitInfo, default_registry, edit_distance,
+};
 
 /// Converts `value`, given in unit expression `unit`, to SI with the default registry.
 pub fn to_si(value: f64, unit: &str) -> Result<f64, UnitError> {

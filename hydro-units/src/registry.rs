@@ -507,7 +507,9 @@ pub fn default_registry() -> &'static Registry {
     REG.get_or_init(Registry::standard)
 }
 
-fn edit_distance(a: &str, b: &str) -> usize {
+/// Levenshtein distance between `a` and `b` (characters), for the
+/// did-you-mean of unknown names.
+pub fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
     let mut prev: Vec<usize> = (0..=b.len()).collect();
     for (i, ca) in a.chars().enumerate() {

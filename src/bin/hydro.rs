@@ -8,6 +8,7 @@ use std::io::Write;
 
 use hydro::core::component::ParamDefault;
 use hydro::lib::catalog::catalog;
+use hydro::units::edit_distance;
 
 const USAGE: &str = "usage: hydro blocks [--json] | hydro block NAME\n\n\
     blocks         the block library: name and library path of every block\n\
@@ -57,7 +58,7 @@ fn block(name: &str) -> Result<String, String> {
         let wanted = name.to_lowercase();
         let mut near: Vec<(usize, &str)> = entries
             .iter()
-            .map(|e| (distance(&wanted, &e.name.to_lowercase()), e.name))
+            .map(|e| (edit_distance(&wanted, &e.name.to_lowercase()), e.name))
             .collect();
         near.sort();
         let names: Vec<&str> = near.iter().take(3).map(|(_, n)| *n).collect();
@@ -128,24 +129,6 @@ fn block(name: &str) -> Result<String, String> {
         }
     }
     Ok(out)
-}
-
-/// Levenshtein distance, for the did-you-mean.
-fn distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for j in 0..b.len() {
-            let cur = row[j + 1];
-            row[j + 1] = (prev + usize::from(ca != b[j]))
-                .min(row[j] + 1)
-                .min(cur + 1);
-            prev = cur;
-        }
-    }
-    row[b.len()]
 }
 
 /// The listing: aligned names and library paths, or JSON.

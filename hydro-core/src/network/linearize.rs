@@ -25,6 +25,7 @@ use crate::plot::{Panel, Series, plot};
 use crate::results::Results;
 
 use super::Network;
+use super::simulate::initialize;
 
 /// Where a circuit is linearised: time, unknowns, their derivatives.
 #[derive(Clone, Debug, PartialEq)]
@@ -51,18 +52,14 @@ impl OperatingPoint {
             ..Options::default()
         };
         let mut ida = Ida::new(net, t, &y0, &yp0, opts).map_err(|e| e.to_string())?;
-        let (mut y, mut yp) = (y0.clone(), yp0.clone());
-        // the modes follow the steady state until they settle
-        for _ in 0..20 {
-            ida.calc_ic(InitMode::SteadyState, t + 1.0)
-                .map_err(|e| format!("no steady state: {e}"))?;
-            ida.solution_at(t, &mut y, &mut yp);
-            if !ida.system_mut().set_modes(t, &y, &yp) {
-                let yp = vec![0.0; y.len()];
-                return Ok((ida.into_system(), OperatingPoint { t, y, yp }));
-            }
-        }
-        Err("no steady state: the modes do not settle".into())
+        // the simulation's own start: the modes follow the steady state
+        // until they settle
+        initialize(&mut ida, InitMode::SteadyState, t + 1.0)
+            .map_err(|e| format!("no steady state: {e}"))?;
+        let (mut y, mut yp) = (y0, yp0);
+        ida.solution_at(t, &mut y, &mut yp);
+        yp.iter_mut().for_each(|v| *v = 0.0);
+        Ok((ida.into_system(), OperatingPoint { t, y, yp }))
     }
 
     /// The state of a run at output time `t` (linear between outputs), its

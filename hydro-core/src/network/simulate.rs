@@ -165,19 +165,22 @@ impl std::fmt::Debug for SimError {
 /// Simulates `net` over `[t0, t1]`.
 pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     let mut results = Results::new(&net);
-    if let Err(e) = opts.validate() {
-        return Err(SimError {
-            t: opts.t0,
-            reason: format!("bad option: {e}"),
+    // a run that stops returns what it computed, with the solver's counters
+    let fail = |mut results: Results, stats: Stats, t: f64, reason: String| {
+        results.stats = stats;
+        SimError {
+            t,
+            reason,
             partial: Box::new(results),
-        });
+        }
+    };
+    if let Err(e) = opts.validate() {
+        let reason = format!("bad option: {e}");
+        return Err(fail(results, Stats::default(), opts.t0, reason));
     }
     if net.names().is_empty() {
-        return Err(SimError {
-            t: opts.t0,
-            reason: "the circuit has no unknowns: nothing to simulate".into(),
-            partial: Box::new(results),
-        });
+        let reason = "the circuit has no unknowns: nothing to simulate".into();
+        return Err(fail(results, Stats::default(), opts.t0, reason));
     }
     let steady = net.settings().steady_state;
     let y0 = net.start();
@@ -194,15 +197,6 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
         max_steps: opts.max_steps,
         exact_ic_jacobian: true,
         ..Options::default()
-    };
-    // a run that stops returns what it computed, with the solver's counters
-    let fail = |mut results: Results, stats: Stats, t: f64, reason: String| {
-        results.stats = stats;
-        SimError {
-            t,
-            reason,
-            partial: Box::new(results),
-        }
     };
     // a circuit whose index could not be reduced is refused: its results
     // would not be trustworthy
@@ -477,7 +471,11 @@ fn restart(
 }
 
 /// Consistent initialisation with event iteration on the modes.
-fn initialize(ida: &mut Ida<Network>, mode: InitMode, tout1: f64) -> Result<(), SolveError> {
+pub(super) fn initialize(
+    ida: &mut Ida<Network>,
+    mode: InitMode,
+    tout1: f64,
+) -> Result<(), SolveError> {
     let n = ida.system().len();
     let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
     let t = ida.time();
