@@ -10,6 +10,9 @@ pub use hydro_lib as lib;
 pub use hydro_macros::component;
 pub use hydro_units as units;
 
+pub mod model;
+pub mod sweep;
+
 /// What a circuit program needs.
 pub mod prelude {
     pub use hydro_core::network::{Circuit, SimOptions, simulate};

@@ -104,7 +104,7 @@ impl<D> Port<D> {
 }
 
 /// A physical-signal input port.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Input {
     /// The block.
     pub block: BlockId,
@@ -113,7 +113,7 @@ pub struct Input {
 }
 
 /// A physical-signal output port (a variable of its block).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Output {
     /// The block.
     pub block: BlockId,

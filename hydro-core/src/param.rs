@@ -141,3 +141,149 @@ impl From<(Vec<Vec<f64>>, &str)> for Rows {
         }
     }
 }
+
+/// A parameter value given by name, as a model file gives it: a number, a
+/// number with a unit, a vector or matrix (with an optional unit), or a
+/// word (an option). [`crate::network::Configure::set`] converts it to the
+/// parameter's kind and refuses a mismatch with a message.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    /// A scalar, SI when its unit is `None`.
+    Scalar(Quantity),
+    /// A vector.
+    Vector(Values),
+    /// A matrix.
+    Matrix(Rows),
+    /// Text: an option, or a number with its unit (`"0.5 cm^2"`).
+    Text(String),
+}
+
+impl Value {
+    fn kind(&self) -> &'static str {
+        match self {
+            Value::Scalar(_) => "a number",
+            Value::Vector(_) => "a vector",
+            Value::Matrix(_) => "a matrix",
+            Value::Text(_) => "text",
+        }
+    }
+
+    /// The value as a scalar: a number, or text `"<number> <unit>"`.
+    pub fn scalar(&self) -> Result<Quantity, String> {
+        match self {
+            Value::Scalar(q) => Ok(q.clone()),
+            Value::Text(s) => parse_quantity(s),
+            other => Err(format!("expects a number, found {}", other.kind())),
+        }
+    }
+
+    /// The value as an integer (a whole number without unit).
+    pub fn integer(&self) -> Result<i64, String> {
+        let q = self.scalar()?;
+        if q.unit.is_some() || q.value.fract() != 0.0 || q.value.abs() > 9.0e15 {
+            return Err(format!("expects a whole number, found {}", show(&q)));
+        }
+        Ok(q.value as i64)
+    }
+
+    /// A truth value, as an integer 0 or 1 or the words `true`/`false`, `on`/`off`.
+    pub fn boolean(&self) -> Result<bool, String> {
+        if let Value::Text(s) = self {
+            match s.to_ascii_lowercase().as_str() {
+                "true" | "on" | "yes" => return Ok(true),
+                "false" | "off" | "no" => return Ok(false),
+                _ => {}
+            }
+        }
+        match self.integer() {
+            Ok(0) => Ok(false),
+            Ok(1) => Ok(true),
+            _ => Err("expects true or false".into()),
+        }
+    }
+
+    /// The index of the option among `options`, matched without regard to
+    /// case; a wrong word gets the nearest options.
+    pub fn option(&self, options: &[&str]) -> Result<usize, String> {
+        let Value::Text(s) = self else {
+            return Err(format!(
+                "expects one of {}, found {}",
+                quoted(options),
+                self.kind()
+            ));
+        };
+        if let Some(i) = options.iter().position(|o| o.eq_ignore_ascii_case(s)) {
+            return Ok(i);
+        }
+        let near = nearest(s, options.iter().copied());
+        Err(format!(
+            "`{s}` is not an option{}; options are {}",
+            near.map(|n| format!(" (did you mean \"{n}\"?)"))
+                .unwrap_or_default(),
+            quoted(options)
+        ))
+    }
+
+    /// The value as a vector.
+    pub fn vector(&self) -> Result<Values, String> {
+        match self {
+            Value::Vector(v) => Ok(v.clone()),
+            other => Err(format!("expects a vector, found {}", other.kind())),
+        }
+    }
+
+    /// The value as a matrix.
+    pub fn matrix(&self) -> Result<Rows, String> {
+        match self {
+            Value::Matrix(m) => Ok(m.clone()),
+            other => Err(format!("expects a matrix, found {}", other.kind())),
+        }
+    }
+}
+
+fn show(q: &Quantity) -> String {
+    match &q.unit {
+        Some(u) => format!("{} {u}", q.value),
+        None => q.value.to_string(),
+    }
+}
+
+fn quoted(options: &[&str]) -> String {
+    options
+        .iter()
+        .map(|o| format!("\"{o}\""))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The candidate nearest to `word` (case-insensitive edit distance), if it
+/// is near enough to be a plausible misspelling: at most a third of the
+/// word's letters wrong.
+pub fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let w = word.to_lowercase();
+    candidates
+        .into_iter()
+        .map(|c| (hydro_units::edit_distance(&w, &c.to_lowercase()), c))
+        .filter(|(d, _)| *d <= w.chars().count().div_ceil(3).max(2))
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
+}
+
+/// Parses `"<number> <unit>"` (the unit optional, a space between).
+pub fn parse_quantity(text: &str) -> Result<Quantity, String> {
+    let t = text.trim();
+    let (number, unit) = match t.split_once(char::is_whitespace) {
+        Some((n, u)) => (n, Some(u.trim())),
+        None => (t, None),
+    };
+    let value: f64 = number
+        .parse()
+        .map_err(|_| format!("expects a number with an optional unit (\"0.5 cm^2\"), found \"{text}\""))?;
+    if let Some(u) = unit {
+        default_registry().parse(u).map_err(|e| e.to_string())?;
+    }
+    Ok(Quantity {
+        value,
+        unit: unit.map(str::to_string),
+    })
+}

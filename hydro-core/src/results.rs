@@ -1,7 +1,5 @@
 //! Simulation results: time series addressed by hierarchical name, CSV export.
 
-use std::fmt::Write;
-
 use crate::dae::Stats;
 use crate::network::Network;
 
@@ -46,6 +44,31 @@ impl Results {
         &self.names
     }
 
+    /// Every name [`Results::get`] accepts: the unknowns, then the ports'
+    /// aliases (`orifice.A.p`), each once.
+    pub fn signals(&self) -> Vec<&str> {
+        let mut all: Vec<&str> = self.names.iter().map(String::as_str).collect();
+        for (a, _) in &self.aliases {
+            if !all.contains(&a.as_str()) {
+                all.push(a);
+            }
+        }
+        all
+    }
+
+    /// "no signal `name`", with the nearest name when one is close.
+    fn missing(&self, name: &str) -> String {
+        match crate::param::nearest(name, self.signals()) {
+            Some(n) => format!("no signal `{name}`; did you mean `{n}`?"),
+            None => format!("no signal `{name}`"),
+        }
+    }
+
+    /// The series of `name`, or an error with the nearest name.
+    pub fn series(&self, name: &str) -> Result<Vec<f64>, String> {
+        self.get(name).ok_or_else(|| self.missing(name))
+    }
+
     /// The series of `name` (`block.var` or `block.PORT.p`): SI values at [`Results::time`].
     pub fn get(&self, name: &str) -> Option<Vec<f64>> {
         if let Some(i) = self.names.iter().position(|n| n == name) {
@@ -62,9 +85,7 @@ impl Results {
 
     /// The series of `name` converted to `unit`.
     pub fn get_in(&self, name: &str, unit: &str) -> Result<Vec<f64>, String> {
-        let v = self
-            .get(name)
-            .ok_or_else(|| format!("no signal `{name}`"))?;
+        let v = self.series(name)?;
         let si = self.unit_of(name).unwrap_or("1");
         let reg = hydro_units::default_registry();
         let from = reg.parse(si).map_err(|e| e.to_string())?;
@@ -94,24 +115,47 @@ impl Results {
         })
     }
 
-    /// CSV of the chosen signals (time first), header `name \[unit\]`.
+    /// CSV of the chosen signals (time first), header `name [unit]`,
+    /// written by a CSV writer (a label with a comma or quote is quoted).
     pub fn to_csv(&self, signals: &[&str]) -> Result<String, String> {
+        let mut w = csv::Writer::from_writer(Vec::new());
+        self.write_csv(&mut w, signals, &[], true)?;
+        String::from_utf8(w.into_inner().map_err(|e| e.to_string())?).map_err(|e| e.to_string())
+    }
+
+    /// Writes the chosen signals to `w`, each row led by the `lead`
+    /// columns (name, value): a sweep's run index and parameters; the
+    /// header first when `header` is set.
+    pub fn write_csv<W: std::io::Write>(
+        &self,
+        w: &mut csv::Writer<W>,
+        signals: &[&str],
+        lead: &[(&str, String)],
+        header: bool,
+    ) -> Result<(), String> {
         let cols: Vec<Vec<f64>> = signals
             .iter()
-            .map(|s| self.get(s).ok_or_else(|| format!("no signal `{s}`")))
+            .map(|s| self.series(s))
             .collect::<Result<_, _>>()?;
-        let mut out = String::from("time [s]");
-        for s in signals {
-            let _ = write!(out, ",{s} [{}]", self.unit_of(s).unwrap_or("1"));
-        }
-        out.push('\n');
-        for (k, t) in self.time.iter().enumerate() {
-            let _ = write!(out, "{t:e}");
-            for c in &cols {
-                let _ = write!(out, ",{:e}", c[k]);
+        let err = |e: csv::Error| e.to_string();
+        if header {
+            let mut header: Vec<String> = lead.iter().map(|(n, _)| n.to_string()).collect();
+            header.push("time [s]".into());
+            for s in signals {
+                header.push(format!("{s} [{}]", self.unit_of(s).unwrap_or("1")));
             }
-            out.push('\n');
+            w.write_record(&header).map_err(err)?;
         }
-        Ok(out)
+        let mut row: Vec<String> = Vec::with_capacity(lead.len() + 1 + cols.len());
+        for (k, t) in self.time.iter().enumerate() {
+            row.clear();
+            row.extend(lead.iter().map(|(_, v)| v.clone()));
+            row.push(format!("{t:e}"));
+            for c in &cols {
+                row.push(format!("{:e}", c[k]));
+            }
+            w.write_record(&row).map_err(err)?;
+        }
+        Ok(())
     }
 }

@@ -351,6 +351,12 @@ pub struct SourcePorts {
     pub Y: Output,
 }
 
+impl crate::network::PortList for SourcePorts {
+    fn port_list(&self) -> Vec<(&'static str, crate::network::AnyPort)> {
+        vec![("Y", self.Y.into())]
+    }
+}
+
 static SOURCE_INFO: ComponentInfo = ComponentInfo {
     name: "Source",
     doc: "Signal source: Y = f(t).",
@@ -433,6 +439,12 @@ pub struct PassPorts {
     pub I: crate::component::Input,
     /// The output.
     pub O: Output,
+}
+
+impl crate::network::PortList for PassPorts {
+    fn port_list(&self) -> Vec<(&'static str, crate::network::AnyPort)> {
+        vec![("I", self.I.into()), ("O", self.O.into())]
+    }
 }
 
 /// The input `I` of a one-in, one-out signal block (a [`Pass`], a unit converter).

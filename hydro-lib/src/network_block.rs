@@ -14,6 +14,12 @@ macro_rules! network_block {
             pub $port: hydro_core::component::Port<hydro_core::component::domain::$domain>,
         }
 
+        impl hydro_core::network::PortList for $ports {
+            fn port_list(&self) -> Vec<(&'static str, hydro_core::network::AnyPort)> {
+                vec![(stringify!($port), self.$port.into())]
+            }
+        }
+
         impl hydro_core::component::Component for $ty {
             type Ports = $ports;
             fn ports(block: hydro_core::component::BlockId) -> $ports {
@@ -89,6 +95,15 @@ macro_rules! reference_block {
         }
 
         $crate::network_block::network_block!($ty, $ports, $name, $info_doc, $domain, $port, &[]);
+
+        impl hydro_core::network::Configure for $ty {
+            fn parameter_infos(&self) -> &'static [hydro_core::component::ParamInfo] {
+                &[]
+            }
+            fn set(&mut self, name: &str, _value: &hydro_core::param::Value) -> Result<(), String> {
+                Err(hydro_core::network::unknown_parameter(name, &[]))
+            }
+        }
     };
 }
 

@@ -455,6 +455,42 @@ pub(crate) struct Params {
     pub infos: Vec<TokenStream>,
     pub values: Vec<TokenStream>,
     pub checks: Vec<TokenStream>,
+    /// One `match` arm of `Configure::set` per parameter.
+    pub arms: Vec<TokenStream>,
+}
+
+/// `Configure` for a component (parameters by name, through `arms`) and
+/// `PortList` for its port handles (`ports`: the field names), the same
+/// for leaf and composite components; `infos` is the expression that gives
+/// the parameters' `ParamInfo`s.
+pub(crate) fn by_name(
+    name: &Ident,
+    ports_name: &Ident,
+    arms: &[TokenStream],
+    ports: &[&Ident],
+    infos: TokenStream,
+) -> TokenStream {
+    let labels = ports.iter().map(|p| p.to_string());
+    quote! {
+        impl ::hydro_core::network::Configure for #name {
+            fn parameter_infos(&self) -> &'static [::hydro_core::component::ParamInfo] {
+                #infos
+            }
+            fn set(&mut self, name: &str, value: &::hydro_core::param::Value) -> ::std::result::Result<(), ::std::string::String> {
+                let _ = value;
+                match name {
+                    #(#arms)*
+                    _ => Err(::hydro_core::network::unknown_parameter(name, self.parameter_infos())),
+                }
+            }
+        }
+
+        impl ::hydro_core::network::PortList for #ports_name {
+            fn port_list(&self) -> ::std::vec::Vec<(&'static str, ::hydro_core::network::AnyPort)> {
+                vec![#((#labels, ::hydro_core::network::AnyPort::from(self.#ports))),*]
+            }
+        }
+    }
 }
 
 /// Fields with SI defaults, unit-aware setters, metadata and checks of the parameters.
@@ -464,6 +500,7 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
     let mut setters = Vec::new();
     let mut infos = Vec::new();
     let mut values = Vec::new();
+    let mut arms = Vec::new();
     // an option is stored as its index: one set by hand past the list is
     // refused by name, before any check or part reads it
     let mut checks = Vec::new();
@@ -496,6 +533,13 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
         };
         let si_unit = hydro_units::default_registry().format_dim(unit.dim);
         let pdoc = doc_text(&p.docs);
+        arms.push(match &p.kind {
+            ParamKind::Scalar { .. } => quote!(#ps => { self.#pn = value.scalar()?.to_si(#unit_str)?; Ok(()) }),
+            ParamKind::Integer { .. } => quote!(#ps => { self.#pn = value.integer()?; Ok(()) }),
+            ParamKind::Enum { options, .. } => quote!(#ps => { self.#pn = value.option(&[#(#options),*])?; Ok(()) }),
+            ParamKind::Vector { .. } => quote!(#ps => { self.#pn = value.vector()?.to_si(#unit_str)?; Ok(()) }),
+            ParamKind::Matrix { .. } => quote!(#ps => { self.#pn = value.matrix()?.to_si(#unit_str)?; Ok(()) }),
+        });
         let (ty, default, info_default, setter, shown) = match &p.kind {
             ParamKind::Scalar { value, .. } => {
                 let v = unit.to_si(*value);
@@ -640,6 +684,7 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
         infos,
         values,
         checks,
+        arms,
     })
 }
 
@@ -743,6 +788,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         infos,
         values,
         checks,
+        arms,
     } = params(def, m)?;
     let tables = m.tables.iter().map(|t| {
         let axes = &t.axes;
@@ -1006,6 +1052,20 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         port_inits.push(quote!(#pn: ::hydro_core::component::Output { block, var: #var },));
     }
     let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
+    let port_idents: Vec<&Ident> = def
+        .nodes
+        .iter()
+        .map(|n| &n.name)
+        .chain(def.inputs.iter().map(|s| &s.name))
+        .chain(def.outputs.iter().map(|s| &s.name))
+        .collect();
+    let by_name = by_name(
+        name,
+        &ports_name,
+        &arms,
+        &port_idents,
+        quote!(::hydro_core::component::Block::info(self).parameters),
+    );
     let unused_e = if m.relations.is_empty() {
         quote!(let _ = e;)
     } else {
@@ -1052,6 +1112,8 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                 #ports_name { #(#port_inits)* }
             }
         }
+
+        #by_name
 
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::neg_multiply, clippy::double_parens, clippy::unnecessary_cast)]
         impl ::hydro_core::component::Block for #name {

@@ -547,11 +547,18 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         infos,
         values: _,
         checks,
+        arms,
     } = params(def, m)?;
     let (vis, name) = (&def.vis, &def.name);
     let name_str = name.to_string();
     let doc = def.docs.join("\n");
     let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
+    let port_idents: Vec<&Ident> = partners
+        .iter()
+        .filter(|(p, list)| kind_of(def, p).is_some() && !list.is_empty())
+        .map(|(p, _)| p)
+        .collect();
+    let by_name = crate::codegen::by_name(name, &ports_name, &arms, &port_idents, quote!(Self::info().parameters));
     let nodes = node_infos(def);
     let signal = |s: &crate::ast::SignalDecl| {
         let (n, d) = (s.name.to_string(), s.docs.join("\n"));
@@ -622,6 +629,8 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         #vis struct #ports_name {
             #(#port_fields)*
         }
+
+        #by_name
 
         impl ::hydro_core::network::Addable for #name {
             type Ports = #ports_name;

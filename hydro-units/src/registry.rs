@@ -431,13 +431,29 @@ impl Registry {
         })
     }
 
+    /// The unit a misspelt `name` most likely meant: a power written
+    /// without `^` (`cm2` → `cm^2`), else the nearest defined unit by edit
+    /// distance (case counts: `mn` → `min`, not `mN`), else a prefixed one.
     fn nearest(&self, name: &str) -> Option<String> {
-        self.defs
-            .keys()
-            .map(|k| (edit_distance(&k.to_lowercase(), &name.to_lowercase()), k))
-            .filter(|(d, _)| *d <= 2)
-            .min()
-            .map(|(_, k)| k.clone())
+        let base = name.trim_end_matches(|c: char| c.is_ascii_digit());
+        if base.len() < name.len() && !base.is_empty() && self.lookup(base).is_ok() {
+            return Some(format!("{base}^{}", &name[base.len()..]));
+        }
+        let best = |names: &mut dyn Iterator<Item = String>| {
+            names
+                .map(|k| (edit_distance(&k, name), k))
+                .filter(|(d, _)| *d <= 2)
+                .min()
+        };
+        let plain = best(&mut self.defs.keys().cloned());
+        let prefixed = best(&mut self.defs.iter().filter(|(_, d)| d.prefixable).flat_map(|(k, _)| {
+            PREFIXES.iter().map(move |(p, _)| format!("{p}{k}"))
+        }));
+        match (plain, prefixed) {
+            (Some(a), Some(b)) if b.0 < a.0 => Some(b.1),
+            (Some(a), _) => Some(a.1),
+            (None, b) => b.map(|b| b.1),
+        }
     }
 
     /// Parses a unit expression such as `kg*m/s^2`, `Pa/m^3/s` or `1/s`.

@@ -52,6 +52,10 @@ pub enum BuildError {
     /// Two nodes of different domains connected by index.
     #[error("`{0}` is {1} and `{2}` is {3}: they cannot be connected")]
     DomainMismatch(String, &'static str, String, &'static str),
+    /// Two ports of different kinds connected by name (a conserving port
+    /// to a signal, or two signal inputs).
+    #[error("`{0}` is {1} and `{2}` is {3}: they cannot be connected")]
+    KindMismatch(String, String, String, String),
     /// Equations and unknowns cannot be matched one to one.
     #[error("structurally singular system: no equation determines {}; {} equations are left over ({})", .unknowns.join(", "), .equations.len(), .equations.join(", "))]
     StructurallySingular {

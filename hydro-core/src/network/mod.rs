@@ -9,12 +9,14 @@
 mod alias;
 mod assemble;
 mod circuit;
+mod dynamic;
 mod index;
 mod linearize;
 mod simulate;
 
 pub use assemble::Network;
 pub use circuit::{Addable, BuildError, Circuit, Connectable};
+pub use dynamic::{AnyPort, Configure, Item, PortList, unknown_parameter};
 pub use index::IndexReduction;
 pub use linearize::{Bode, Complex, Linearization, Mode, OperatingPoint, StateSpace, linearize};
 pub use simulate::{SimError, SimOptions, simulate};

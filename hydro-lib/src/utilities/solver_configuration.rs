@@ -20,7 +20,9 @@
 //!   pseudo-transient continuation when plain Newton fails.
 
 use hydro_core::component::{ParamDefault, ParamError, ParamInfo, Role};
-use hydro_core::network::SolverSettings;
+use hydro_core::component::Block;
+use hydro_core::network::{Configure, SolverSettings, unknown_parameter};
+use hydro_core::param::Value;
 
 use crate::network_block::network_block;
 
@@ -96,3 +98,19 @@ network_block!(
         }
     ]
 );
+
+impl Configure for SolverConfiguration {
+    fn parameter_infos(&self) -> &'static [ParamInfo] {
+        Block::info(self).parameters
+    }
+    fn set(&mut self, name: &str, value: &Value) -> Result<(), String> {
+        let s = &mut self.settings;
+        match name {
+            "constraint_tolerance" => s.constraint_tolerance = value.scalar()?.to_si("1")?,
+            "function_scaling" => s.function_scaling = value.boolean()?,
+            "steady_state" => s.steady_state = value.boolean()?,
+            _ => return Err(unknown_parameter(name, self.parameter_infos())),
+        }
+        Ok(())
+    }
+}

@@ -98,6 +98,22 @@ macro_rules! converter_block {
             }
         }
 
+        impl hydro_core::network::Configure for $ty {
+            fn parameter_infos(&self) -> &'static [hydro_core::component::ParamInfo] {
+                hydro_core::component::Block::info(self).parameters
+            }
+            fn set(&mut self, name: &str, value: &hydro_core::param::Value) -> Result<(), String> {
+                match (name, value) {
+                    ("unit", hydro_core::param::Value::Text(unit)) => {
+                        self.conv.set_unit(unit);
+                        Ok(())
+                    }
+                    ("unit", _) => Err("expects a unit expression (text)".into()),
+                    _ => Err(hydro_core::network::unknown_parameter(name, self.parameter_infos())),
+                }
+            }
+        }
+
         impl hydro_core::component::Component for $ty {
             type Ports = $crate::utilities::unit_converter::ConverterPorts;
             fn ports(block: hydro_core::component::BlockId) -> Self::Ports {

@@ -12,7 +12,9 @@
 
 use hydro_core::component::{ParamDefault, ParamError, ParamInfo, Role};
 use hydro_core::fluid::{FluidProps, stock_fluid};
-use hydro_core::param::Quantity;
+use hydro_core::component::Block;
+use hydro_core::network::{Configure, unknown_parameter};
+use hydro_core::param::{Quantity, Value};
 
 use crate::network_block::network_block;
 
@@ -144,3 +146,21 @@ network_block!(
         },
     ]
 );
+
+impl Configure for HydraulicFluid {
+    fn parameter_infos(&self) -> &'static [ParamInfo] {
+        Block::info(self).parameters
+    }
+    fn set(&mut self, name: &str, value: &Value) -> Result<(), String> {
+        match name {
+            "fluid" => {
+                let options = self.parameter_infos()[0].options;
+                self.fluid = options[value.option(options)?].into();
+            }
+            "trapped_air" => self.alpha = value.scalar()?.to_si("1")?,
+            "temperature" => self.temperature_c = value.scalar()?.to_si("K")? - 273.15,
+            _ => return Err(unknown_parameter(name, self.parameter_infos())),
+        }
+        Ok(())
+    }
+}

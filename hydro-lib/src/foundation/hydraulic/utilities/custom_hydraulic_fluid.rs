@@ -6,7 +6,9 @@
 
 use hydro_core::component::{ParamDefault, ParamError, ParamInfo, Role};
 use hydro_core::fluid::FluidProps;
-use hydro_core::param::Quantity;
+use hydro_core::component::Block;
+use hydro_core::network::{Configure, unknown_parameter};
+use hydro_core::param::{Quantity, Value};
 
 use crate::network_block::network_block;
 
@@ -117,3 +119,20 @@ network_block!(
         },
     ]
 );
+
+impl Configure for CustomHydraulicFluid {
+    fn parameter_infos(&self) -> &'static [ParamInfo] {
+        Block::info(self).parameters
+    }
+    fn set(&mut self, name: &str, value: &Value) -> Result<(), String> {
+        let (unit, field): (&str, &mut f64) = match name {
+            "density" => ("kg/m^3", &mut self.props.rho),
+            "viscosity" => ("m^2/s", &mut self.props.nu),
+            "bulk_modulus" => ("Pa", &mut self.props.beta),
+            "trapped_air" => ("1", &mut self.props.alpha),
+            _ => return Err(unknown_parameter(name, self.parameter_infos())),
+        };
+        *field = value.scalar()?.to_si(unit)?;
+        Ok(())
+    }
+}

@@ -1,58 +1,14 @@
-//! The `hydro` command: `hydro blocks [--json]` lists the block library,
-//! `hydro block NAME` shows one block (ports, parameters with their
-//! defaults and units, options, equations).
-//! Help goes to stdout (exit 0), a usage error to stderr (exit 2); a
-//! closed pipe (`hydro blocks | head`) ends the listing quietly.
-
-use std::io::Write;
+//! `hydro blocks [--json]` lists the block library, `hydro block NAME`
+//! shows one block (ports, parameters with their defaults and units,
+//! options, equations).
 
 use hydro::core::component::ParamDefault;
 use hydro::lib::catalog::catalog;
 use hydro::units::edit_distance;
 
-const USAGE: &str = "usage: hydro blocks [--json] | hydro block NAME\n\n\
-    blocks         the block library: name and library path of every block\n\
-    blocks --json  the same with ports and parameters, as JSON\n\
-    block NAME     one block by its manual name (any case): its ports,\n\
-    \x20              parameters with defaults (SI), options and equations\n";
-
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let code = match args.first().map(String::as_str) {
-        Some("-h" | "--help" | "help") => emit(USAGE),
-        Some("blocks") if args[1..].iter().all(|a| a == "--json") => emit(&blocks(args.len() > 1)),
-        Some("block") if args.len() > 1 => match block(&args[1..].join(" ")) {
-            Ok(text) => emit(&text),
-            Err(e) => {
-                eprintln!("hydro: {e}");
-                1
-            }
-        },
-        _ => {
-            eprint!("{USAGE}");
-            2
-        }
-    };
-    std::process::exit(code);
-}
-
-/// Writes `text` to stdout: exit code 0, also when the reader has gone
-/// away (a closed pipe), 1 on another write error.
-fn emit(text: &str) -> i32 {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
-        Ok(()) => 0,
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => 0,
-        Err(e) => {
-            eprintln!("hydro: {e}");
-            1
-        }
-    }
-}
-
 /// One block by its manual name, case-insensitive; a wrong name gets the
 /// closest names of the library.
-fn block(name: &str) -> Result<String, String> {
+pub(crate) fn block(name: &str) -> Result<String, String> {
     let entries = catalog();
     let Some(entry) = entries.iter().find(|e| e.name.eq_ignore_ascii_case(name)) else {
         let wanted = name.to_lowercase();
@@ -132,7 +88,7 @@ fn block(name: &str) -> Result<String, String> {
 }
 
 /// The listing: aligned names and library paths, or JSON.
-fn blocks(json: bool) -> String {
+pub(crate) fn blocks(json: bool) -> String {
     let entries = catalog();
     if !json {
         let width = entries.iter().map(|e| e.name.len()).max().unwrap_or(0);

@@ -1,0 +1,289 @@
+//! `hydro check`, `run`, `sweep` and `merge`: circuit files at work.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+
+use hydro::core::network::simulate;
+use hydro::core::plot::{Panel, Series, plot};
+use hydro::core::results::Results;
+use hydro::model::{ModelFile, apply_setting};
+use hydro::sweep::{Axis, Grid, merge as merge_csv, parse_shard, run as run_grid};
+
+/// What went wrong, by exit code.
+pub(crate) enum Failure {
+    /// A simulation failed (exit 1).
+    Simulation(String),
+    /// The command line is wrong (exit 2).
+    Usage(String),
+    /// The circuit file has mistakes (exit 3).
+    Model(String),
+    /// An output cannot be written (exit 4).
+    Output(String),
+}
+
+/// Changes to the file's values from the command line.
+#[derive(clap::Args)]
+pub(crate) struct Settings {
+    /// A parameter or run option: block.param=value (e.g. orifice.area=0.5 cm^2,
+    /// simulation.rtol=1e-6); repeatable.
+    #[arg(long = "set", value_name = "BLOCK.PARAM=VALUE")]
+    set: Vec<String>,
+    /// Stop time [s] (overrides the file's).
+    #[arg(long)]
+    t1: Option<f64>,
+}
+
+/// The file with the command line's settings, checked.
+fn load(file: &Path, settings: &Settings) -> Result<ModelFile, Failure> {
+    let mut model = ModelFile::open(file).map_err(|d| Failure::Model(d.to_string()))?;
+    for s in &settings.set {
+        apply_setting(&mut model, s).map_err(|m| Failure::Usage(format!("--set {s}: {m}")))?;
+    }
+    if let Some(t1) = settings.t1 {
+        model.options.t1 = t1;
+    }
+    model
+        .options
+        .validate()
+        .map_err(|m| Failure::Usage(m.to_string()))?;
+    if !settings.set.is_empty() {
+        // what the settings changed is checked as the file was
+        model.network().map_err(|d| Failure::Model(d.to_string()))?;
+    }
+    Ok(model)
+}
+
+pub(crate) fn check(file: &Path) -> Result<String, Failure> {
+    let model = ModelFile::open(file).map_err(|d| Failure::Model(d.to_string()))?;
+    let net = model.network().map_err(|d| Failure::Model(d.to_string()))?;
+    Ok(format!(
+        "{}: {} blocks, {} unknowns: ok\n",
+        file.display(),
+        model.block_names().len(),
+        net.names().len()
+    ))
+}
+
+/// The signals a run writes: the file's `record`, else every unknown.
+fn recorded<'a>(model: &'a ModelFile, r: &'a Results) -> Vec<&'a str> {
+    if model.record.is_empty() {
+        r.names().iter().map(String::as_str).collect()
+    } else {
+        model.record.iter().map(String::as_str).collect()
+    }
+}
+
+fn write(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
+    }
+    std::fs::write(path, bytes).map_err(|e| Failure::Output(format!("{}: {e}", path.display())))
+}
+
+pub(crate) fn run(
+    file: &Path,
+    settings: &Settings,
+    out: Option<&Path>,
+    signals: &[String],
+    unit: Option<&str>,
+    plot_file: Option<PathBuf>,
+) -> Result<String, Failure> {
+    let model = load(file, settings)?;
+    let net = model.network().map_err(|d| Failure::Model(d.to_string()))?;
+    let (results, failure) = match simulate(net, &model.options) {
+        Ok(r) => (r, None),
+        Err(e) => (*e.partial.clone(), Some(e.to_string())),
+    };
+    let names = recorded(&model, &results);
+    let csv = results.to_csv(&names).map_err(Failure::Usage)?;
+    let s = &results.stats;
+    eprintln!(
+        "{}: t = {:.6} s in {} steps, {} events{}",
+        file.display(),
+        results.time.last().copied().unwrap_or(model.options.t0),
+        s.steps,
+        s.roots,
+        out.map(|p| format!("; wrote {}", p.display()))
+            .unwrap_or_default()
+    );
+    if !signals.is_empty() {
+        let path = plot_file.unwrap_or_else(|| out.unwrap_or(file).with_extension("png"));
+        plot_signals(&results, signals, unit, &path)?;
+        eprintln!("plotted {} in {}", signals.join(", "), path.display());
+    }
+    let stdout = match out {
+        Some(p) => {
+            write(p, csv.as_bytes())?;
+            String::new()
+        }
+        None => csv,
+    };
+    match failure {
+        None => Ok(stdout),
+        Some(reason) => {
+            // what the run computed is written before the failure is reported
+            let _ = std::io::stdout().write_all(stdout.as_bytes());
+            Err(Failure::Simulation(reason))
+        }
+    }
+}
+
+/// One panel of `signals` in `unit` (SI when omitted).
+fn plot_signals(
+    r: &Results,
+    signals: &[String],
+    unit: Option<&str>,
+    path: &Path,
+) -> Result<(), Failure> {
+    let series: Vec<Vec<f64>> = signals
+        .iter()
+        .map(|s| match unit {
+            Some(u) => r.get_in(s, u),
+            None => r.series(s),
+        })
+        .collect::<Result<_, _>>()
+        .map_err(Failure::Usage)?;
+    let units: Vec<&str> = signals
+        .iter()
+        .map(|s| unit.or(r.unit_of(s)).unwrap_or("1"))
+        .collect();
+    let y_label = if units.iter().all(|u| *u == units[0]) {
+        format!("[{}]", units[0])
+    } else {
+        "SI".to_string()
+    };
+    let labels: Vec<String> = signals
+        .iter()
+        .zip(&units)
+        .map(|(s, u)| format!("{s} [{u}]"))
+        .collect();
+    let panel = Panel {
+        title: "hydro run",
+        x_label: "time [s]",
+        y_label: &y_label,
+        series: labels
+            .iter()
+            .zip(&series)
+            .map(|(l, y)| Series::new(l, &r.time, y))
+            .collect(),
+    };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
+    }
+    plot(path, &[panel]).map_err(Failure::Output)
+}
+
+pub(crate) fn sweep(
+    file: &Path,
+    vary: &[String],
+    settings: &Settings,
+    jobs: usize,
+    shard: Option<&str>,
+    out: Option<&Path>,
+) -> Result<String, Failure> {
+    let model = load(file, settings)?;
+    let axes: Vec<Axis> = vary
+        .iter()
+        .map(|v| Axis::parse(v))
+        .collect::<Result<_, _>>()
+        .map_err(Failure::Usage)?;
+    let grid = Grid { axes };
+    let runs = match shard {
+        Some(s) => {
+            let (k, n) = parse_shard(s).map_err(Failure::Usage)?;
+            grid.shard(k, n).map_err(Failure::Usage)?
+        }
+        None => 0..grid.len(),
+    };
+    let total = runs.len();
+    let bar = std::io::stderr().is_terminal();
+    let progress = move |done: usize| {
+        if bar {
+            let filled = 30 * done / total.max(1);
+            eprint!(
+                "\r[{}{}] {done}/{total} runs",
+                "=".repeat(filled),
+                " ".repeat(30 - filled)
+            );
+        }
+    };
+    let results = run_grid(&model, &grid, runs, jobs, &progress).map_err(Failure::Usage)?;
+    if bar {
+        eprintln!();
+    }
+    // the summary (stdout): one row per run, its values, status and final values
+    let axis_names: Vec<&str> = grid.axes.iter().map(|a| a.target.as_str()).collect();
+    let mut summary = csv::Writer::from_writer(Vec::new());
+    let mut long = csv::Writer::from_writer(Vec::new());
+    let mut header_done = false;
+    let mut failed = 0;
+    let csv_err = |e: csv::Error| Failure::Output(e.to_string());
+    for run in &results {
+        let lead: Vec<(&str, String)> = std::iter::once(("run", run.index.to_string()))
+            .chain(axis_names.iter().zip(&run.values).map(|(n, v)| (*n, v.to_string())))
+            .collect();
+        let (r, status) = match &run.outcome {
+            Ok(r) => (Some(r), "ok".to_string()),
+            Err((reason, partial)) => {
+                failed += 1;
+                (partial.as_ref(), format!("failed: {reason}"))
+            }
+        };
+        let names: Vec<&str> = match r {
+            Some(r) => recorded(&model, r),
+            None => model.record.iter().map(String::as_str).collect(),
+        };
+        if !header_done {
+            let mut h: Vec<String> = lead.iter().map(|(n, _)| n.to_string()).collect();
+            h.extend(["status".into(), "steps".into()]);
+            h.extend(names.iter().map(|n| format!("{n} at t1")));
+            summary.write_record(&h).map_err(csv_err)?;
+        }
+        let mut row: Vec<String> = lead.iter().map(|(_, v)| v.clone()).collect();
+        row.push(status);
+        row.push(r.map_or(0, |r| r.stats.steps).to_string());
+        for n in &names {
+            let last = r.and_then(|r| r.get(n)).and_then(|v| v.last().copied());
+            row.push(last.map(|v| format!("{v:e}")).unwrap_or_default());
+        }
+        summary.write_record(&row).map_err(csv_err)?;
+        if let (Some(r), Some(_)) = (r, out) {
+            r.write_csv(&mut long, &names, &lead, !header_done)
+                .map_err(Failure::Usage)?;
+        }
+        header_done = true;
+    }
+    if let Some(p) = out {
+        write(p, &long.into_inner().map_err(|e| Failure::Output(e.to_string()))?)?;
+    }
+    eprintln!(
+        "{}: {} runs, {failed} failed{}",
+        file.display(),
+        results.len(),
+        out.map(|p| format!("; wrote {}", p.display()))
+            .unwrap_or_default()
+    );
+    let text = String::from_utf8(summary.into_inner().map_err(|e| Failure::Output(e.to_string()))?)
+        .map_err(|e| Failure::Output(e.to_string()))?;
+    if failed > 0 {
+        let _ = std::io::stdout().write_all(text.as_bytes());
+        return Err(Failure::Simulation(format!("{failed} of {} runs failed", results.len())));
+    }
+    Ok(text)
+}
+
+pub(crate) fn merge(out: &Path, inputs: &[PathBuf]) -> Result<String, Failure> {
+    let texts: Vec<(String, String)> = inputs
+        .iter()
+        .map(|p| {
+            std::fs::read_to_string(p)
+                .map(|t| (p.display().to_string(), t))
+                .map_err(|e| Failure::Usage(format!("{}: {e}", p.display())))
+        })
+        .collect::<Result<_, _>>()?;
+    let (text, runs) = merge_csv(&texts).map_err(Failure::Usage)?;
+    write(out, text.as_bytes())?;
+    Ok(format!("{}: {runs} runs from {} files\n", out.display(), inputs.len()))
+}
