@@ -45,7 +45,9 @@ impl Axis {
         );
         let count: usize = count.parse().map_err(|_| bad())?;
         if count == 0 || !start.is_finite() || !stop.is_finite() {
-            return Err(format!("`{text}`: the count is at least 1 and the bounds are finite"));
+            return Err(format!(
+                "`{text}`: the count is at least 1 and the bounds are finite"
+            ));
         }
         if !target.contains('.') {
             return Err(bad());
@@ -116,7 +118,10 @@ impl Grid {
 pub fn parse_shard(text: &str) -> Result<(usize, usize), String> {
     let bad = || format!("`{text}` is not K/N (shard K of N, from 1)");
     let (k, n) = text.split_once('/').ok_or_else(bad)?;
-    Ok((k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?))
+    Ok((
+        k.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    ))
 }
 
 /// One run of a sweep: its number, the axes' values, and what it gave.
@@ -126,7 +131,7 @@ pub struct Run {
     /// The value of each axis.
     pub values: Vec<f64>,
     /// The results, or why the run failed (with what it computed, if anything).
-    pub outcome: Result<Results, (String, Option<Results>)>,
+    pub outcome: Result<Results, (String, Option<Box<Results>>)>,
 }
 
 /// Runs `runs` of `grid` on `model` with `jobs` threads (0: one per core),
@@ -165,7 +170,7 @@ pub fn run(
             .and_then(|()| m.network().map_err(|d| d.to_string()))
             .map_err(|e| (e, None))
             .and_then(|net| {
-                simulate(net, &m.options).map_err(|e| (e.to_string(), Some(*e.partial)))
+                simulate(net, &m.options).map_err(|e| (e.to_string(), Some(e.partial)))
             });
         progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
         Run {
@@ -193,7 +198,10 @@ pub fn merge(inputs: &[(String, String)]) -> Result<(String, usize), String> {
         match &header {
             None => header = Some(h),
             Some(h0) if *h0 != h => {
-                return Err(format!("{name}: its columns differ from those of {}", inputs[0].0));
+                return Err(format!(
+                    "{name}: its columns differ from those of {}",
+                    inputs[0].0
+                ));
             }
             Some(_) => {}
         }
@@ -204,10 +212,10 @@ pub fn merge(inputs: &[(String, String)]) -> Result<(String, usize), String> {
                 .get(0)
                 .and_then(|s| s.parse().ok())
                 .ok_or_else(|| format!("{name}: a row's run is not a number"))?;
-            if seen.insert(run) {
-                if let Some(other) = owner.insert(run, name) {
-                    return Err(format!("run {run} is in both {other} and {name}"));
-                }
+            if seen.insert(run)
+                && let Some(other) = owner.insert(run, name)
+            {
+                return Err(format!("run {run} is in both {other} and {name}"));
             }
             rows.push((run, k, rec));
         }
@@ -220,7 +228,7 @@ pub fn merge(inputs: &[(String, String)]) -> Result<(String, usize), String> {
     for (_, _, rec) in &rows {
         w.write_record(rec).map_err(|e| e.to_string())?;
     }
-    let text = String::from_utf8(w.into_inner().map_err(|e| e.to_string())?)
-        .map_err(|e| e.to_string())?;
+    let text =
+        String::from_utf8(w.into_inner().map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
     Ok((text, owner.len()))
 }

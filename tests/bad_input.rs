@@ -236,7 +236,10 @@ fn the_command_ends_quietly_on_a_closed_pipe_and_helps_on_stdout() {
         .output()
         .unwrap();
     assert!(help.status.success());
-    assert!(String::from_utf8_lossy(&help.stdout).contains("hydro blocks"));
+    let help_text = String::from_utf8_lossy(&help.stdout);
+    for command in ["blocks", "block", "check", "run", "sweep", "merge"] {
+        assert!(help_text.contains(command), "{help_text}");
+    }
     let wrong = Command::new(env!("CARGO_BIN_EXE_hydro"))
         .arg("bogus")
         .output()
@@ -259,7 +262,7 @@ fn the_command_ends_quietly_on_a_closed_pipe_and_helps_on_stdout() {
         .args(["block", "Fixd Orifise"])
         .output()
         .unwrap();
-    assert_eq!(misspelt.status.code(), Some(1));
+    assert_eq!(misspelt.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&misspelt.stderr).contains("did you mean Fixed Orifice"));
 }
 

@@ -276,9 +276,9 @@ pub fn parse_quantity(text: &str) -> Result<Quantity, String> {
         Some((n, u)) => (n, Some(u.trim())),
         None => (t, None),
     };
-    let value: f64 = number
-        .parse()
-        .map_err(|_| format!("expects a number with an optional unit (\"0.5 cm^2\"), found \"{text}\""))?;
+    let value: f64 = number.parse().map_err(|_| {
+        format!("expects a number with an optional unit (\"0.5 cm^2\"), found \"{text}\"")
+    })?;
     if let Some(u) = unit {
         default_registry().parse(u).map_err(|e| e.to_string())?;
     }

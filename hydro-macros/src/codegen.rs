@@ -534,11 +534,19 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
         let si_unit = hydro_units::default_registry().format_dim(unit.dim);
         let pdoc = doc_text(&p.docs);
         arms.push(match &p.kind {
-            ParamKind::Scalar { .. } => quote!(#ps => { self.#pn = value.scalar()?.to_si(#unit_str)?; Ok(()) }),
+            ParamKind::Scalar { .. } => {
+                quote!(#ps => { self.#pn = value.scalar()?.to_si(#unit_str)?; Ok(()) })
+            }
             ParamKind::Integer { .. } => quote!(#ps => { self.#pn = value.integer()?; Ok(()) }),
-            ParamKind::Enum { options, .. } => quote!(#ps => { self.#pn = value.option(&[#(#options),*])?; Ok(()) }),
-            ParamKind::Vector { .. } => quote!(#ps => { self.#pn = value.vector()?.to_si(#unit_str)?; Ok(()) }),
-            ParamKind::Matrix { .. } => quote!(#ps => { self.#pn = value.matrix()?.to_si(#unit_str)?; Ok(()) }),
+            ParamKind::Enum { options, .. } => {
+                quote!(#ps => { self.#pn = value.option(&[#(#options),*])?; Ok(()) })
+            }
+            ParamKind::Vector { .. } => {
+                quote!(#ps => { self.#pn = value.vector()?.to_si(#unit_str)?; Ok(()) })
+            }
+            ParamKind::Matrix { .. } => {
+                quote!(#ps => { self.#pn = value.matrix()?.to_si(#unit_str)?; Ok(()) })
+            }
         });
         let (ty, default, info_default, setter, shown) = match &p.kind {
             ParamKind::Scalar { value, .. } => {

@@ -558,7 +558,13 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         .filter(|(p, list)| kind_of(def, p).is_some() && !list.is_empty())
         .map(|(p, _)| p)
         .collect();
-    let by_name = crate::codegen::by_name(name, &ports_name, &arms, &port_idents, quote!(Self::info().parameters));
+    let by_name = crate::codegen::by_name(
+        name,
+        &ports_name,
+        &arms,
+        &port_idents,
+        quote!(Self::info().parameters),
+    );
     let nodes = node_infos(def);
     let signal = |s: &crate::ast::SignalDecl| {
         let (n, d) = (s.name.to_string(), s.docs.join("\n"));

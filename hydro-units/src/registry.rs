@@ -446,9 +446,13 @@ impl Registry {
                 .min()
         };
         let plain = best(&mut self.defs.keys().cloned());
-        let prefixed = best(&mut self.defs.iter().filter(|(_, d)| d.prefixable).flat_map(|(k, _)| {
-            PREFIXES.iter().map(move |(p, _)| format!("{p}{k}"))
-        }));
+        let prefixed = best(
+            &mut self
+                .defs
+                .iter()
+                .filter(|(_, d)| d.prefixable)
+                .flat_map(|(k, _)| PREFIXES.iter().map(move |(p, _)| format!("{p}{k}"))),
+        );
         match (plain, prefixed) {
             (Some(a), Some(b)) if b.0 < a.0 => Some(b.1),
             (Some(a), _) => Some(a.1),

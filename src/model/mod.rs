@@ -69,8 +69,8 @@ use hydro_lib::catalog::catalog;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
-pub use diagnostic::{Diagnostic, Diagnostics};
 use diagnostic::Sink;
+pub use diagnostic::{Diagnostic, Diagnostics};
 
 type Span = Range<usize>;
 
@@ -207,7 +207,12 @@ impl ModelFile {
         }
     }
 
-    fn read_block(&mut self, name: &Spanned<std::borrow::Cow<str>>, b: &Spanned<DeValue>, sink: &mut Sink) {
+    fn read_block(
+        &mut self,
+        name: &Spanned<std::borrow::Cow<str>>,
+        b: &Spanned<DeValue>,
+        sink: &mut Sink,
+    ) {
         let before = sink.list.len();
         self.read_block_table(name, b, sink);
         if sink.list.len() > before {
@@ -215,15 +220,26 @@ impl ModelFile {
         }
     }
 
-    fn read_block_table(&mut self, name: &Spanned<std::borrow::Cow<str>>, b: &Spanned<DeValue>, sink: &mut Sink) {
+    fn read_block_table(
+        &mut self,
+        name: &Spanned<std::borrow::Cow<str>>,
+        b: &Spanned<DeValue>,
+        sink: &mut Sink,
+    ) {
         let span = name.span();
         let name = name.get_ref().to_string();
         let DeValue::Table(t) = b.get_ref() else {
-            sink.at(Some(&b.span()), format!("block `{name}` is a table (`[blocks.{name}]`)"));
+            sink.at(
+                Some(&b.span()),
+                format!("block `{name}` is a table (`[blocks.{name}]`)"),
+            );
             return;
         };
         if name.is_empty() || name.contains('.') {
-            sink.at(Some(&span), format!("block name `{name}` must be non-empty and without `.`"));
+            sink.at(
+                Some(&span),
+                format!("block name `{name}` must be non-empty and without `.`"),
+            );
             return;
         }
         let text_of = |key: &str| {
@@ -234,7 +250,10 @@ impl ModelFile {
         };
         let kind = match (text_of("block"), text_of("signal")) {
             (Some(_), Some(_)) => {
-                sink.at(Some(&span), format!("block `{name}` has both `block` and `signal`"));
+                sink.at(
+                    Some(&span),
+                    format!("block `{name}` has both `block` and `signal`"),
+                );
                 return;
             }
             (Some(Ok((manual, s))), None) => match library_block(&manual) {
@@ -258,7 +277,9 @@ impl ModelFile {
             (None, None) => {
                 sink.at(
                     Some(&span),
-                    format!("block `{name}` needs `block = \"<manual name>\"` or `signal = \"<kind>\"`"),
+                    format!(
+                        "block `{name}` needs `block = \"<manual name>\"` or `signal = \"<kind>\"`"
+                    ),
                 );
                 return;
             }
@@ -294,7 +315,10 @@ impl ModelFile {
 
     fn read_connections(&mut self, v: &Spanned<DeValue>, sink: &mut Sink) {
         let DeValue::Table(t) = v.get_ref() else {
-            sink.at(Some(&v.span()), "`connections` is a table: \"a.P\" = \"b.Q\"");
+            sink.at(
+                Some(&v.span()),
+                "`connections` is a table: \"a.P\" = \"b.Q\"",
+            );
             return;
         };
         for (k, others) in t.iter() {
@@ -315,7 +339,10 @@ impl ModelFile {
                         }
                     }
                 }
-                _ => sink.at(Some(&others.span()), "expects a port name or a list of port names"),
+                _ => sink.at(
+                    Some(&others.span()),
+                    "expects a port name or a list of port names",
+                ),
             }
             self.nets.push(net);
         }
@@ -347,8 +374,16 @@ impl ModelFile {
 
     fn read_simulation(&mut self, v: &Spanned<DeValue>, sink: &mut Sink) {
         const KEYS: &[&str] = &[
-            "t0", "t1", "rtol", "atol", "max_step", "output_step", "max_steps", "linear_solver",
-            "error_test", "record",
+            "t0",
+            "t1",
+            "rtol",
+            "atol",
+            "max_step",
+            "output_step",
+            "max_steps",
+            "linear_solver",
+            "error_test",
+            "record",
         ];
         let DeValue::Table(t) = v.get_ref() else {
             sink.at(Some(&v.span()), "`simulation` is a table");
@@ -407,8 +442,11 @@ impl ModelFile {
                     [value.option(&["auto", "dense", "sparse"])?]
             }
             "error_test" => {
-                o.error_test = [ErrorTest::EquationScaled, ErrorTest::All, ErrorTest::Differential]
-                    [value.option(&["equation scaled", "all", "differential"])?]
+                o.error_test = [
+                    ErrorTest::EquationScaled,
+                    ErrorTest::All,
+                    ErrorTest::Differential,
+                ][value.option(&["equation scaled", "all", "differential"])?]
             }
             _ => return Err(format!("no simulation option `{key}`")),
         }
@@ -445,7 +483,11 @@ impl ModelFile {
                     let mut item = make();
                     for p in &b.params {
                         if let Err(m) = item.set(&p.name, &p.value) {
-                            let at = if m.starts_with("no parameter") { &p.key } else { &p.span };
+                            let at = if m.starts_with("no parameter") {
+                                &p.key
+                            } else {
+                                &p.span
+                            };
                             sink.at(Some(at), format!("block `{}`: `{}`: {m}", b.name, p.name));
                         }
                     }
@@ -573,7 +615,10 @@ fn resolve(
     sink: &mut Sink,
 ) -> Option<AnyPort> {
     let Some((block, port)) = r.text.rsplit_once('.') else {
-        sink.at(Some(&r.span), format!("`{}` is not a port name \"block.PORT\"", r.text));
+        sink.at(
+            Some(&r.span),
+            format!("`{}` is not a port name \"block.PORT\"", r.text),
+        );
         return None;
     };
     let Some((_, list)) = ports.iter().find(|(n, _)| n == block) else {
@@ -599,7 +644,9 @@ fn resolve(
 /// A library block by its manual name, in any case.
 fn library_block(name: &str) -> Result<Kind, String> {
     let entries = catalog();
-    let found = entries.iter().find(|e| e.name.eq_ignore_ascii_case(name.trim()));
+    let found = entries
+        .iter()
+        .find(|e| e.name.eq_ignore_ascii_case(name.trim()));
     match found {
         Some(e) => match e.item {
             Some(make) => Ok(Kind::Library(make)),
@@ -629,7 +676,9 @@ fn unknown(sink: &mut Sink, span: &Span, what: &str, name: &str, known: &[&str])
 
 fn number(v: &DeValue) -> Option<f64> {
     match v {
-        DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix()).ok().map(|i| i as f64),
+        DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix())
+            .ok()
+            .map(|i| i as f64),
         DeValue::Float(f) => f.as_str().replace('_', "").parse().ok(),
         _ => None,
     }
@@ -675,8 +724,14 @@ fn value_of(v: &Spanned<DeValue>) -> Result<Value, String> {
                 None => None,
                 Some(_) => return Err("`unit` is a string".into()),
             };
-            if let Some(k) = t.keys().find(|k| !["unit", "value", "values"].contains(&k.get_ref().as_ref())) {
-                return Err(format!("unexpected key `{}` (a value with a unit is {{ values = [...], unit = \"mm\" }})", k.get_ref()));
+            if let Some(k) = t
+                .keys()
+                .find(|k| !["unit", "value", "values"].contains(&k.get_ref().as_ref()))
+            {
+                return Err(format!(
+                    "unexpected key `{}` (a value with a unit is {{ values = [...], unit = \"mm\" }})",
+                    k.get_ref()
+                ));
             }
             let inner = t
                 .get("values")
@@ -709,7 +764,9 @@ pub fn apply_setting(model: &mut ModelFile, setting: &str) -> Result<(), String>
         .ok_or_else(|| format!("`{target}` is not block.param"))?;
     let value = parse_value(value);
     if block == "simulation" && !model.block_names().contains(&"simulation") {
-        return model.set_option(param, &value).map_err(|m| format!("`{target}`: {m}"));
+        return model
+            .set_option(param, &value)
+            .map_err(|m| format!("`{target}`: {m}"));
     }
     model.set(block, param, value)
 }

@@ -128,7 +128,10 @@ impl Kind {
                 let near = nearest(&p.name, names.iter().copied())
                     .map(|n| format!("; did you mean `{n}`?"))
                     .unwrap_or_else(|| format!("; it has {}", names.join(", ")));
-                return Err((k, format!("a {} signal has no `{}`{near}", self.name, p.name)));
+                return Err((
+                    k,
+                    format!("a {} signal has no `{}`{near}", self.name, p.name),
+                ));
             }
         }
         let find = |n: &str| params.iter().position(|p| p.name == n);
@@ -158,8 +161,10 @@ impl Kind {
                 // the PS Lookup Table's options and defaults
                 let method = [Method::Linear, Method::Cubic, Method::Spline]
                     [option("method", &["Linear", "Cubic", "Spline"])?];
-                let extrapolation = [Extrapolation::FromLastTwoPoints, Extrapolation::FromLastPoint]
-                    [option("extrapolation", &["From last 2 points", "From last point"])?];
+                let extrapolation = [
+                    Extrapolation::FromLastTwoPoints,
+                    Extrapolation::FromLastPoint,
+                ][option("extrapolation", &["From last 2 points", "From last point"])?];
                 let (x, y) = (vec_of("times", [0.0, 1.0])?, vec_of("values", [0.0, 1.0])?);
                 return Curve::new(&x, &y, method, extrapolation)
                     .map(Signal::Table)
@@ -242,7 +247,10 @@ mod tests {
 
     #[test]
     fn a_wrong_name_gets_the_nearest() {
-        let e = kind("step").unwrap().signal(&[param("aftr", "1")]).unwrap_err();
+        let e = kind("step")
+            .unwrap()
+            .signal(&[param("aftr", "1")])
+            .unwrap_err();
         assert!(e.1.contains("did you mean `after`"), "{}", e.1);
         assert!(kind("sinus").unwrap_err().contains("`sine`"));
     }

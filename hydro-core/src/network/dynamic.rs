@@ -99,7 +99,11 @@ pub fn unknown_parameter(name: &str, infos: &[ParamInfo]) -> String {
 /// A block or composite that can be configured by name and added from a box.
 pub trait Item: Configure {
     /// Adds the item to `circuit` under `name`; returns its ports by name.
-    fn add_boxed(self: Box<Self>, circuit: &mut Circuit, name: &str) -> Vec<(&'static str, AnyPort)>;
+    fn add_boxed(
+        self: Box<Self>,
+        circuit: &mut Circuit,
+        name: &str,
+    ) -> Vec<(&'static str, AnyPort)>;
 }
 
 impl<A> Item for A
@@ -107,7 +111,11 @@ where
     A: Addable + Configure,
     A::Ports: PortList,
 {
-    fn add_boxed(self: Box<Self>, circuit: &mut Circuit, name: &str) -> Vec<(&'static str, AnyPort)> {
+    fn add_boxed(
+        self: Box<Self>,
+        circuit: &mut Circuit,
+        name: &str,
+    ) -> Vec<(&'static str, AnyPort)> {
         circuit.add(name, *self).port_list()
     }
 }

@@ -19,8 +19,8 @@
 //!   unverified): the initial state solves F(t0, y, 0) = 0, with
 //!   pseudo-transient continuation when plain Newton fails.
 
-use hydro_core::component::{ParamDefault, ParamError, ParamInfo, Role};
 use hydro_core::component::Block;
+use hydro_core::component::{ParamDefault, ParamError, ParamInfo, Role};
 use hydro_core::network::{Configure, SolverSettings, unknown_parameter};
 use hydro_core::param::Value;
 

@@ -109,7 +109,10 @@ macro_rules! converter_block {
                         Ok(())
                     }
                     ("unit", _) => Err("expects a unit expression (text)".into()),
-                    _ => Err(hydro_core::network::unknown_parameter(name, self.parameter_infos())),
+                    _ => Err(hydro_core::network::unknown_parameter(
+                        name,
+                        self.parameter_infos(),
+                    )),
                 }
             }
         }

@@ -107,8 +107,15 @@ fn main() {
             plot,
             unit,
             plot_file,
-        } => run::run(&file, &settings, out.as_deref(), &plot, unit.as_deref(), plot_file)
-            .map_or_else(fail, |t| emit(&t)),
+        } => run::run(
+            &file,
+            &settings,
+            out.as_deref(),
+            &plot,
+            unit.as_deref(),
+            plot_file,
+        )
+        .map_or_else(fail, |t| emit(&t)),
         Command::Sweep {
             file,
             vary,
@@ -116,8 +123,15 @@ fn main() {
             jobs,
             shard,
             out,
-        } => run::sweep(&file, &vary, &settings, jobs, shard.as_deref(), out.as_deref())
-            .map_or_else(fail, |t| emit(&t)),
+        } => run::sweep(
+            &file,
+            &vary,
+            &settings,
+            jobs,
+            shard.as_deref(),
+            out.as_deref(),
+        )
+        .map_or_else(fail, |t| emit(&t)),
         Command::Merge { out, inputs } => run::merge(&out, &inputs).map_or_else(fail, |t| emit(&t)),
     };
     std::process::exit(code);

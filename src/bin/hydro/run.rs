@@ -222,13 +222,18 @@ pub(crate) fn sweep(
     let csv_err = |e: csv::Error| Failure::Output(e.to_string());
     for run in &results {
         let lead: Vec<(&str, String)> = std::iter::once(("run", run.index.to_string()))
-            .chain(axis_names.iter().zip(&run.values).map(|(n, v)| (*n, v.to_string())))
+            .chain(
+                axis_names
+                    .iter()
+                    .zip(&run.values)
+                    .map(|(n, v)| (*n, v.to_string())),
+            )
             .collect();
         let (r, status) = match &run.outcome {
             Ok(r) => (Some(r), "ok".to_string()),
             Err((reason, partial)) => {
                 failed += 1;
-                (partial.as_ref(), format!("failed: {reason}"))
+                (partial.as_deref(), format!("failed: {reason}"))
             }
         };
         let names: Vec<&str> = match r {
@@ -256,7 +261,12 @@ pub(crate) fn sweep(
         header_done = true;
     }
     if let Some(p) = out {
-        write(p, &long.into_inner().map_err(|e| Failure::Output(e.to_string()))?)?;
+        write(
+            p,
+            &long
+                .into_inner()
+                .map_err(|e| Failure::Output(e.to_string()))?,
+        )?;
     }
     eprintln!(
         "{}: {} runs, {failed} failed{}",
@@ -265,11 +275,18 @@ pub(crate) fn sweep(
         out.map(|p| format!("; wrote {}", p.display()))
             .unwrap_or_default()
     );
-    let text = String::from_utf8(summary.into_inner().map_err(|e| Failure::Output(e.to_string()))?)
-        .map_err(|e| Failure::Output(e.to_string()))?;
+    let text = String::from_utf8(
+        summary
+            .into_inner()
+            .map_err(|e| Failure::Output(e.to_string()))?,
+    )
+    .map_err(|e| Failure::Output(e.to_string()))?;
     if failed > 0 {
         let _ = std::io::stdout().write_all(text.as_bytes());
-        return Err(Failure::Simulation(format!("{failed} of {} runs failed", results.len())));
+        return Err(Failure::Simulation(format!(
+            "{failed} of {} runs failed",
+            results.len()
+        )));
     }
     Ok(text)
 }
@@ -285,5 +302,9 @@ pub(crate) fn merge(out: &Path, inputs: &[PathBuf]) -> Result<String, Failure> {
         .collect::<Result<_, _>>()?;
     let (text, runs) = merge_csv(&texts).map_err(Failure::Usage)?;
     write(out, text.as_bytes())?;
-    Ok(format!("{}: {runs} runs from {} files\n", out.display(), inputs.len()))
+    Ok(format!(
+        "{}: {runs} runs from {} files\n",
+        out.display(),
+        inputs.len()
+    ))
 }

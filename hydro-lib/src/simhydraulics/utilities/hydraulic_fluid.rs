@@ -10,9 +10,9 @@
 //! the first of the list, is used; the default temperature is 75 °C as the
 //! manual says. The port is unlabeled in the manual; it is `A`.
 
+use hydro_core::component::Block;
 use hydro_core::component::{ParamDefault, ParamError, ParamInfo, Role};
 use hydro_core::fluid::{FluidProps, stock_fluid};
-use hydro_core::component::Block;
 use hydro_core::network::{Configure, unknown_parameter};
 use hydro_core::param::{Quantity, Value};
 

@@ -4,9 +4,9 @@
 //! amount of trapped air to every block of its hydraulic loop; exactly one
 //! fluid block per loop. The manual leaves the port unlabeled; it is `A`.
 
+use hydro_core::component::Block;
 use hydro_core::component::{ParamDefault, ParamError, ParamInfo, Role};
 use hydro_core::fluid::FluidProps;
-use hydro_core::component::Block;
 use hydro_core::network::{Configure, unknown_parameter};
 use hydro_core::param::{Quantity, Value};
 
