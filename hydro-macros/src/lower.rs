@@ -114,7 +114,7 @@ pub(crate) struct Lowerer<'a> {
 
 fn dim_of(d: &Dim) -> String {
     match d {
-        Some(d) => default_registry().format_dim(*d),
+        Some(d) => default_registry().describe(*d),
         None => "any".into(),
     }
 }

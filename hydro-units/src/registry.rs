@@ -439,10 +439,21 @@ impl Registry {
         if base.len() < name.len() && !base.is_empty() && self.lookup(base).is_ok() {
             return Some(format!("{base}^{}", &name[base.len()..]));
         }
+        // nearest first; among equals, one that starts with the same
+        // letter, then the longer (a slip more often drops a letter)
+        let limit = (name.chars().count() / 2).max(2);
+        let first = name.chars().next();
         let best = |names: &mut dyn Iterator<Item = String>| {
             names
-                .map(|k| (edit_distance(&k, name), k))
-                .filter(|(d, _)| *d <= 2)
+                .map(|k| {
+                    let key = (
+                        edit_distance(&k, name),
+                        k.chars().next() != first,
+                        std::cmp::Reverse(k.len()),
+                    );
+                    (key, k)
+                })
+                .filter(|((d, _, _), _)| *d <= limit)
                 .min()
         };
         let plain = best(&mut self.defs.keys().cloned());
@@ -515,9 +526,74 @@ impl Registry {
     }
 }
 
+impl Registry {
+    /// A dimension as an engineer writes it: a derived unit where one is
+    /// usual (`Pa`, `N`, `m^3/s`, `Pa*s/m^3`, `N*m/rad`), else the base
+    /// units as a fraction (`kg/s`, `1/m`); for messages.
+    pub fn describe(&self, dim: Dimension) -> String {
+        const NAMED: &[&str] = &[
+            "Pa",
+            "N",
+            "N*m",
+            "W",
+            "m^3/s",
+            "Pa*s/m^3",
+            "Pa/(m^3/s)^2",
+            "N/m",
+            "N*s/m",
+            "N*m/rad",
+            "N*m*s/rad",
+            "kg/m^3",
+            "m^2/s",
+            "Pa/s",
+            "m^3/rad",
+            "m/s",
+            "m/s^2",
+            "rad/s",
+            "rad/s^2",
+            "m^2",
+            "m^3",
+            "kg*m^2",
+            "Pa*s",
+        ];
+        if let Some(n) = NAMED
+            .iter()
+            .find(|n| self.parse(n).is_ok_and(|u| u.dim == dim))
+        {
+            return (*n).to_string();
+        }
+        let power = |u: &str, e: i8| {
+            if e == 1 {
+                u.to_string()
+            } else {
+                format!("{u}^{e}")
+            }
+        };
+        let side = |sign: i8| -> Vec<String> {
+            self.dims
+                .iter()
+                .zip(dim.0)
+                .filter(|(_, e)| *e * sign > 0)
+                .map(|((_, u), e)| power(u, e * sign))
+                .collect()
+        };
+        let (num, den) = (side(1), side(-1));
+        let top = if num.is_empty() {
+            "1".to_string()
+        } else {
+            num.join("*")
+        };
+        match den.len() {
+            0 => top,
+            1 => format!("{top}/{}", den[0]),
+            _ => format!("{top}/({})", den.join("*")),
+        }
+    }
+}
+
 impl fmt::Display for Dimension {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&default_registry().format_dim(*self))
+        f.write_str(&default_registry().describe(*self))
     }
 }
 

@@ -125,3 +125,27 @@ fn user_dimension_and_unit_follow_manual_commands() {
     assert_eq!(rows[1].name, "cm");
     assert_eq!(rows[1].expression, "m");
 }
+
+#[test]
+fn dimensions_read_as_derived_units() {
+    let reg = hydro_units::default_registry();
+    let name = |u: &str| reg.describe(reg.parse(u).unwrap().dim);
+    assert_eq!(name("kg/(m*s^2)"), "Pa");
+    assert_eq!(name("kg*m/s^2"), "N");
+    assert_eq!(name("l/min"), "m^3/s");
+    assert_eq!(name("kg/(m^4*s)"), "Pa*s/m^3");
+    assert_eq!(name("kg/s"), "N*s/m");
+    assert_eq!(name("kg/m"), "kg/m");
+    assert_eq!(name("1/(m*s)"), "1/(m*s)");
+    assert_eq!(name("1"), "1");
+}
+
+#[test]
+fn misspelt_units_get_the_unit_meant() {
+    let reg = hydro_units::default_registry();
+    let msg = |u: &str| reg.parse(u).unwrap_err().to_string();
+    assert_eq!(msg("cm2"), "unknown unit `cm2`; did you mean `cm^2`?");
+    assert_eq!(msg("mn"), "unknown unit `mn`; did you mean `min`?");
+    assert_eq!(msg("bra"), "unknown unit `bra`; did you mean `bar`?");
+    assert_eq!(msg("minute"), "unknown unit `minute`; did you mean `min`?");
+}

@@ -15,11 +15,11 @@ mod variable_orifice;
 mod variable_volume_chamber;
 
 pub use annular_orifice::{AnnularOrifice, AnnularOrificePorts};
-pub use constant_volume_chamber::ConstantVolumeChamber;
-pub use fixed_orifice::FixedOrifice;
+pub use constant_volume_chamber::{ConstantVolumeChamber, ConstantVolumeChamberPorts};
+pub use fixed_orifice::{FixedOrifice, FixedOrificePorts};
 pub use fluid_inertia::{FluidInertia, FluidInertiaPorts};
 pub use hydraulic_reference::{HydraulicReference, HydraulicReferencePorts};
-pub use linear_hydraulic_resistance::LinearHydraulicResistance;
+pub use linear_hydraulic_resistance::{LinearHydraulicResistance, LinearHydraulicResistancePorts};
 pub use orifice_with_variable_area_round_holes::{
     OrificeWithVariableAreaRoundHoles, OrificeWithVariableAreaRoundHolesPorts,
 };
