@@ -11,6 +11,7 @@ pub use hydro_macros::component;
 pub use hydro_units as units;
 
 pub mod model;
+pub mod reference;
 pub mod sweep;
 
 /// What a circuit program needs.

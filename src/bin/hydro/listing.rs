@@ -4,6 +4,7 @@
 
 use hydro::core::component::ParamDefault;
 use hydro::lib::catalog::catalog;
+use hydro::reference::{page, page_file};
 use hydro::units::edit_distance;
 
 /// One block by its manual name, case-insensitive; a wrong name gets the
@@ -23,68 +24,11 @@ pub(crate) fn block(name: &str) -> Result<String, String> {
             names.join(", ")
         ));
     };
-    let info = entry.info;
-    let mut out = format!("{} ({})\n{}\n", entry.name, entry.library, info.doc);
-    let mut section = |title: &str, lines: Vec<String>| {
-        if !lines.is_empty() {
-            out += &format!("\n{title}:\n");
-            for l in lines {
-                out += &format!("  {l}\n");
-            }
-        }
-    };
-    section(
-        "ports",
-        info.nodes
-            .iter()
-            .map(|n| format!("{:<6} {:<14} {}", n.name, n.domain.name(), n.doc))
-            .chain(
-                info.inputs
-                    .iter()
-                    .map(|s| format!("{:<6} {:<14} {}", s.name, format!("in [{}]", s.unit), s.doc)),
-            )
-            .chain(info.outputs.iter().map(|s| {
-                format!(
-                    "{:<6} {:<14} {}",
-                    s.name,
-                    format!("out [{}]", s.unit),
-                    s.doc
-                )
-            }))
-            .collect(),
-    );
-    section(
-        "parameters (defaults in SI)",
-        info.parameters
-            .iter()
-            .map(|p| {
-                let default = match p.default {
-                    ParamDefault::Scalar(v) => format!("{v} {}", p.unit),
-                    ParamDefault::Integer(v) => v.to_string(),
-                    ParamDefault::Vector(v) => format!("{v:?} {}", p.unit),
-                    ParamDefault::Matrix(m) => format!("{m:?} {}", p.unit),
-                    ParamDefault::Option(o) => format!("\"{o}\" of {:?}", p.options),
-                };
-                format!(
-                    "{:<16} {default}   {}",
-                    p.name,
-                    p.doc.lines().next().unwrap_or("")
-                )
-            })
-            .collect(),
-    );
-    if entry.make.is_none() {
-        out += "\na composite: its parts and connections are in its source\n";
-    } else if !info.equations_text.is_empty() {
-        // the residuals and the relations of the modes, not their derivatives
-        out += "\nequations (residuals r = 0; modes as relations):\n";
-        for line in info.equations_text.lines() {
-            if !line.starts_with(' ') && !line.starts_with("dt ") && !line.starts_with("slots") {
-                out += &format!("  {line}\n");
-            }
-        }
-    }
-    Ok(out)
+    Ok(page(entry, "")
+        + &format!(
+            "\nInterpretation and notes: docs/blocks/{} in the repository.\n",
+            page_file(entry.name)
+        ))
 }
 
 /// The listing: aligned names and library paths, or JSON.
