@@ -52,6 +52,22 @@ fn run_writes_the_recorded_signals_and_a_plot() {
     let expected = 0.7 * 0.5e-4 * (2.0 * 5e6 / 850.0f64).sqrt();
     assert!((q - expected).abs() < 1e-6 * expected, "{q} vs {expected}");
     assert!(std::fs::metadata(dir.join("r.png")).unwrap().len() > 1000);
+    // the whole results as JSON read back into Results
+    let json = dir.join("r.json");
+    let out = hydro(&[
+        "run",
+        "models/first_circuit.toml",
+        "--out",
+        json.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let r: hydro::core::results::Results =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let q_json = r.get("orifice.q").unwrap();
+    assert_eq!(q_json.len(), 102);
+    assert!((q_json[101] - q).abs() <= 1e-12 * q);
+    assert_eq!(r.unit_of("orifice.A.p"), Some("Pa"));
+    assert!(r.stats.steps > 0);
 }
 
 #[test]

@@ -237,3 +237,54 @@ fn every_parameter_of_every_block_is_settable_by_name() {
     }
     assert!(count > 400, "{count} parameters");
 }
+
+#[test]
+fn results_list_every_name_and_quote_labels() {
+    let mut c = Circuit::new();
+    let step = c.add(
+        "p, supply",
+        Source::new(Signal::Step {
+            time: 0.01,
+            before: 0.0,
+            after: 1e6,
+        }),
+    );
+    let src = c.add("source", IdealHydraulicPressureSource::default());
+    let orifice = c.add("orifice", FixedOrifice::default());
+    let fluid = c.add("fluid", CustomHydraulicFluid::default());
+    let ground = c.add("ground", HydraulicReference);
+    c.connect_signal(step.Y, src.S);
+    c.connect(src.P, orifice.A);
+    c.connect(orifice.B, ground.A);
+    c.connect(src.T, ground.A);
+    c.connect(fluid.A, orifice.A);
+    let r = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 0.02,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
+    // the names include the ports' aliases, which get accepts
+    let signals = r.signals();
+    assert!(
+        signals.contains(&"orifice.A.p") && signals.contains(&"orifice.q"),
+        "{signals:?}"
+    );
+    for s in &signals {
+        assert!(r.get(s).is_some(), "{s}");
+    }
+    // a misspelt name gets the nearest
+    let e = r.series("orifice.A.pp").unwrap_err();
+    assert_eq!(e, "no signal `orifice.A.pp`; did you mean `orifice.A.p`?");
+    // a label with a comma is quoted, so every row has the header's fields
+    let csv_text = r.to_csv(&["p, supply.Y", "orifice.q"]).unwrap();
+    assert!(
+        csv_text.starts_with("time [s],\"p, supply.Y [1]\",orifice.q [m^3/s]\n"),
+        "{csv_text}"
+    );
+    let mut rd = csv::Reader::from_reader(csv_text.as_bytes());
+    assert_eq!(rd.headers().unwrap().len(), 3);
+    assert!(rd.records().all(|row| row.unwrap().len() == 3));
+}

@@ -4,7 +4,10 @@ use crate::dae::Stats;
 use crate::network::Network;
 
 /// Time series of every unknown, and every port's across variable by alias.
+/// With the `serde` feature (on in the `hydro` crate) it serialises whole:
+/// times, names, SI units, series, aliases, counters and warnings.
 #[derive(Clone, Debug, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Results {
     /// Output times \[s\].
     pub time: Vec<f64>,

@@ -160,6 +160,7 @@ pub enum ErrorTest {
 
 /// Work counters, named as IDA names them.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Stats {
     /// Steps taken (nst).
     pub steps: usize,

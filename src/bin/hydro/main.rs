@@ -48,7 +48,9 @@ enum Command {
         file: PathBuf,
         #[command(flatten)]
         settings: run::Settings,
-        /// Where to write the results (CSV); standard output when omitted.
+        /// Where to write the results: CSV (the recorded signals), or with
+        /// the extension .json every series, alias and counter (serde);
+        /// CSV on standard output when omitted.
         #[arg(long)]
         out: Option<PathBuf>,
         /// Signals to plot, comma-separated (e.g. orifice.q,chamber.A.p).

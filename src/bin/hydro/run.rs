@@ -113,6 +113,15 @@ pub(crate) fn run(
         eprintln!("plotted {} in {}", signals.join(", "), path.display());
     }
     let stdout = match out {
+        Some(p)
+            if p.extension()
+                .is_some_and(|x| x.eq_ignore_ascii_case("json")) =>
+        {
+            let json =
+                serde_json::to_string(&results).map_err(|e| Failure::Output(e.to_string()))?;
+            write(p, json.as_bytes())?;
+            String::new()
+        }
         Some(p) => {
             write(p, csv.as_bytes())?;
             String::new()
