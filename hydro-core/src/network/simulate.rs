@@ -164,6 +164,16 @@ impl std::fmt::Debug for SimError {
 
 /// Simulates `net` over `[t0, t1]`.
 pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
+    simulate_observed(net, opts, &mut |_| {})
+}
+
+/// [`simulate`], calling `progress` with the time reached after every
+/// step (a progress bar's feed).
+pub fn simulate_observed(
+    net: Network,
+    opts: &SimOptions,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Results, SimError> {
     let mut results = Results::new(&net);
     // a run that stops returns what it computed, with the solver's counters
     let fail = |mut results: Results, stats: Stats, t: f64, reason: String| {
@@ -265,6 +275,7 @@ pub fn simulate(net: Network, opts: &SimOptions) -> Result<Results, SimError> {
     let reach = 1e-12 * (opts.t1 - opts.t0).abs().max(opts.t1.abs());
     for stop in stops {
         while ida.time() < stop - reach {
+            progress(ida.time());
             let outcome = match ida.step(opts.t1, Some(stop)) {
                 Ok(o) => {
                     resumed = None;

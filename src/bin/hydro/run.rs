@@ -3,7 +3,7 @@
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
-use hydro::core::network::simulate;
+use hydro::core::network::simulate_observed;
 use hydro::core::plot::{Panel, Series, plot};
 use hydro::core::results::Results;
 use hydro::model::{ModelFile, apply_setting};
@@ -31,6 +31,12 @@ pub(crate) struct Settings {
     /// Stop time [s] (overrides the file's).
     #[arg(long)]
     t1: Option<f64>,
+}
+
+/// `[=====     ]`, `done` of `total`.
+fn bar_text(done: usize, total: usize) -> String {
+    let filled = (30 * done / total.max(1)).min(30);
+    format!("[{}{}]", "=".repeat(filled), " ".repeat(30 - filled))
 }
 
 /// The file with the command line's settings, checked.
@@ -91,7 +97,23 @@ pub(crate) fn run(
 ) -> Result<String, Failure> {
     let model = load(file, settings)?;
     let net = model.network().map_err(|d| Failure::Model(d.to_string()))?;
-    let (results, failure) = match simulate(net, &model.options) {
+    // a progress bar on stderr when it is a terminal, redrawn at most
+    // every 1 % of the interval
+    let (t0, t1) = (model.options.t0, model.options.t1);
+    let bar = std::io::stderr().is_terminal();
+    let mut shown = -1i64;
+    let mut progress = |t: f64| {
+        let pct = ((t - t0) / (t1 - t0) * 100.0) as i64;
+        if bar && pct > shown {
+            shown = pct;
+            eprint!("\r{} {pct} %", bar_text(pct as usize, 100));
+        }
+    };
+    let outcome = simulate_observed(net, &model.options, &mut progress);
+    if bar {
+        eprintln!("\r{} 100 %", bar_text(100, 100));
+    }
+    let (results, failure) = match outcome {
         Ok(r) => (r, None),
         Err(e) => (*e.partial.clone(), Some(e.to_string())),
     };
@@ -210,12 +232,7 @@ pub(crate) fn sweep(
     let bar = std::io::stderr().is_terminal();
     let progress = move |done: usize| {
         if bar {
-            let filled = 30 * done / total.max(1);
-            eprint!(
-                "\r[{}{}] {done}/{total} runs",
-                "=".repeat(filled),
-                " ".repeat(30 - filled)
-            );
+            eprint!("\r{} {done}/{total} runs", bar_text(done, total));
         }
     };
     let results = run_grid(&model, &grid, runs, jobs, &progress).map_err(Failure::Usage)?;
