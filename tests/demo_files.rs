@@ -36,5 +36,9 @@ fn demo_files_give_the_rust_demos_results() {
         }
         checked.push(*name);
     }
-    assert_eq!(checked.len(), std::fs::read_dir("models").unwrap().count() - 1, "{checked:?}");
+    assert_eq!(
+        checked.len(),
+        std::fs::read_dir("models").unwrap().count() - 1,
+        "{checked:?}"
+    );
 }
