@@ -11,6 +11,8 @@ pub use hydro_macros::component;
 pub use hydro_units as units;
 
 pub mod model;
+#[cfg(feature = "parquet")]
+pub mod parquet;
 pub mod reference;
 pub mod sweep;
 

@@ -118,6 +118,47 @@ impl Results {
         })
     }
 
+    /// Plots `signals` against time in one panel, in `unit` (each in its
+    /// SI unit when `None`), to `path` (PNG or SVG by its extension).
+    pub fn plot(
+        &self,
+        path: &std::path::Path,
+        signals: &[&str],
+        unit: Option<&str>,
+    ) -> Result<(), String> {
+        let series: Vec<Vec<f64>> = signals
+            .iter()
+            .map(|s| match unit {
+                Some(u) => self.get_in(s, u),
+                None => self.series(s),
+            })
+            .collect::<Result<_, _>>()?;
+        let units: Vec<&str> = signals
+            .iter()
+            .map(|s| unit.or(self.unit_of(s)).unwrap_or("1"))
+            .collect();
+        let y_label = match units.first() {
+            Some(u) if units.iter().all(|v| v == u) => format!("[{u}]"),
+            _ => "SI".to_string(),
+        };
+        let labels: Vec<String> = signals
+            .iter()
+            .zip(&units)
+            .map(|(s, u)| format!("{s} [{u}]"))
+            .collect();
+        let panel = crate::plot::Panel {
+            title: "",
+            x_label: "time [s]",
+            y_label: &y_label,
+            series: labels
+                .iter()
+                .zip(&series)
+                .map(|(l, y)| crate::plot::Series::new(l, &self.time, y))
+                .collect(),
+        };
+        crate::plot::plot(path, &[panel])
+    }
+
     /// CSV of the chosen signals (time first), header `name [unit]`,
     /// written by a CSV writer (a label with a comma or quote is quoted).
     pub fn to_csv(&self, signals: &[&str]) -> Result<String, String> {

@@ -591,13 +591,9 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
                     quote!(::hydro_core::component::ParamDefault::Option(#default)),
                     quote! {
                         pub fn #pn(mut self, option: &str) -> Self {
-                            const OPTIONS: &[&str] = &[#(#options),*];
-                            match OPTIONS.iter().position(|o| *o == option) {
-                                Some(i) => self.#pn = i,
-                                None => self.errors.push(::hydro_core::component::ParamError {
-                                    param: #ps.into(),
-                                    message: format!("`{option}` is not an option; options are {}", OPTIONS.iter().map(|o| format!("\"{o}\"")).collect::<Vec<_>>().join(", ")),
-                                }),
+                            match ::hydro_core::param::Value::Text(option.into()).option(&[#(#options),*]) {
+                                Ok(i) => self.#pn = i,
+                                Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
                             }
                             self
                         }

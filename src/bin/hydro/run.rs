@@ -4,7 +4,6 @@ use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
 use hydro::core::network::simulate_observed;
-use hydro::core::plot::{Panel, Series, plot};
 use hydro::core::results::Results;
 use hydro::model::{ModelFile, apply_setting};
 use hydro::sweep::{Axis, Grid, merge as merge_csv, parse_shard, run as run_grid};
@@ -31,6 +30,133 @@ pub(crate) struct Settings {
     /// Stop time [s] (overrides the file's).
     #[arg(long)]
     t1: Option<f64>,
+}
+
+/// An output file's format, by its extension.
+#[derive(Clone, Copy, PartialEq)]
+enum Format {
+    Csv,
+    Json,
+    Parquet,
+}
+
+impl Format {
+    /// Whether this build can write the format, for a sweep or one run
+    /// (asked before anything runs).
+    fn refused(self, sweep: bool) -> Result<(), Failure> {
+        match self {
+            Format::Json if sweep => Err(Failure::Usage(
+                "a sweep writes CSV or Parquet, not JSON".into(),
+            )),
+            #[cfg(not(feature = "parquet"))]
+            Format::Parquet => Err(Failure::Usage(
+                "this hydro was built without Parquet (build it with `--features parquet`)".into(),
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    fn of(p: &Path) -> Format {
+        let ext = p.extension().and_then(|x| x.to_str()).unwrap_or("");
+        match ext.to_ascii_lowercase().as_str() {
+            "json" => Format::Json,
+            "parquet" => Format::Parquet,
+            _ => Format::Csv,
+        }
+    }
+}
+
+/// A table of runs being written: CSV (in memory, written at the end:
+/// the writer, the path, whether the header is still to come, the lead
+/// columns) or Parquet.
+enum Table {
+    Csv(csv::Writer<Vec<u8>>, PathBuf, bool, Vec<String>),
+    #[cfg(feature = "parquet")]
+    Parquet(hydro::parquet::Writer),
+}
+
+impl Table {
+    /// A table at `path` for a sweep (`lead`: the varied parameters) or
+    /// one run (`None`); `first` gives the signals' units.
+    fn create(
+        path: &Path,
+        format: Format,
+        lead: Option<&[&str]>,
+        names: &[&str],
+        first: &Results,
+    ) -> Result<Table, Failure> {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
+        }
+        match format {
+            #[cfg(feature = "parquet")]
+            Format::Parquet => {
+                let units: Vec<&str> = names
+                    .iter()
+                    .map(|n| first.unit_of(n).unwrap_or("1"))
+                    .collect();
+                hydro::parquet::Writer::create(path, lead, names, &units)
+                    .map(Table::Parquet)
+                    .map_err(Failure::Output)
+            }
+            #[cfg(not(feature = "parquet"))]
+            Format::Parquet => {
+                let _ = (first, names);
+                Err(Format::Parquet.refused(true).unwrap_err())
+            }
+            Format::Json => Err(Format::Json.refused(true).unwrap_err()),
+            Format::Csv => {
+                let lead = lead.map_or(Vec::new(), |l| {
+                    std::iter::once("run")
+                        .chain(l.iter().copied())
+                        .map(String::from)
+                        .collect()
+                });
+                Ok(Table::Csv(
+                    csv::Writer::from_writer(Vec::new()),
+                    path.to_path_buf(),
+                    true,
+                    lead,
+                ))
+            }
+        }
+    }
+
+    /// Appends run `index` with its parameter `values`.
+    fn add(
+        &mut self,
+        index: usize,
+        values: &[f64],
+        r: &Results,
+        names: &[&str],
+    ) -> Result<(), Failure> {
+        match self {
+            Table::Csv(w, _, header, lead) => {
+                let cells =
+                    std::iter::once(index.to_string()).chain(values.iter().map(|v| v.to_string()));
+                let lead: Vec<(&str, String)> =
+                    lead.iter().map(String::as_str).zip(cells).collect();
+                r.write_csv(w, names, &lead, *header)
+                    .map_err(Failure::Usage)?;
+                *header = false;
+                Ok(())
+            }
+            #[cfg(feature = "parquet")]
+            Table::Parquet(w) => w.write(index, values, r).map_err(Failure::Output),
+        }
+    }
+
+    fn finish(self) -> Result<(), Failure> {
+        match self {
+            Table::Csv(w, path, ..) => write(
+                &path,
+                &w.into_inner().map_err(|e| Failure::Output(e.to_string()))?,
+            ),
+            #[cfg(feature = "parquet")]
+            Table::Parquet(w) => w.finish().map_err(Failure::Output),
+        }
+    }
 }
 
 /// `[=====     ]`, `done` of `total`.
@@ -95,6 +221,9 @@ pub(crate) fn run(
     unit: Option<&str>,
     plot_file: Option<PathBuf>,
 ) -> Result<String, Failure> {
+    if let Some(p) = out {
+        Format::of(p).refused(false)?;
+    }
     let model = load(file, settings)?;
     let net = model.network().map_err(|d| Failure::Model(d.to_string()))?;
     // a progress bar on stderr when it is a terminal, redrawn at most
@@ -131,20 +260,28 @@ pub(crate) fn run(
     );
     if !signals.is_empty() {
         let path = plot_file.unwrap_or_else(|| out.unwrap_or(file).with_extension("png"));
-        plot_signals(&results, signals, unit, &path)?;
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
+        }
+        let names: Vec<&str> = signals.iter().map(String::as_str).collect();
+        results.plot(&path, &names, unit).map_err(Failure::Usage)?;
         eprintln!("plotted {} in {}", signals.join(", "), path.display());
     }
-    let stdout = match out {
-        Some(p)
-            if p.extension()
-                .is_some_and(|x| x.eq_ignore_ascii_case("json")) =>
-        {
+    let stdout = match out.map(|p| (p, Format::of(p))) {
+        Some((p, Format::Json)) => {
             let json =
                 serde_json::to_string(&results).map_err(|e| Failure::Output(e.to_string()))?;
             write(p, json.as_bytes())?;
             String::new()
         }
-        Some(p) => {
+        Some((p, Format::Parquet)) => {
+            let mut w = Table::create(p, Format::Parquet, None, &names, &results)?;
+            w.add(0, &[], &results, &names)?;
+            w.finish()?;
+            String::new()
+        }
+        Some((p, Format::Csv)) => {
             write(p, csv.as_bytes())?;
             String::new()
         }
@@ -160,52 +297,6 @@ pub(crate) fn run(
     }
 }
 
-/// One panel of `signals` in `unit` (SI when omitted).
-fn plot_signals(
-    r: &Results,
-    signals: &[String],
-    unit: Option<&str>,
-    path: &Path,
-) -> Result<(), Failure> {
-    let series: Vec<Vec<f64>> = signals
-        .iter()
-        .map(|s| match unit {
-            Some(u) => r.get_in(s, u),
-            None => r.series(s),
-        })
-        .collect::<Result<_, _>>()
-        .map_err(Failure::Usage)?;
-    let units: Vec<&str> = signals
-        .iter()
-        .map(|s| unit.or(r.unit_of(s)).unwrap_or("1"))
-        .collect();
-    let y_label = if units.iter().all(|u| *u == units[0]) {
-        format!("[{}]", units[0])
-    } else {
-        "SI".to_string()
-    };
-    let labels: Vec<String> = signals
-        .iter()
-        .zip(&units)
-        .map(|(s, u)| format!("{s} [{u}]"))
-        .collect();
-    let panel = Panel {
-        title: "hydro run",
-        x_label: "time [s]",
-        y_label: &y_label,
-        series: labels
-            .iter()
-            .zip(&series)
-            .map(|(l, y)| Series::new(l, &r.time, y))
-            .collect(),
-    };
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
-    }
-    plot(path, &[panel]).map_err(Failure::Output)
-}
-
 pub(crate) fn sweep(
     file: &Path,
     vary: &[String],
@@ -214,6 +305,9 @@ pub(crate) fn sweep(
     shard: Option<&str>,
     out: Option<&Path>,
 ) -> Result<String, Failure> {
+    if let Some(p) = out {
+        Format::of(p).refused(true)?;
+    }
     let model = load(file, settings)?;
     let axes: Vec<Axis> = vary
         .iter()
@@ -242,7 +336,7 @@ pub(crate) fn sweep(
     // the summary (stdout): one row per run, its values, status and final values
     let axis_names: Vec<&str> = grid.axes.iter().map(|a| a.target.as_str()).collect();
     let mut summary = csv::Writer::from_writer(Vec::new());
-    let mut long = csv::Writer::from_writer(Vec::new());
+    let mut long: Option<Table> = None;
     let mut header_done = false;
     let mut failed = 0;
     let csv_err = |e: csv::Error| Failure::Output(e.to_string());
@@ -280,19 +374,24 @@ pub(crate) fn sweep(
             row.push(last.map(|v| format!("{v:e}")).unwrap_or_default());
         }
         summary.write_record(&row).map_err(csv_err)?;
-        if let (Some(r), Some(_)) = (r, out) {
-            r.write_csv(&mut long, &names, &lead, !header_done)
-                .map_err(Failure::Usage)?;
+        if let (Some(r), Some(p)) = (r, out) {
+            if long.is_none() {
+                long = Some(Table::create(
+                    p,
+                    Format::of(p),
+                    Some(&axis_names),
+                    &names,
+                    r,
+                )?);
+            }
+            if let Some(t) = long.as_mut() {
+                t.add(run.index, &run.values, r, &names)?;
+            }
         }
         header_done = true;
     }
-    if let Some(p) = out {
-        write(
-            p,
-            &long
-                .into_inner()
-                .map_err(|e| Failure::Output(e.to_string()))?,
-        )?;
+    if let Some(t) = long {
+        t.finish()?;
     }
     eprintln!(
         "{}: {} runs, {failed} failed{}",
