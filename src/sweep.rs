@@ -52,12 +52,15 @@ impl Axis {
         if !target.contains('.') {
             return Err(bad());
         }
+        // evenly spaced, rounded to 12 significant digits so that a grid
+        // point reads as written (0.15, not 0.15000000000000002)
         let values = (0..count)
             .map(|k| {
                 if count == 1 {
                     start
                 } else {
-                    start + (stop - start) * k as f64 / (count - 1) as f64
+                    let v = start + (stop - start) * k as f64 / (count - 1) as f64;
+                    format!("{v:.11e}").parse().unwrap_or(v)
                 }
             })
             .collect();
@@ -231,4 +234,32 @@ pub fn merge(inputs: &[(String, String)]) -> Result<(String, usize), String> {
     let text =
         String::from_utf8(w.into_inner().map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
     Ok((text, owner.len()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axes_read_as_written_and_grids_number_the_last_axis_fastest() {
+        let a = Axis::parse("controller.gain=0.05:0.2:4").unwrap();
+        assert_eq!(a.values, [0.05, 0.1, 0.15, 0.2]);
+        let b = Axis::parse("orifice.area=1:2:2 cm^2").unwrap();
+        assert_eq!(
+            (b.values.clone(), b.unit.as_deref()),
+            (vec![1.0, 2.0], Some("cm^2"))
+        );
+        let g = Grid { axes: vec![a, b] };
+        assert_eq!(g.len(), 8);
+        assert_eq!(g.point(3), [1, 1]);
+        // shards cover the grid once, in order
+        let parts: Vec<_> = (1..=3).map(|k| g.shard(k, 3).unwrap()).collect();
+        assert_eq!(parts, [0..2, 2..5, 5..8]);
+        for bad in ["gain=1:2:3", "a.b=1:2", "a.b=1:x:3", "a.b=1:2:0", "a.b"] {
+            assert!(Axis::parse(bad).is_err(), "{bad}");
+        }
+        assert!(g.shard(4, 3).is_err() && g.shard(0, 3).is_err());
+        assert_eq!(parse_shard("2/5").unwrap(), (2, 5));
+        assert!(parse_shard("2-5").is_err());
+    }
 }

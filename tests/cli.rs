@@ -81,10 +81,25 @@ fn a_sweep_in_shards_merges_into_the_whole_sweep() {
         "step.after=10:50:2 bar",
     ];
     let all = dir.join("all.csv");
-    let mut args = vec!["sweep", file, "--out", all.to_str().unwrap(), "--jobs", "2"];
+    let png = dir.join("sweep.png");
+    let mut args = vec![
+        "sweep",
+        file,
+        "--out",
+        all.to_str().unwrap(),
+        "--jobs",
+        "2",
+        "--plot",
+        "orifice.q",
+        "--unit",
+        "lpm",
+        "--plot-file",
+        png.to_str().unwrap(),
+    ];
     args.extend(vary);
     let whole = hydro(&args);
     assert!(whole.status.success(), "{}", text(&whole.stderr));
+    assert!(std::fs::metadata(&png).unwrap().len() > 1000);
     // the summary: one row a run, the last axis fastest
     let summary = text(&whole.stdout);
     let mut r = csv::Reader::from_reader(summary.as_bytes());

@@ -53,16 +53,8 @@ enum Command {
         /// CSV on standard output when omitted.
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Signals to plot, comma-separated (e.g. orifice.q,chamber.A.p).
-        #[arg(long, value_delimiter = ',')]
-        plot: Vec<String>,
-        /// The unit the plotted signals are shown in (e.g. MPa, lpm).
-        #[arg(long, requires = "plot")]
-        unit: Option<String>,
-        /// The plot's file (PNG or SVG); by default the results' file, or
-        /// the circuit file, with the extension .png.
-        #[arg(long, requires = "plot")]
-        plot_file: Option<PathBuf>,
+        #[command(flatten)]
+        plot: run::PlotArgs,
     },
     /// Runs a circuit file over a grid of parameter values, in parallel.
     Sweep {
@@ -79,9 +71,12 @@ enum Command {
         /// Only slice K of N of the grid (K from 1), for array jobs of a batch scheduler.
         #[arg(long)]
         shard: Option<String>,
-        /// Where to write every run's time series (CSV, a `run` column first).
+        /// Where to write every run's time series (CSV or Parquet, a `run`
+        /// column and the varied parameters first).
         #[arg(long)]
         out: Option<PathBuf>,
+        #[command(flatten)]
+        plot: run::PlotArgs,
     },
     /// Merges the CSVs of a sweep's shards (ordered by run, duplicates refused).
     Merge {
@@ -107,17 +102,7 @@ fn main() {
             settings,
             out,
             plot,
-            unit,
-            plot_file,
-        } => run::run(
-            &file,
-            &settings,
-            out.as_deref(),
-            &plot,
-            unit.as_deref(),
-            plot_file,
-        )
-        .map_or_else(fail, |t| emit(&t)),
+        } => run::run(&file, &settings, out.as_deref(), &plot).map_or_else(fail, |t| emit(&t)),
         Command::Sweep {
             file,
             vary,
@@ -125,6 +110,7 @@ fn main() {
             jobs,
             shard,
             out,
+            plot,
         } => run::sweep(
             &file,
             &vary,
@@ -132,6 +118,7 @@ fn main() {
             jobs,
             shard.as_deref(),
             out.as_deref(),
+            &plot,
         )
         .map_or_else(fail, |t| emit(&t)),
         Command::Merge { out, inputs } => run::merge(&out, &inputs).map_or_else(fail, |t| emit(&t)),

@@ -4,9 +4,10 @@ use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
 use hydro::core::network::simulate_observed;
+use hydro::core::plot::{Panel, Series};
 use hydro::core::results::Results;
 use hydro::model::{ModelFile, apply_setting};
-use hydro::sweep::{Axis, Grid, merge as merge_csv, parse_shard, run as run_grid};
+use hydro::sweep::{Axis, Grid, Run, merge as merge_csv, parse_shard, run as run_grid};
 
 /// What went wrong, by exit code.
 pub(crate) enum Failure {
@@ -165,6 +166,40 @@ fn bar_text(done: usize, total: usize) -> String {
     format!("[{}{}]", "=".repeat(filled), " ".repeat(30 - filled))
 }
 
+/// What to plot.
+#[derive(clap::Args)]
+pub(crate) struct PlotArgs {
+    /// Signals to plot, comma-separated (e.g. orifice.q,chamber.A.p); a
+    /// sweep draws one curve a run.
+    #[arg(long, value_delimiter = ',')]
+    plot: Vec<String>,
+    /// The unit the plotted signals are shown in (e.g. MPa, lpm).
+    #[arg(long, requires = "plot")]
+    unit: Option<String>,
+    /// The plot's file (PNG or SVG); by default the results' file, or
+    /// the circuit file, with the extension .png.
+    #[arg(long, requires = "plot")]
+    plot_file: Option<PathBuf>,
+}
+
+impl PlotArgs {
+    /// The plot's path, its directory made; `None` when nothing is plotted.
+    fn path(&self, out: Option<&Path>, file: &Path) -> Result<Option<PathBuf>, Failure> {
+        if self.plot.is_empty() {
+            return Ok(None);
+        }
+        let path = self
+            .plot_file
+            .clone()
+            .unwrap_or_else(|| out.unwrap_or(file).with_extension("png"));
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
+        }
+        Ok(Some(path))
+    }
+}
+
 /// The file with the command line's settings, checked.
 fn load(file: &Path, settings: &Settings) -> Result<ModelFile, Failure> {
     let mut model = ModelFile::open(file).map_err(|d| Failure::Model(d.to_string()))?;
@@ -217,9 +252,7 @@ pub(crate) fn run(
     file: &Path,
     settings: &Settings,
     out: Option<&Path>,
-    signals: &[String],
-    unit: Option<&str>,
-    plot_file: Option<PathBuf>,
+    plot: &PlotArgs,
 ) -> Result<String, Failure> {
     if let Some(p) = out {
         Format::of(p).refused(false)?;
@@ -258,15 +291,12 @@ pub(crate) fn run(
         out.map(|p| format!("; wrote {}", p.display()))
             .unwrap_or_default()
     );
-    if !signals.is_empty() {
-        let path = plot_file.unwrap_or_else(|| out.unwrap_or(file).with_extension("png"));
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
-        }
-        let names: Vec<&str> = signals.iter().map(String::as_str).collect();
-        results.plot(&path, &names, unit).map_err(Failure::Usage)?;
-        eprintln!("plotted {} in {}", signals.join(", "), path.display());
+    if let Some(path) = plot.path(out, file)? {
+        let names: Vec<&str> = plot.plot.iter().map(String::as_str).collect();
+        results
+            .plot(&path, &names, plot.unit.as_deref())
+            .map_err(Failure::Usage)?;
+        eprintln!("plotted {} in {}", names.join(", "), path.display());
     }
     let stdout = match out.map(|p| (p, Format::of(p))) {
         Some((p, Format::Json)) => {
@@ -304,6 +334,7 @@ pub(crate) fn sweep(
     jobs: usize,
     shard: Option<&str>,
     out: Option<&Path>,
+    plot: &PlotArgs,
 ) -> Result<String, Failure> {
     if let Some(p) = out {
         Format::of(p).refused(true)?;
@@ -393,6 +424,10 @@ pub(crate) fn sweep(
     if let Some(t) = long {
         t.finish()?;
     }
+    if let Some(path) = plot.path(out, file)? {
+        plot_sweep(&path, &results, &grid, plot)?;
+        eprintln!("plotted {} in {}", plot.plot.join(", "), path.display());
+    }
     eprintln!(
         "{}: {} runs, {failed} failed{}",
         file.display(),
@@ -414,6 +449,62 @@ pub(crate) fn sweep(
         )));
     }
     Ok(text)
+}
+
+/// One panel a signal, one curve a run (labelled with its values).
+fn plot_sweep(path: &Path, runs: &[Run], grid: &Grid, plot: &PlotArgs) -> Result<(), Failure> {
+    let ok: Vec<(&Run, &Results)> = runs
+        .iter()
+        .filter_map(|r| r.outcome.as_ref().ok().map(|res| (r, res)))
+        .collect();
+    let mut labels = Vec::new();
+    let mut data = Vec::new();
+    for s in &plot.plot {
+        for (run, r) in &ok {
+            let y = match plot.unit.as_deref() {
+                Some(u) => r.get_in(s, u),
+                None => r.series(s),
+            }
+            .map_err(Failure::Usage)?;
+            let values: Vec<String> = grid
+                .axes
+                .iter()
+                .zip(&run.values)
+                .map(|(a, v)| format!("{}={v}", a.target))
+                .collect();
+            labels.push(values.join(", "));
+            data.push(y);
+        }
+    }
+    let y_labels: Vec<String> = plot
+        .plot
+        .iter()
+        .map(|s| {
+            let unit = plot
+                .unit
+                .as_deref()
+                .or(ok.first().and_then(|(_, r)| r.unit_of(s)))
+                .unwrap_or("1");
+            format!("{s} [{unit}]")
+        })
+        .collect();
+    let panels: Vec<Panel> = plot
+        .plot
+        .iter()
+        .enumerate()
+        .map(|(k, s)| Panel {
+            title: s,
+            x_label: "time [s]",
+            y_label: &y_labels[k],
+            series: (0..ok.len())
+                .map(|j| {
+                    let i = k * ok.len() + j;
+                    Series::new(&labels[i], &ok[j].1.time, &data[i])
+                })
+                .collect(),
+        })
+        .collect();
+    hydro::core::plot::plot(path, &panels).map_err(Failure::Output)
 }
 
 pub(crate) fn merge(out: &Path, inputs: &[PathBuf]) -> Result<String, Failure> {
