@@ -275,6 +275,9 @@ fn results_list_every_name_and_quote_labels() {
     for s in &signals {
         assert!(r.get(s).is_some(), "{s}");
     }
+    // a source's signal has no unit of its own: its SI values show in any unit
+    let bar = r.get_in("p, supply.Y", "bar").unwrap();
+    assert!((bar[bar.len() - 1] - 10.0).abs() < 1e-12, "{bar:?}");
     // a misspelt name gets the nearest
     let e = r.series("orifice.A.pp").unwrap_err();
     assert_eq!(e, "no signal `orifice.A.pp`; did you mean `orifice.A.p`?");

@@ -86,13 +86,19 @@ impl Results {
             })
     }
 
-    /// The series of `name` converted to `unit`.
+    /// The series of `name` converted to `unit`. A signal without a unit
+    /// of its own (a signal source's, unit `1`) holds SI values of whatever
+    /// it stands for, so it converts to any unit as SI of that unit's
+    /// dimension (a position command in m shows in mm).
     pub fn get_in(&self, name: &str, unit: &str) -> Result<Vec<f64>, String> {
         let v = self.series(name)?;
         let si = self.unit_of(name).unwrap_or("1");
         let reg = hydro_units::default_registry();
-        let from = reg.parse(si).map_err(|e| e.to_string())?;
         let to = reg.parse(unit).map_err(|e| e.to_string())?;
+        if si == "1" {
+            return Ok(v.iter().map(|x| to.from_si(*x)).collect());
+        }
+        let from = reg.parse(si).map_err(|e| e.to_string())?;
         if !from.dim.compatible(to.dim) {
             return Err(format!("cannot convert `{si}` to `{unit}`"));
         }

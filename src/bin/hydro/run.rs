@@ -291,13 +291,6 @@ pub(crate) fn run(
         out.map(|p| format!("; wrote {}", p.display()))
             .unwrap_or_default()
     );
-    if let Some(path) = plot.path(out, file)? {
-        let names: Vec<&str> = plot.plot.iter().map(String::as_str).collect();
-        results
-            .plot(&path, &names, plot.unit.as_deref())
-            .map_err(Failure::Usage)?;
-        eprintln!("plotted {} in {}", names.join(", "), path.display());
-    }
     let stdout = match out.map(|p| (p, Format::of(p))) {
         Some((p, Format::Json)) => {
             let json =
@@ -317,6 +310,13 @@ pub(crate) fn run(
         }
         None => csv,
     };
+    if let Some(path) = plot.path(out, file)? {
+        let names: Vec<&str> = plot.plot.iter().map(String::as_str).collect();
+        results
+            .plot(&path, &names, plot.unit.as_deref())
+            .map_err(Failure::Usage)?;
+        eprintln!("plotted {} in {}", names.join(", "), path.display());
+    }
     match failure {
         None => Ok(stdout),
         Some(reason) => {
