@@ -5,7 +5,6 @@
 
 use std::fmt::Write;
 
-use hydro_core::component::ParamDefault;
 use hydro_lib::catalog::Entry;
 
 /// The file name of a block's page: its manual name in lowercase, words
@@ -22,22 +21,6 @@ pub fn page_file(name: &str) -> String {
         s.push_str(&word.to_ascii_lowercase());
     }
     s + ".md"
-}
-
-/// A parameter's default as the reference shows it, with its SI unit.
-pub fn default_text(default: &ParamDefault, unit: &str) -> String {
-    let unit = if unit == "1" {
-        String::new()
-    } else {
-        format!(" {unit}")
-    };
-    match default {
-        ParamDefault::Scalar(v) => format!("{v}{unit}"),
-        ParamDefault::Integer(v) => v.to_string(),
-        ParamDefault::Vector(v) => format!("{v:?}{unit}"),
-        ParamDefault::Matrix(m) => format!("{m:?}{unit}"),
-        ParamDefault::Option(o) => format!("\"{o}\""),
-    }
 }
 
 fn cell(text: &str) -> String {
@@ -83,7 +66,7 @@ pub fn page(entry: &Entry, notes: &str) -> String {
         }
     }
     if !info.parameters.is_empty() {
-        out += "\n## Parameters (defaults in SI)\n\n| name | default | options | description |\n|---|---|---|---|\n";
+        out += "\n## Parameters\n\n| name | default | SI unit | options | description |\n|---|---|---|---|---|\n";
         for p in info.parameters {
             let options = p
                 .options
@@ -93,9 +76,10 @@ pub fn page(entry: &Entry, notes: &str) -> String {
                 .join(", ");
             let _ = writeln!(
                 out,
-                "| `{}` | {} | {} | {} |",
+                "| `{}` | {} | {} | {} | {} |",
                 p.name,
-                cell(&default_text(&p.default, p.unit)),
+                cell(p.declared),
+                p.unit,
                 cell(&options),
                 cell(p.doc.lines().next().unwrap_or(""))
             );

@@ -202,6 +202,9 @@ pub struct ParamInfo {
     pub unit: &'static str,
     /// Default in SI.
     pub default: ParamDefault,
+    /// The default as the block declares it, in the manual's unit
+    /// (`1e-4 m^2`, `75 degC`, `"By maximum area and opening"`).
+    pub declared: &'static str,
     /// Options of an enumerated parameter.
     pub options: &'static [&'static str],
     /// Doc comment (first line: the manual's name of the parameter).

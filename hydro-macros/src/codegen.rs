@@ -27,6 +27,15 @@ fn lit(v: f64) -> TokenStream {
     }
 }
 
+/// A number as an engineer writes it: `1e-6`, `5e6`, `0.7`, `12`.
+fn number_text(v: f64) -> String {
+    if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 fn doc_text(docs: &[String]) -> String {
     docs.join("\n")
 }
@@ -532,6 +541,11 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
             _ => "1".into(),
         };
         let si_unit = hydro_units::default_registry().format_dim(unit.dim);
+        let suffix = if unit_str == "1" {
+            String::new()
+        } else {
+            format!(" {unit_str}")
+        };
         let pdoc = doc_text(&p.docs);
         arms.push(match &p.kind {
             ParamKind::Scalar { .. } => {
@@ -565,7 +579,7 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
                             self
                         }
                     },
-                    format!("{value} {unit_str}"),
+                    format!("{}{suffix}", number_text(*value)),
                 )
             }
             ParamKind::Integer { value } => (
@@ -616,7 +630,14 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
                             self
                         }
                     },
-                    format!("{values:?} {unit_str}"),
+                    format!(
+                        "[{}]{suffix}",
+                        values
+                            .iter()
+                            .map(|v| number_text(*v))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
                 )
             }
             ParamKind::Matrix { rows, .. } => {
@@ -639,7 +660,19 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
                             self
                         }
                     },
-                    format!("{rows:?} {unit_str}"),
+                    format!(
+                        "[{}]{suffix}",
+                        rows.iter()
+                            .map(|r| format!(
+                                "[{}]",
+                                r.iter()
+                                    .map(|v| number_text(*v))
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            ))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
                 )
             }
         };
@@ -657,7 +690,7 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
         };
         let si_str = si_unit.clone();
         infos.push(quote! {
-            ::hydro_core::component::ParamInfo { name: #ps, unit: #si_str, default: #info_default, options: &[#(#options),*], doc: #pdoc }
+            ::hydro_core::component::ParamInfo { name: #ps, unit: #si_str, default: #info_default, declared: #shown, options: &[#(#options),*], doc: #pdoc }
         });
         values.push(quote!((#ps, format!("{:?}", self.#pn))));
     }

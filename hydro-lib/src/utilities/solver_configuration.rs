@@ -79,6 +79,7 @@ network_block!(
             name: "constraint_tolerance",
             unit: "1",
             default: ParamDefault::Scalar(1e-9),
+            declared: "1e-9",
             options: &[],
             doc: "Constraint Residual Tolerance."
         },
@@ -86,6 +87,7 @@ network_block!(
             name: "function_scaling",
             unit: "1",
             default: ParamDefault::Option("off"),
+            declared: "\"off\"",
             options: &["off", "on"],
             doc: "Enable automatic function scaling."
         },
@@ -93,6 +95,7 @@ network_block!(
             name: "steady_state",
             unit: "1",
             default: ParamDefault::Option("off"),
+            declared: "\"off\"",
             options: &["off", "on"],
             doc: "Start simulation from steady state."
         }

@@ -176,6 +176,7 @@ pub(crate) const fn info(name: &'static str, doc: &'static str) -> ComponentInfo
             name: "unit",
             unit: "1",
             default: hydro_core::component::ParamDefault::Option("1"),
+            declared: "\"1\"",
             options: &[],
             doc: "Unit: a unit name or expression (e.g. rpm, rad/s); 1 for none.",
         }],

@@ -108,6 +108,7 @@ network_block!(
             name: "fluid",
             unit: "1",
             default: ParamDefault::Option("Skydrol LD-4"),
+            declared: "\"Skydrol LD-4\"",
             options: &[
                 "Skydrol LD-4",
                 "Skydrol 500B-4",
@@ -134,6 +135,7 @@ network_block!(
             name: "trapped_air",
             unit: "1",
             default: ParamDefault::Scalar(0.005),
+            declared: "0.005",
             options: &[],
             doc: "Relative amount of trapped air."
         },
@@ -141,6 +143,7 @@ network_block!(
             name: "temperature",
             unit: "K",
             default: ParamDefault::Scalar(348.15),
+            declared: "75 degC",
             options: &[],
             doc: "System temperature."
         },

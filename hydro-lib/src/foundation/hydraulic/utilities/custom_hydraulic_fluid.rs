@@ -93,6 +93,7 @@ network_block!(
             name: "density",
             unit: "kg/m^3",
             default: ParamDefault::Scalar(850.0),
+            declared: "850.0 kg/m^3",
             options: &[],
             doc: "Fluid density."
         },
@@ -100,6 +101,7 @@ network_block!(
             name: "viscosity",
             unit: "m^2/s",
             default: ParamDefault::Scalar(1.8e-5),
+            declared: "1.8e-5 m^2/s",
             options: &[],
             doc: "Kinematic viscosity."
         },
@@ -107,6 +109,7 @@ network_block!(
             name: "bulk_modulus",
             unit: "Pa",
             default: ParamDefault::Scalar(8e8),
+            declared: "8e8 Pa",
             options: &[],
             doc: "Bulk modulus."
         },
@@ -114,6 +117,7 @@ network_block!(
             name: "trapped_air",
             unit: "1",
             default: ParamDefault::Scalar(0.005),
+            declared: "0.005",
             options: &[],
             doc: "Relative amount of trapped air."
         },
