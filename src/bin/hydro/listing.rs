@@ -71,7 +71,7 @@ pub(crate) fn blocks(json: bool) -> String {
                     ParamDefault::Matrix(m) => serde_json::json!(m),
                     ParamDefault::Option(o) => serde_json::json!(o),
                 };
-                serde_json::json!({"name": p.name, "doc": p.doc, "default": default, "unit": p.unit, "options": p.options})
+                serde_json::json!({"name": p.name, "doc": p.doc, "default": default, "unit": p.unit, "declared": p.declared, "options": p.options})
             })
             .collect();
         out.push(serde_json::json!({"name": name, "library": path, "type": info.name, "ports": ports, "parameters": params}));
