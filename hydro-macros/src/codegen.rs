@@ -43,6 +43,57 @@ fn doc_text(docs: &[String]) -> String {
 struct Gen<'a> {
     def: &'a ComponentDef,
     m: &'a Model,
+    /// Parameter-only subexpressions computed once in `prepare` (read as
+    /// `self.hoisted[k]`); empty for the code that computes them.
+    hoisted: &'a std::collections::HashMap<Id, usize>,
+}
+
+/// The largest parameter-only subexpressions that `roots` read (no
+/// unknown, derivative, time, fluid property, mode or discrete value in
+/// them), in creation order, which is dependency order: what `prepare`
+/// computes once instead of every residual and Jacobian call.
+fn parameter_only(a: &Arena, roots: &[Id]) -> Vec<Id> {
+    fn po(a: &Arena, id: Id, memo: &mut std::collections::HashMap<Id, bool>) -> bool {
+        if let Some(v) = memo.get(&id) {
+            return *v;
+        }
+        let n = a.get(id);
+        let v = match n {
+            Node::Num(_) | Node::Param(_) => true,
+            Node::Fluid(_) | Node::Time | Node::Y(_) | Node::Yp(_) | Node::Discrete(_) => false,
+            Node::Select(c, ..) if !cond_po(c) => false,
+            _ => children(n).into_iter().all(|c| po(a, c, memo)),
+        };
+        memo.insert(id, v);
+        v
+    }
+    fn cond_po(c: &Cond) -> bool {
+        match c {
+            Cond::Mode(_) => false,
+            Cond::Enum(..) | Cond::Static(..) => true,
+            Cond::Not(x) => cond_po(x),
+            Cond::And(x, y) | Cond::Or(x, y) => cond_po(x) && cond_po(y),
+        }
+    }
+    let mut memo = std::collections::HashMap::new();
+    let mut seen = BTreeSet::new();
+    let mut found = BTreeSet::new();
+    let mut stack: Vec<Id> = roots.to_vec();
+    while let Some(id) = stack.pop() {
+        if !seen.insert(id) {
+            continue;
+        }
+        let n = a.get(id);
+        if matches!(n, Node::Num(_) | Node::Param(_)) {
+            continue;
+        }
+        if po(a, id, &mut memo) {
+            found.insert(id);
+        } else {
+            stack.extend(children(n));
+        }
+    }
+    found.into_iter().collect()
 }
 
 impl Gen<'_> {
@@ -57,6 +108,9 @@ impl Gen<'_> {
     }
 
     fn leaf(&self, a: &Arena, id: Id) -> Option<TokenStream> {
+        if let Some(k) = self.hoisted.get(&id) {
+            return Some(quote!(self.hoisted[#k]));
+        }
         Some(match a.get(id) {
             Node::Num(b) => lit(f64::from_bits(*b)),
             Node::Param(i) => self.param_ident(*i),
@@ -811,8 +865,36 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
     let text = derivatives_text(&model, &derivs);
     let Derivatives { jac, dt, dt_jac } = derivs;
     let m = &model;
-    let g = Gen { def, m };
     let a = &m.arena;
+    // parameter-only subexpressions of the hot paths, computed in prepare
+    let hot: Vec<Id> = m
+        .residuals
+        .iter()
+        .copied()
+        .chain(jac.iter().map(|j| j.3))
+        .chain(m.relations.iter().map(|(g, _)| *g))
+        .chain(dt.iter().map(|d| d.1))
+        .chain(dt_jac.iter().map(|j| j.3))
+        .collect();
+    let hoisted_ids = parameter_only(a, &hot);
+    let none = std::collections::HashMap::new();
+    let plain = Gen {
+        def,
+        m,
+        hoisted: &none,
+    };
+    let hoist_lets = plain.lets(a, &hoisted_ids);
+    let hoist_values = hoisted_ids.iter().map(|id| plain.operand(a, *id));
+    let hoisted_map: std::collections::HashMap<Id, usize> = hoisted_ids
+        .iter()
+        .enumerate()
+        .map(|(k, id)| (*id, k))
+        .collect();
+    let g = Gen {
+        def,
+        m,
+        hoisted: &hoisted_map,
+    };
     let name = &def.name;
     let vis = &def.vis;
     let name_str = name.to_string();
@@ -1121,13 +1203,14 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
             #(#fields)*
             errors: ::std::vec::Vec<::hydro_core::component::ParamError>,
             tables: ::std::vec::Vec<::hydro_core::table::Table>,
+            hoisted: ::std::vec::Vec<f64>,
         }
 
         // defaults converted to SI can print as approximations of constants (90 deg = π/2)
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         impl ::std::default::Default for #name {
             fn default() -> Self {
-                #name { #(#defaults)* errors: ::std::vec::Vec::new(), tables: ::std::vec::Vec::new() }
+                #name { #(#defaults)* errors: ::std::vec::Vec::new(), tables: ::std::vec::Vec::new(), hoisted: ::std::vec::Vec::new() }
             }
         }
 
@@ -1185,6 +1268,8 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                 let mut tables = ::std::vec::Vec::new();
                 #(#tables)*
                 self.tables = tables;
+                #hoist_lets
+                self.hoisted = vec![#(#hoist_values),*];
                 if errs.is_empty() { Ok(()) } else { Err(errs) }
             }
 
