@@ -170,6 +170,9 @@ pub(crate) enum BinOp {
 #[derive(Clone)]
 pub(crate) enum Expr {
     Num(f64, Span),
+    /// A number with a unit, `(1.0, "s")`, `{1.0, "s"}` or `1.0 "s"`: its
+    /// SI value and dimension.
+    Quantity(f64, hydro_units::Dimension, Span),
     Str(LitStr),
     Name(Ident),
     /// `A.p`
@@ -187,6 +190,7 @@ impl Expr {
     pub fn span(&self) -> Span {
         match self {
             Expr::Num(_, s)
+            | Expr::Quantity(_, _, s)
             | Expr::Neg(_, s)
             | Expr::Not(_, s)
             | Expr::Binary(_, _, _, s)

@@ -310,7 +310,7 @@ pub(crate) fn node_infos(def: &ComponentDef) -> Vec<TokenStream> {
 pub(crate) fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
     let rec = |x: &Expr| check_tokens(def, x);
     Ok(match e {
-        Expr::Num(v, _) => lit(*v),
+        Expr::Num(v, _) | Expr::Quantity(v, _, _) => lit(*v),
         Expr::Paren(x) => {
             let x = rec(x)?;
             quote!((#x))

@@ -82,6 +82,11 @@
 //! rising linearly between two thresholds, with events; the valves' opening
 //! law); `time`, `PI` and `P_ATM`
 //! (101325 Pa, with its unit). The differentiation rule of each is documented in `diff`.
+//! A number in an equation, intermediate or check may carry a unit, in any
+//! of three forms: `(1.0, "s")` (as the Rust setters take it), `{1.0, "s"}`
+//! (Simscape's) or `1.0 "s"`; it is converted to SI at expansion and its
+//! dimension is checked like any other term's (`A.p - B.p == (1.0, "mm")`
+//! is an error: Pa vs m). A bare number fits any dimension.
 //! Every `if` whose condition depends on unknowns or time is an event: the
 //! relation `lhs op rhs` gets the zero-crossing function `lhs - rhs`, and the
 //! branch in force (the mode) is held between located events. `min`, `max`,

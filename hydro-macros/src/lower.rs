@@ -662,6 +662,7 @@ impl<'a> Lowerer<'a> {
                 self.expr(e).1
             }
             Expr::Num(..) => None,
+            Expr::Quantity(_, d, _) => Some(*d),
             _ => None,
         }
     }
@@ -842,6 +843,7 @@ impl<'a> Lowerer<'a> {
     pub fn expr(&mut self, e: &Expr) -> (Id, Dim) {
         match e {
             Expr::Num(v, _) => (self.arena.num(*v), None),
+            Expr::Quantity(v, d, _) => (self.arena.num(*v), Some(*d)),
             Expr::Str(s) => {
                 self.err(
                     s.span(),

@@ -209,7 +209,103 @@ impl Parse for BranchDecl {
 fn stmts(input: ParseStream) -> syn::Result<Vec<syn::Stmt>> {
     let content;
     braced!(content in input);
-    syn::Block::parse_within(&content)
+    let tokens = quantities(content.parse::<proc_macro2::TokenStream>()?);
+    syn::parse::Parser::parse2(syn::Block::parse_within, tokens)
+}
+
+/// The name the quantity forms are rewritten to before syn parses them.
+const QUANTITY: &str = "__hydro_quantity";
+
+/// Rewrites the literal-with-unit forms that are not Rust, `1.0 "s"` and
+/// `{1.0, "s"}`, into a call `__hydro_quantity(1.0, "s")`, which
+/// [`raw`] reads (as it reads the Rust tuple `(1.0, "s")`).
+fn quantities(tokens: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
+    use proc_macro2::{Delimiter, Group, Punct, Spacing, TokenTree as T};
+    let is_number = |t: &T| matches!(t, T::Literal(l) if l.to_string().starts_with(|c: char| c.is_ascii_digit()));
+    let is_string = |t: &T| matches!(t, T::Literal(l) if l.to_string().starts_with('"'));
+    let call = |inner: Vec<T>, span: proc_macro2::Span| -> Vec<T> {
+        let mut g = Group::new(Delimiter::Parenthesis, inner.into_iter().collect());
+        g.set_span(span);
+        vec![T::Ident(Ident::new(QUANTITY, span)), T::Group(g)]
+    };
+    let list: Vec<T> = tokens.into_iter().collect();
+    let mut out = Vec::new();
+    let mut k = 0;
+    while k < list.len() {
+        let t = &list[k];
+        // `{1.0, "s"}` or `{-1.0, "s"}`
+        if let T::Group(g) = t
+            && g.delimiter() == Delimiter::Brace
+        {
+            let inner: Vec<T> = g.stream().into_iter().collect();
+            let body = match inner.first() {
+                Some(T::Punct(p)) if p.as_char() == '-' => &inner[1..],
+                _ => &inner[..],
+            };
+            if let [n, T::Punct(c), u] = body
+                && is_number(n)
+                && c.as_char() == ','
+                && is_string(u)
+            {
+                out.extend(call(inner.clone(), g.span()));
+                k += 1;
+                continue;
+            }
+            let mut g2 = Group::new(Delimiter::Brace, quantities(g.stream()));
+            g2.set_span(g.span());
+            out.push(T::Group(g2));
+            k += 1;
+            continue;
+        }
+        // `1.0 "s"`
+        if is_number(t) && list.get(k + 1).is_some_and(is_string) {
+            let comma = T::Punct(Punct::new(',', Spacing::Alone));
+            out.extend(call(vec![t.clone(), comma, list[k + 1].clone()], t.span()));
+            k += 2;
+            continue;
+        }
+        if let T::Group(g) = t {
+            let mut g2 = Group::new(g.delimiter(), quantities(g.stream()));
+            g2.set_span(g.span());
+            out.push(T::Group(g2));
+        } else {
+            out.push(t.clone());
+        }
+        k += 1;
+    }
+    out.into_iter().collect()
+}
+
+/// A number with its unit, in SI with its dimension.
+fn quantity(value: &syn::Expr, unit: &syn::Expr) -> syn::Result<Expr> {
+    let number = match raw(value)? {
+        Expr::Num(v, _) => Some(v),
+        Expr::Neg(x, _) => match *x {
+            Expr::Num(v, _) => Some(-v),
+            _ => None,
+        },
+        _ => None,
+    };
+    let Some(number) = number else {
+        return Err(syn::Error::new_spanned(
+            value,
+            "a value with a unit is a number: (1.0, \"s\")",
+        ));
+    };
+    let syn::Expr::Lit(syn::ExprLit {
+        lit: syn::Lit::Str(u),
+        ..
+    }) = unit
+    else {
+        return Err(syn::Error::new_spanned(
+            unit,
+            "the unit is a string: (1.0, \"s\")",
+        ));
+    };
+    let parsed = hydro_units::default_registry()
+        .parse(&u.value())
+        .map_err(|e| syn::Error::new(u.span(), e.to_string()))?;
+    Ok(Expr::Quantity(parsed.to_si(number), parsed.dim, u.span()))
 }
 
 fn equations(stmts: &[syn::Stmt], errors: &mut Vec<syn::Error>) -> Vec<Equation> {
@@ -621,6 +717,12 @@ fn raw(e: &syn::Expr) -> syn::Result<Expr> {
             }
             _ => return Err(syn::Error::new_spanned(f, "expected `node.variable`")),
         },
+        E::Call(c)
+            if matches!(&*c.func, E::Path(p) if p.path.is_ident(QUANTITY)) && c.args.len() == 2 =>
+        {
+            quantity(&c.args[0], &c.args[1])?
+        }
+        E::Tuple(t) if t.elems.len() == 2 => quantity(&t.elems[0], &t.elems[1])?,
         E::Call(c) => {
             let name = match &*c.func {
                 E::Path(p) if p.path.get_ident().is_some() => {

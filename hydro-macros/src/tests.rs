@@ -184,7 +184,7 @@ fn a_mul(a: &mut Arena, x: Id, y: Id) -> Id {
 fn eval_ast(e: &crate::ast::Expr) -> f64 {
     use crate::ast::{BinOp, Expr};
     match e {
-        Expr::Num(v, _) => *v,
+        Expr::Num(v, _) | Expr::Quantity(v, _, _) => *v,
         Expr::Paren(x) => eval_ast(x),
         Expr::Neg(x, _) => -eval_ast(x),
         Expr::Binary(op, l, r, _) => {
