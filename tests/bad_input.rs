@@ -480,3 +480,87 @@ fn valve_constraints_of_the_manual_are_refused_by_the_valves_name() {
         }
     }
 }
+
+#[test]
+fn a_loop_without_a_reference_names_the_pressures_nothing_fixes() {
+    // a pressure source pushing through an orifice back into its own
+    // return: every pressure is known only relative to the others
+    let mut c = Circuit::new();
+    let level = c.add("level", Source::new(Signal::Constant(1e6)));
+    let src = c.add("source", IdealHydraulicPressureSource::default());
+    let orifice = c.add("orifice", FixedOrifice::default());
+    let fluid = c.add("fluid", HydraulicFluid::default());
+    c.connect_signal(level.Y, src.S);
+    c.connect(src.P, orifice.A);
+    c.connect(orifice.B, src.T);
+    c.connect(fluid.A, orifice.A);
+    let e = simulate(c.build().unwrap(), &SimOptions::default()).unwrap_err();
+    let msg = e.to_string();
+    assert!(msg.contains("nothing fixes"), "{msg}");
+    assert!(
+        msg.contains("source.P.p") || msg.contains("orifice.A.p"),
+        "{msg}"
+    );
+    assert!(msg.contains("Hydraulic Reference"), "{msg}");
+}
+
+#[test]
+fn a_runaway_pressure_is_reported() {
+    // 1 cm^3 of oil fed 1 l/min with nowhere to go: dp/dt = E·q/V, about
+    // 1.3e10 Pa/s with the fluid's 8e8 Pa, past 1e9 Pa within 0.1 s
+    let mut c = Circuit::new();
+    let flow = c.add("feed", Source::new(Signal::Constant(1e-3 / 60.0)));
+    let pump = c.add("pump", IdealHydraulicFlowRateSource::default());
+    let chamber = c.add(
+        "chamber",
+        ConstantVolumeChamber::default().volume((1.0, "cm^3")),
+    );
+    let fluid = c.add("fluid", CustomHydraulicFluid::default().trapped_air(0.0));
+    let ground = c.add("ground", HydraulicReference);
+    c.connect_signal(flow.Y, pump.S);
+    c.connect(pump.T, ground.A);
+    c.connect(pump.P, chamber.A);
+    c.connect(fluid.A, chamber.A);
+    let r = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 0.2,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
+    let p = r.get("chamber.p").unwrap();
+    // the run itself is right: p = E·q·t/V
+    let expected = 8e8 * (1e-3 / 60.0) * 0.2 / 1e-6;
+    assert!((p[p.len() - 1] - expected).abs() < 1e-3 * expected, "{p:?}");
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.contains("`chamber.p` reached") && w.contains("beyond")),
+        "{:?}",
+        r.warnings
+    );
+    // an ordinary run warns of nothing
+    let mut c = Circuit::new();
+    let flow = c.add("feed", Source::new(Signal::Constant(1e-3 / 60.0)));
+    let pump = c.add("pump", IdealHydraulicFlowRateSource::default());
+    let chamber = c.add(
+        "chamber",
+        ConstantVolumeChamber::default().volume((1.0, "l")),
+    );
+    let fluid = c.add("fluid", CustomHydraulicFluid::default().trapped_air(0.0));
+    let ground = c.add("ground", HydraulicReference);
+    c.connect_signal(flow.Y, pump.S);
+    c.connect(pump.T, ground.A);
+    c.connect(pump.P, chamber.A);
+    c.connect(fluid.A, chamber.A);
+    let r = simulate(
+        c.build().unwrap(),
+        &SimOptions {
+            t1: 0.2,
+            ..SimOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+}

@@ -47,6 +47,11 @@ impl Results {
         &self.names
     }
 
+    /// The SI units of [`Results::names`], in their order.
+    pub fn units(&self) -> &[String] {
+        &self.units
+    }
+
     /// Every name [`Results::get`] accepts: the unknowns, then the ports'
     /// aliases (`orifice.A.p`), each once.
     pub fn signals(&self) -> Vec<&str> {

@@ -229,7 +229,7 @@ pub fn simulate_observed(
         InitMode::Derivatives
     };
     if let Err(e) = initialize(&mut ida, mode, opts.t0 + first_out) {
-        return Err(fail(results, ida.stats, opts.t0, e.to_string()));
+        return Err(fail(results, ida.stats, opts.t0, describe(&mut ida, e)));
     }
     if !steady {
         match hold_start_values(&mut ida, &y0, opts, opts.t0 + first_out) {
@@ -289,7 +289,7 @@ pub fn simulate_observed(
                         unreachable!("checked by the guard")
                     };
                     if let Err(e) = restart_at_event(&mut ida, t, &y, &yp, &dirs, first_out) {
-                        return Err(fail(results, ida.stats, t, describe(&ida, e)));
+                        return Err(fail(results, ida.stats, t, describe(&mut ida, e)));
                     }
                     continue;
                 }
@@ -307,11 +307,11 @@ pub fn simulate_observed(
                     let (yy, yyp) = (y.clone(), yp.clone());
                     ida.stats.restarts += 1;
                     if let Err(e) = restart(&mut ida, t, &yy, &yyp, t + first_out) {
-                        return Err(fail(results, ida.stats, t, describe(&ida, e)));
+                        return Err(fail(results, ida.stats, t, describe(&mut ida, e)));
                     }
                     continue;
                 }
-                Err(e) => return Err(fail(results, ida.stats, ida.time(), describe(&ida, e))),
+                Err(e) => return Err(fail(results, ida.stats, ida.time(), describe(&mut ida, e))),
             };
             let t_now = match &outcome {
                 StepOutcome::Step(t) => *t,
@@ -371,7 +371,7 @@ pub fn simulate_observed(
                     continue;
                 }
                 if let Err(e) = restart_at_event(&mut ida, t, &yy, &yyp, &dirs, first_out) {
-                    return Err(fail(results, ida.stats, t, describe(&ida, e)));
+                    return Err(fail(results, ida.stats, t, describe(&mut ida, e)));
                 }
                 ida.solution_at(t, &mut y, &mut yp);
                 results.push(t, &y);
@@ -382,13 +382,14 @@ pub fn simulate_observed(
             ida.solution_at(stop, &mut y, &mut yp);
             let (yy, yyp) = (y.clone(), yp.clone());
             if let Err(e) = restart(&mut ida, stop, &yy, &yyp, stop + first_out) {
-                return Err(fail(results, ida.stats, stop, describe(&ida, e)));
+                return Err(fail(results, ida.stats, stop, describe(&mut ida, e)));
             }
             ida.solution_at(stop, &mut y, &mut yp);
             results.push(stop, &y);
         }
     }
     results.stats = ida.stats;
+    results.warnings.extend(runaway(&results));
     Ok(results)
 }
 
@@ -563,7 +564,95 @@ fn hold_start_values(
         .collect())
 }
 
-fn describe(ida: &Ida<Network>, e: SolveError) -> String {
-    let _ = ida;
-    e.to_string()
+/// The failure's message; a singular iteration matrix names the unknowns
+/// it leaves undetermined.
+fn describe(ida: &mut Ida<Network>, e: SolveError) -> String {
+    match (&e, undetermined(ida)) {
+        (SolveError::Singular { .. }, Some(names)) if !names.is_empty() => format!(
+            "{e}: nothing fixes {} (a hydraulic loop without a Hydraulic Reference, a \
+             mechanical one without a reference, or two sources imposing one quantity?)",
+            names.join(", ")
+        ),
+        _ => e.to_string(),
+    }
+}
+
+/// A pressure beyond any hydraulic component's range \[Pa\] (10,000 bar).
+pub const RUNAWAY_PRESSURE: f64 = 1e9;
+
+/// Warnings for pressures that ran away: a run that is mathematically
+/// right but physically meaningless (a tiny chamber fed at constant flow,
+/// a blocked pump), named with where and when the pressure first passed
+/// [`RUNAWAY_PRESSURE`].
+fn runaway(r: &Results) -> Vec<String> {
+    let mut out = Vec::new();
+    for (name, unit) in r.names().iter().zip(r.units()) {
+        if unit != "Pa" {
+            continue;
+        }
+        let Some(v) = r.get(name) else { continue };
+        if let Some(k) = v.iter().position(|p| p.abs() > RUNAWAY_PRESSURE) {
+            out.push(format!(
+                "`{name}` reached {:.3e} Pa at t = {:e} s, beyond any hydraulic component's \
+                 range: check volumes, flow sources and relief paths",
+                v[k], r.time[k]
+            ));
+        }
+    }
+    out
+}
+
+/// Largest circuit whose singular matrix is analysed (a dense SVD).
+const MAX_ANALYSED: usize = 2000;
+
+/// The unknowns that the iteration matrix at the current point leaves
+/// undetermined: the largest components of its null vector (the right
+/// singular vector of its smallest singular value), when that value is
+/// negligible; `None` when the circuit is too large or the matrix is not
+/// finite.
+fn undetermined(ida: &mut Ida<Network>) -> Option<Vec<String>> {
+    let n = ida.system().len();
+    if n == 0 || n > MAX_ANALYSED {
+        return None;
+    }
+    let t = ida.time();
+    let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
+    ida.solution_at(t, &mut y, &mut yp);
+    let cj = if ida.cj > 0.0 { ida.cj } else { 1.0 };
+    let pattern = ida.system().pattern();
+    let mut values = vec![0.0; pattern.len()];
+    ida.system_mut().jacobian(t, &y, &yp, cj, &mut values);
+    let mut m = nalgebra::DMatrix::<f64>::zeros(n, n);
+    for ((r, c), v) in pattern.iter().zip(&values) {
+        m[(*r, *c)] += v;
+    }
+    if m.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    // rows to a common size, so that equations in small units (flows in
+    // m^3/s) do not pass for dependent ones
+    for mut row in m.row_iter_mut() {
+        let s = row.amax();
+        if s > 0.0 {
+            row /= s;
+        }
+    }
+    let svd = m.svd(false, true);
+    let v_t = svd.v_t?;
+    let (k, smallest) = svd
+        .singular_values
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))?;
+    if *smallest > 1e-9 * svd.singular_values.max() {
+        return None;
+    }
+    let null = v_t.row(k);
+    let big = null.amax();
+    Some(
+        (0..n)
+            .filter(|i| null[*i].abs() > 0.1 * big)
+            .map(|i| ida.system().unknown_name(i))
+            .collect(),
+    )
 }

@@ -279,6 +279,9 @@ pub(crate) fn run(
         Ok(r) => (r, None),
         Err(e) => (*e.partial.clone(), Some(e.to_string())),
     };
+    for w in &results.warnings {
+        eprintln!("hydro: warning: {w}");
+    }
     let names = recorded(&model, &results);
     let csv = results.to_csv(&names).map_err(Failure::Usage)?;
     let s = &results.stats;
