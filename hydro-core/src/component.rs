@@ -17,6 +17,9 @@ use std::marker::PhantomData;
 
 use crate::fluid::FluidProps;
 
+/// The number of base dimensions of a dimension vector (`PARAM_DIMS`).
+pub use hydro_units::MAX_DIMS;
+
 /// Physical domains of conserving ports.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Domain {
@@ -209,6 +212,44 @@ pub struct ParamInfo {
     pub options: &'static [&'static str],
     /// Doc comment (first line: the manual's name of the parameter).
     pub doc: &'static str,
+}
+
+/// Whether parameter `name` of `dims` (a component's `PARAM_DIMS`) has the
+/// dimension `dim`; true for a name not listed (the setter's absence is
+/// the error then). Evaluated at compile time for composites' part values.
+pub const fn param_dim_is(
+    dims: &[(&str, [i8; hydro_units::MAX_DIMS])],
+    name: &str,
+    dim: [i8; hydro_units::MAX_DIMS],
+) -> bool {
+    let mut k = 0;
+    while k < dims.len() {
+        let (n, d) = dims[k];
+        if n.len() == name.len() && bytes_equal(n.as_bytes(), name.as_bytes()) {
+            let mut i = 0;
+            while i < d.len() {
+                // angle is compatible with dimensionless (as in checks)
+                if d[i] != dim[i] && i != hydro_units::ANGLE {
+                    return false;
+                }
+                i += 1;
+            }
+            return true;
+        }
+        k += 1;
+    }
+    true
+}
+
+const fn bytes_equal(a: &[u8], b: &[u8]) -> bool {
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
 }
 
 /// Comparison of a zero-crossing relation `g op 0`.

@@ -520,6 +520,9 @@ pub(crate) struct Params {
     pub checks: Vec<TokenStream>,
     /// One `match` arm of `Configure::set` per parameter.
     pub arms: Vec<TokenStream>,
+    /// `PARAM_DIMS`: each parameter's name and SI dimension, which a
+    /// composite's values for the parameter are checked against.
+    pub dims: TokenStream,
 }
 
 /// `Configure` for a component (parameters by name, through `arms`) and
@@ -564,6 +567,7 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
     let mut infos = Vec::new();
     let mut values = Vec::new();
     let mut arms = Vec::new();
+    let mut dim_entries = Vec::new();
     // an option is stored as its index: one set by hand past the list is
     // refused by name, before any check or part reads it
     let mut checks = Vec::new();
@@ -601,6 +605,8 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
             format!(" {unit_str}")
         };
         let pdoc = doc_text(&p.docs);
+        let exps = unit.dim.0;
+        dim_entries.push(quote!((#ps, [#(#exps),*])));
         arms.push(match &p.kind {
             ParamKind::Scalar { .. } => {
                 quote!(#ps => { self.#pn = value.scalar()?.to_si(#unit_str)?; Ok(()) })
@@ -776,6 +782,11 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
         values,
         checks,
         arms,
+        dims: quote! {
+            #[doc(hidden)]
+            /// Each parameter's name and SI dimension (for composites' checks).
+            pub const PARAM_DIMS: &'static [(&'static str, [i8; ::hydro_core::component::MAX_DIMS])] = &[#(#dim_entries),*];
+        },
     })
 }
 
@@ -908,6 +919,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         values,
         checks,
         arms,
+        dims,
     } = params(def, m)?;
     let tables = m.tables.iter().map(|t| {
         let axes = &t.axes;
@@ -1217,6 +1229,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         impl #name {
             #(#setters)*
+            #dims
         }
 
         #[doc = #ports_doc]

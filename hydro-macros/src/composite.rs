@@ -297,6 +297,37 @@ const PARAMETER_FUNCTIONS: &[&str] = &[
     "log",
 ];
 
+/// The dimension of a value passed to a part, where the composite can tell
+/// it: its own parameters, numbers with units and their products and
+/// quotients; `None` (not checked) for bare numbers, options and calls.
+fn arg_dim(def: &ComponentDef, m: &Model, e: &Expr) -> Option<hydro_units::Dimension> {
+    match e {
+        Expr::Quantity(_, d, _) => Some(*d),
+        Expr::Name(n) => {
+            let k = def.params.iter().position(|p| p.name == *n)?;
+            match def.params[k].kind {
+                ParamKind::Scalar { .. } | ParamKind::Vector { .. } | ParamKind::Matrix { .. } => {
+                    Some(m.param_units[k].dim)
+                }
+                _ => None,
+            }
+        }
+        Expr::Paren(x) | Expr::Neg(x, _) => arg_dim(def, m, x),
+        Expr::Binary(op, a, b, _) => {
+            let (da, db) = (arg_dim(def, m, a), arg_dim(def, m, b));
+            let zero = hydro_units::Dimension::default();
+            match op {
+                BinOp::Add | BinOp::Sub => da.or(db),
+                BinOp::Mul => Some(da.unwrap_or(zero).times(db.unwrap_or(zero))),
+                BinOp::Div => Some(da.unwrap_or(zero).per(db.unwrap_or(zero))),
+                _ => None,
+            }
+            .filter(|_| da.is_some() || db.is_some())
+        }
+        _ => None,
+    }
+}
+
 /// The value passed to a part's setter.
 fn arg_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
     if let Expr::Str(s) = e {
@@ -487,11 +518,26 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             _ => {}
         }
     }
+    let mut dim_checks = Vec::new();
     for part in &def.components {
         let (pn, ty) = (&part.name, &part.ty);
         let var = format_ident!("part_{}", pn);
         let mut setters = Vec::new();
         for (arg, e) in &part.args {
+            if let Some(d) = arg_dim(def, m, e) {
+                let exps = d.0;
+                let a = arg.to_string();
+                let msg = format!(
+                    "part `{pn}`: the value given to `{a}` is in {}, not in the parameter's dimension",
+                    hydro_units::default_registry().describe(d)
+                );
+                dim_checks.push(quote::quote_spanned! {e.span()=>
+                    const _: () = ::std::assert!(
+                        ::hydro_core::component::param_dim_is(<#ty>::PARAM_DIMS, #a, [#(#exps),*]),
+                        #msg
+                    );
+                });
+            }
             match arg_tokens(def, e) {
                 Ok(v) => setters.push(quote!(.#arg(#v))),
                 Err(e) => errors.push(e),
@@ -548,6 +594,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         values: _,
         checks,
         arms,
+        dims,
     } = params(def, m)?;
     let (vis, name) = (&def.vis, &def.name);
     let name_str = name.to_string();
@@ -605,6 +652,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         impl #name {
             #(#setters)*
+            #dims
 
             /// Ports and parameters of the composite (it has no equations of its own).
             pub fn info() -> &'static ::hydro_core::component::ComponentInfo {
@@ -654,6 +702,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
 
         impl #name {
             fn expand(self, circuit: &mut ::hydro_core::network::Circuit, name: &str) -> #ports_name {
+                #(#dim_checks)*
                 let mut errs = self.errors.clone();
                 #(#checks)*
                 #(#ranges)*

@@ -86,7 +86,10 @@
 //! of three forms: `(1.0, "s")` (as the Rust setters take it), `{1.0, "s"}`
 //! (Simscape's) or `1.0 "s"`; it is converted to SI at expansion and its
 //! dimension is checked like any other term's (`A.p - B.p == (1.0, "mm")`
-//! is an error: Pa vs m). A bare number fits any dimension.
+//! is an error: Pa vs m). A bare number fits any dimension. A composite's
+//! values for its parts' parameters are checked the same way, at compile
+//! time (every component lists its parameters' dimensions in `PARAM_DIMS`):
+//! a length given to a resistance is an error naming the part.
 //! Every `if` whose condition depends on unknowns or time is an event: the
 //! relation `lhs op rhs` gets the zero-crossing function `lhs - rhs`, and the
 //! branch in force (the mode) is held between located events. `min`, `max`,

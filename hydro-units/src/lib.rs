@@ -21,7 +21,8 @@ mod parse;
 mod registry;
 
 pub use registry::{
-    Dimension, MAX_DIMS, Registry, Unit, UnitError, UnitInfo, default_registry, edit_distance,
+    ANGLE, Dimension, MAX_DIMS, Registry, Unit, UnitError, UnitInfo, default_registry,
+    edit_distance,
 };
 
 /// Converts `value`, given in unit expression `unit`, to SI with the default registry.

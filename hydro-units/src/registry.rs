@@ -14,7 +14,7 @@ use crate::parse::{Token, tokenize};
 pub const MAX_DIMS: usize = 12;
 
 /// Index of the angle dimension, which is compatible with dimensionless.
-const ANGLE: usize = 5;
+pub const ANGLE: usize = 5;
 
 /// A dimension vector: the exponent of each base dimension of the registry.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
