@@ -12,7 +12,7 @@
 //! of its own after the block variables; wherever a block reads the
 //! derivative of a dummy's unknown, it reads that unknown instead.
 
-use crate::component::{Block, Eval, Priority, RelOp};
+use crate::component::{Block, ComponentInfo, Eval, Priority, RelOp};
 use crate::dae::{DaeSystem, ResidualError};
 use crate::fluid::FluidProps;
 
@@ -33,6 +33,9 @@ pub(crate) enum Slot {
 
 struct Entry {
     block: usize,
+    /// The block's description, kept here so that the hot loops do not
+    /// ask the trait object for it.
+    info: &'static ComponentInfo,
     /// The network row of each block equation (None: solved by alias elimination).
     rows: Vec<Option<usize>>,
     relation_offset: usize,
@@ -164,6 +167,7 @@ impl Network {
                 .collect();
             entries.push(Entry {
                 block: bi,
+                info: b.info(),
                 rows,
                 relation_offset: rel,
                 discrete_offset: disc.len(),
@@ -724,7 +728,7 @@ impl Network {
     /// An evaluation of block `bi` at the gathered slots.
     fn eval_of(&self, k: usize, t: f64) -> Eval<'_> {
         let e = &self.entries[k];
-        let info = self.blocks[e.block].1.info();
+        let info = e.info;
         let ns = info.slots();
         Eval {
             t,
@@ -879,7 +883,7 @@ impl DaeSystem for Network {
         for k in 0..self.entries.len() {
             let bi = self.entries[k].block;
             self.gather(bi, y, velocities(&yhat, yp));
-            let nv = self.blocks[bi].1.info().variables.len();
+            let nv = self.entries[k].info.variables.len();
             self.blocks[bi]
                 .1
                 .residual(&self.eval_of(k, t), &mut rb[..nv]);
@@ -978,7 +982,7 @@ impl DaeSystem for Network {
         let yhat = self.take_velocities(y, yp);
         for k in 0..self.entries.len() {
             let (bi, roff) = (self.entries[k].block, self.entries[k].relation_offset);
-            let nr = self.blocks[bi].1.info().relations.len();
+            let nr = self.entries[k].info.relations.len();
             if nr == 0 {
                 continue;
             }
