@@ -23,6 +23,14 @@ pub fn page_file(name: &str) -> String {
     s + ".md"
 }
 
+/// An SI unit expression as an engineer reads it (`Pa`, not `m^-1*kg*s^-2`).
+fn readable(unit: &str) -> String {
+    let reg = hydro_units::default_registry();
+    reg.parse(unit)
+        .map(|u| reg.describe(u.dim))
+        .unwrap_or_else(|_| unit.to_string())
+}
+
 fn cell(text: &str) -> String {
     text.replace('|', "\\|").replace('\n', " ")
 }
@@ -79,7 +87,7 @@ pub fn page(entry: &Entry, notes: &str) -> String {
                 "| `{}` | {} | {} | {} | {} |",
                 p.name,
                 cell(p.declared),
-                p.unit,
+                readable(p.unit),
                 cell(&options),
                 cell(p.doc.lines().next().unwrap_or(""))
             );

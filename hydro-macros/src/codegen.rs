@@ -27,9 +27,9 @@ fn lit(v: f64) -> TokenStream {
     }
 }
 
-/// A number as an engineer writes it: `1e-6`, `5e6`, `0.7`, `12`.
+/// A number as an engineer writes it: `1e-6`, `6e5`, `0.7`, `12`.
 fn number_text(v: f64) -> String {
-    if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) {
+    if v != 0.0 && !(1e-3..1e4).contains(&v.abs()) {
         format!("{v:e}")
     } else {
         format!("{v}")
