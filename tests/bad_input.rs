@@ -504,31 +504,30 @@ fn a_loop_without_a_reference_names_the_pressures_nothing_fixes() {
     assert!(msg.contains("Hydraulic Reference"), "{msg}");
 }
 
-#[test]
-fn a_runaway_pressure_is_reported() {
-    // 1 cm^3 of oil fed 1 l/min with nowhere to go: dp/dt = E·q/V, about
-    // 1.3e10 Pa/s with the fluid's 8e8 Pa, past 1e9 Pa within 0.1 s
+/// A chamber of `volume` fed 1 l/min with nowhere to go, run for 0.2 s.
+fn fed_chamber(volume: (f64, &str)) -> hydro::core::results::Results {
     let mut c = Circuit::new();
     let flow = c.add("feed", Source::new(Signal::Constant(1e-3 / 60.0)));
     let pump = c.add("pump", IdealHydraulicFlowRateSource::default());
-    let chamber = c.add(
-        "chamber",
-        ConstantVolumeChamber::default().volume((1.0, "cm^3")),
-    );
+    let chamber = c.add("chamber", ConstantVolumeChamber::default().volume(volume));
     let fluid = c.add("fluid", CustomHydraulicFluid::default().trapped_air(0.0));
     let ground = c.add("ground", HydraulicReference);
     c.connect_signal(flow.Y, pump.S);
     c.connect(pump.T, ground.A);
     c.connect(pump.P, chamber.A);
     c.connect(fluid.A, chamber.A);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.2,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let opts = SimOptions {
+        t1: 0.2,
+        ..SimOptions::default()
+    };
+    simulate(c.build().unwrap(), &opts).unwrap()
+}
+
+#[test]
+fn a_runaway_pressure_is_reported() {
+    // 1 cm^3 of oil fed 1 l/min: dp/dt = E·q/V, about 1.3e10 Pa/s with the
+    // fluid's 8e8 Pa, past 1e9 Pa within 0.1 s
+    let r = fed_chamber((1.0, "cm^3"));
     let p = r.get("chamber.p").unwrap();
     // the run itself is right: p = E·q·t/V
     let expected = 8e8 * (1e-3 / 60.0) * 0.2 / 1e-6;
@@ -541,26 +540,6 @@ fn a_runaway_pressure_is_reported() {
         r.warnings
     );
     // an ordinary run warns of nothing
-    let mut c = Circuit::new();
-    let flow = c.add("feed", Source::new(Signal::Constant(1e-3 / 60.0)));
-    let pump = c.add("pump", IdealHydraulicFlowRateSource::default());
-    let chamber = c.add(
-        "chamber",
-        ConstantVolumeChamber::default().volume((1.0, "l")),
-    );
-    let fluid = c.add("fluid", CustomHydraulicFluid::default().trapped_air(0.0));
-    let ground = c.add("ground", HydraulicReference);
-    c.connect_signal(flow.Y, pump.S);
-    c.connect(pump.T, ground.A);
-    c.connect(pump.P, chamber.A);
-    c.connect(fluid.A, chamber.A);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.2,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let r = fed_chamber((1.0, "l"));
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
 }

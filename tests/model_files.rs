@@ -58,20 +58,25 @@ fn a_composite_and_a_table_signal_from_a_file() {
     assert_identical(&file, &prv::run(3.0).unwrap());
 }
 
-#[test]
-fn the_first_circuit_file_is_the_readme_circuit() {
-    let (_, file) = from_file("models/first_circuit.toml");
+/// The README's first circuit in Rust: a pressure step named `step` to
+/// `after` Pa at 10 ms through an orifice of `area` m^2 to tank, run to `t1`.
+fn orifice_circuit(
+    step: &str,
+    after: f64,
+    area: f64,
+    opts: &SimOptions,
+) -> hydro::core::results::Results {
     let mut c = Circuit::new();
     let step = c.add(
-        "step",
+        step,
         Source::new(Signal::Step {
             time: 0.01,
             before: 0.0,
-            after: 5e6,
+            after,
         }),
     );
     let src = c.add("source", IdealHydraulicPressureSource::default());
-    let orifice = c.add("orifice", FixedOrifice::default().area((0.5, "cm^2")));
+    let orifice = c.add("orifice", FixedOrifice::default().area(area));
     let fluid = c.add("fluid", CustomHydraulicFluid::default());
     let ground = c.add("ground", HydraulicReference);
     c.connect_signal(step.Y, src.S);
@@ -79,12 +84,19 @@ fn the_first_circuit_file_is_the_readme_circuit() {
     c.connect(orifice.B, ground.A);
     c.connect(src.T, ground.A);
     c.connect(fluid.A, orifice.A);
+    simulate(c.build().unwrap(), opts).unwrap()
+}
+
+#[test]
+fn the_first_circuit_file_is_the_readme_circuit() {
+    let (_, file) = from_file("models/first_circuit.toml");
     let opts = SimOptions {
         t1: 0.1,
         output_step: Some(1e-3),
         ..SimOptions::default()
     };
-    let rust = simulate(c.build().unwrap(), &opts).unwrap();
+    // 0.5 cm^2, as the file writes it
+    let rust = orifice_circuit("step", 5e6, 0.5e-4, &opts);
     assert_eq!(file.time, rust.time);
     for n in ["orifice.q", "orifice.A.p", "source.q"] {
         assert_eq!(file.get(n), rust.get(n), "{n}");
@@ -240,32 +252,11 @@ fn every_parameter_of_every_block_is_settable_by_name() {
 
 #[test]
 fn results_list_every_name_and_quote_labels() {
-    let mut c = Circuit::new();
-    let step = c.add(
-        "p, supply",
-        Source::new(Signal::Step {
-            time: 0.01,
-            before: 0.0,
-            after: 1e6,
-        }),
-    );
-    let src = c.add("source", IdealHydraulicPressureSource::default());
-    let orifice = c.add("orifice", FixedOrifice::default());
-    let fluid = c.add("fluid", CustomHydraulicFluid::default());
-    let ground = c.add("ground", HydraulicReference);
-    c.connect_signal(step.Y, src.S);
-    c.connect(src.P, orifice.A);
-    c.connect(orifice.B, ground.A);
-    c.connect(src.T, ground.A);
-    c.connect(fluid.A, orifice.A);
-    let r = simulate(
-        c.build().unwrap(),
-        &SimOptions {
-            t1: 0.02,
-            ..SimOptions::default()
-        },
-    )
-    .unwrap();
+    let opts = SimOptions {
+        t1: 0.02,
+        ..SimOptions::default()
+    };
+    let r = orifice_circuit("p, supply", 1e6, 1e-4, &opts);
     // the names include the ports' aliases, which get accepts
     let signals = r.signals();
     assert!(

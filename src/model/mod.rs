@@ -161,13 +161,23 @@ impl ModelFile {
         }
         model.read(root.get_ref(), &mut sink);
         // the circuit's own mistakes (values, ports, connections) are
-        // reported with those of the file's structure
-        if let Err(d) = model.circuit() {
-            sink.list.extend(d.list);
+        // reported with those of the file's structure; it is assembled
+        // (and its records checked) only when the file is otherwise right,
+        // so that a broken block's ports are not reported again
+        match model.circuit() {
+            Err(d) => sink.list.extend(d.list),
+            Ok(c) if sink.list.is_empty() => match model.build(c) {
+                Ok(net) => model.check_record(&net, &mut sink),
+                Err(d) => sink.list.extend(d.list),
+            },
+            Ok(_) => {}
         }
         sink.finish(file)?;
-        let net = model.network()?;
-        let mut sink = Sink::new(text);
+        Ok(model)
+    }
+
+    /// The recorded signals exist in `net`.
+    fn check_record(&self, net: &Network, sink: &mut Sink) {
         let aliases = net.port_aliases();
         let known: Vec<&str> = net
             .names()
@@ -175,13 +185,11 @@ impl ModelFile {
             .map(String::as_str)
             .chain(aliases.iter().map(|(n, _)| n.as_str()))
             .collect();
-        for (name, span) in model.record.iter().zip(&model.record_spans) {
+        for (name, span) in self.record.iter().zip(&self.record_spans) {
             if !known.contains(&name.as_str()) {
                 sink.at(Some(span), no_such("signal", name, known.iter().copied()));
             }
         }
-        sink.finish(file)?;
-        Ok(model)
     }
 
     fn read(&mut self, root: &DeTable, sink: &mut Sink) {
@@ -300,8 +308,7 @@ impl ModelFile {
                 Err(m) => sink.at(Some(&v.span()), format!("`{key}`: {m}")),
             }
         }
-        if let Some(b) = self.blocks.iter().find(|b| b.name == name) {
-            let _ = b;
+        if self.blocks.iter().any(|b| b.name == name) {
             sink.at(Some(&span), format!("two blocks are named `{name}`"));
             return;
         }
@@ -548,7 +555,11 @@ impl ModelFile {
     /// The network the file describes: its circuit, built and checked;
     /// a block's refusal is reported at the parameter it names.
     pub fn network(&self) -> Result<Network, Diagnostics> {
-        let c = self.circuit()?;
+        self.build(self.circuit()?)
+    }
+
+    /// Builds `c`, this file's circuit, with its errors put in the file.
+    fn build(&self, c: Circuit) -> Result<Network, Diagnostics> {
         c.build().map_err(|e| {
             let mut sink = Sink::new(&self.text);
             self.locate(&e, &mut sink);

@@ -94,25 +94,27 @@ pub(super) fn kind(name: &str) -> Result<&'static Kind, String> {
         })
 }
 
-fn si(q: &Quantity, unit: In) -> Result<f64, String> {
-    match (unit, &q.unit) {
-        (In::Unit(u), _) => q.to_si(u),
-        (In::Any, None) => Ok(q.value),
-        (In::Any, Some(u)) => {
+/// Values in `unit` (none: already SI) to the SI of that unit's own
+/// dimension: a signal has no dimension of its own.
+fn own_si(values: &[f64], unit: Option<&str>) -> Result<Vec<f64>, String> {
+    match unit {
+        None => Ok(values.to_vec()),
+        Some(u) => {
             let unit = default_registry().parse(u).map_err(|e| e.to_string())?;
-            Ok(unit.to_si(q.value))
+            Ok(values.iter().map(|x| unit.to_si(*x)).collect())
         }
     }
 }
 
-fn vector(v: &Values) -> Result<Vec<f64>, String> {
-    match &v.unit {
-        None => Ok(v.values.clone()),
-        Some(u) => {
-            let unit = default_registry().parse(u).map_err(|e| e.to_string())?;
-            Ok(v.values.iter().map(|x| unit.to_si(*x)).collect())
-        }
+fn si(q: &Quantity, unit: In) -> Result<f64, String> {
+    match unit {
+        In::Unit(u) => q.to_si(u),
+        In::Any => own_si(&[q.value], q.unit.as_deref()).map(|v| v[0]),
     }
+}
+
+fn vector(v: &Values) -> Result<Vec<f64>, String> {
+    own_si(&v.values, v.unit.as_deref())
 }
 
 impl Kind {

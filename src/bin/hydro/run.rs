@@ -86,10 +86,7 @@ impl Table {
         names: &[&str],
         first: &Results,
     ) -> Result<Table, Failure> {
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
-        }
+        make_parent(path)?;
         match format {
             #[cfg(feature = "parquet")]
             Format::Parquet => {
@@ -192,10 +189,7 @@ impl PlotArgs {
             .plot_file
             .clone()
             .unwrap_or_else(|| out.unwrap_or(file).with_extension("png"));
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
-        }
+        make_parent(&path)?;
         Ok(Some(path))
     }
 }
@@ -213,10 +207,6 @@ fn load(file: &Path, settings: &Settings) -> Result<ModelFile, Failure> {
         .options
         .validate()
         .map_err(|m| Failure::Usage(m.to_string()))?;
-    if !settings.set.is_empty() {
-        // what the settings changed is checked as the file was
-        model.network().map_err(|d| Failure::Model(d.to_string()))?;
-    }
     Ok(model)
 }
 
@@ -240,11 +230,17 @@ fn recorded<'a>(model: &'a ModelFile, r: &'a Results) -> Vec<&'a str> {
     }
 }
 
-fn write(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
+/// Makes the directory `path` goes in.
+fn make_parent(path: &Path) -> Result<(), Failure> {
+    match path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        Some(dir) => std::fs::create_dir_all(dir)
+            .map_err(|e| Failure::Output(format!("{}: {e}", dir.display()))),
+        None => Ok(()),
     }
+}
+
+fn write(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
+    make_parent(path)?;
     std::fs::write(path, bytes).map_err(|e| Failure::Output(format!("{}: {e}", path.display())))
 }
 
@@ -343,6 +339,8 @@ pub(crate) fn sweep(
         Format::of(p).refused(true)?;
     }
     let model = load(file, settings)?;
+    // what the settings changed is checked before any run, as the file was
+    model.network().map_err(|d| Failure::Model(d.to_string()))?;
     let axes: Vec<Axis> = vary
         .iter()
         .map(|v| Axis::parse(v))
