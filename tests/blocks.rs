@@ -236,6 +236,139 @@ fn every_block_time_derivative_matches_finite_differences_along_the_trajectory()
     });
 }
 
+/// The jumps of `b`'s residual along each slot: every slot is swept over
+/// ±10^-12 … 10^8 (40 points a decade) from random points, and every
+/// interval whose change is half as large again as a neighbour's (a jump or
+/// a kink) is bisected down to
+/// adjacent floating-point numbers. A law that is continuous there leaves a
+/// change of round-off size; a jump stays. A jump is reported when it is
+/// there with every mode off and with every mode on: a mode's law may jump
+/// outside the mode's own region (the slip law's sign(v) at v = 0, where the
+/// stick mode holds), but what jumps whatever the modes is a `no_event`
+/// condition (or a law outside any mode) whose sides disagree.
+fn jumps(b: &mut dyn Block) -> Vec<String> {
+    b.prepare().unwrap();
+    let info = b.info();
+    let (n, nv, nrel) = (info.slots(), info.variables.len(), info.relations.len());
+    let fluid = FluidProps::default();
+    let mut discrete = vec![0.0; info.discrete.len()];
+    b.discrete_start(&mut discrete);
+    let grid: Vec<f64> = (-480..=320)
+        .rev()
+        .map(|k| -(10f64.powf(k as f64 / 40.0)))
+        .chain(std::iter::once(0.0))
+        .chain((-480..=320).map(|k| 10f64.powf(k as f64 / 40.0)))
+        .collect();
+    let mut seed = 0x2545f4914f6cdd1d;
+    let mut found = Vec::new();
+    for _ in 0..2 {
+        let span = if seed % 2 == 0 { 6.0 } else { 6e-3 };
+        let base: Vec<f64> = (0..n).map(|_| 1e-5 + span * rand(&mut seed)).collect();
+        let yp: Vec<f64> = (0..n).map(|_| rand(&mut seed) - 0.5).collect();
+        // (row, slot, where, by how much) for each mode setting
+        let per_modes: Vec<Vec<(usize, usize, f64, f64)>> = [false, true]
+            .iter()
+            .map(|on| {
+                let modes = vec![*on; nrel];
+                let r = |j: usize, x: f64| {
+                    let mut y = base.clone();
+                    y[j] = x;
+                    let mut r = vec![0.0; nv];
+                    let e = Eval {
+                        t: 0.3,
+                        y: &y,
+                        yp: &yp,
+                        modes: &modes,
+                        discrete: &discrete,
+                        fluid: &fluid,
+                    };
+                    b.residual(&e, &mut r);
+                    r
+                };
+                let mut jumps = Vec::new();
+                for j in 0..n {
+                    let values: Vec<Vec<f64>> = grid.iter().map(|x| r(j, *x)).collect();
+                    for i in 0..nv {
+                        let change = |k: usize| (values[k + 1][i] - values[k][i]).abs();
+                        for k in 1..grid.len() - 2 {
+                            let d = change(k);
+                            let scale = values[k][i].abs().max(values[k + 1][i].abs());
+                            if !d.is_finite()
+                                || d <= 1e-12 * scale
+                                || d <= 1.5 * change(k - 1).min(change(k + 1))
+                            {
+                                continue;
+                            }
+                            // bisect towards the larger change
+                            let (mut a, mut c) = (grid[k], grid[k + 1]);
+                            let (mut ra, mut rc) = (values[k][i], values[k + 1][i]);
+                            loop {
+                                let m = 0.5 * (a + c);
+                                if m <= a || m >= c {
+                                    break;
+                                }
+                                let rm = r(j, m)[i];
+                                if (rm - ra).abs() >= (rc - rm).abs() {
+                                    (c, rc) = (m, rm);
+                                } else {
+                                    (a, ra) = (m, rm);
+                                }
+                            }
+                            if (rc - ra).abs()
+                                > 1e-9 * ra.abs().max(rc.abs()).max(f64::MIN_POSITIVE)
+                            {
+                                jumps.push((i, j, a, rc - ra));
+                            }
+                        }
+                    }
+                }
+                jumps
+            })
+            .collect();
+        for &(i, j, at, by) in &per_modes[0] {
+            let same = |&&(i2, j2, at2, _): &&(usize, usize, f64, f64)| {
+                i2 == i && j2 == j && (at2 - at).abs() <= 1e-9 * at.abs().max(1e-300)
+            };
+            if per_modes[1].iter().any(|x| same(&x)) {
+                found.push(format!(
+                    "{}: r{i} jumps by {by:e} at slot {j} = {at:e}",
+                    info.name
+                ));
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn every_no_event_law_is_continuous_across_its_surface() {
+    let mut found = Vec::new();
+    for mut b in blocks() {
+        found.extend(jumps(b.as_mut()));
+    }
+    assert!(found.is_empty(), "{}", found.join("\n"));
+}
+
+hydro::component! {
+    /// A law declared `no_event` that is not continuous: the checker must see its jump.
+    pub Discontinuous {
+        nodes { A: hydraulic, }
+        variables { q: 0.0 "m^3/s", }
+        branches { q: A.q -> *; }
+        equations { q == if no_event(A.p > 1e5) { 1e-3 } else { 0.0 }; }
+    }
+}
+
+#[test]
+fn a_discontinuous_no_event_law_is_caught() {
+    let found = jumps(&mut Discontinuous::default());
+    assert!(!found.is_empty());
+    assert!(
+        found[0].contains("jumps by") && found[0].contains("slot 0 = 1e5"),
+        "{found:?}"
+    );
+}
+
 /// The orifice law by hand (errata §0), default parameters and fluid.
 fn orifice_flow(p: f64) -> f64 {
     let (area, cd, re_cr, rho, nu) = (1e-4, 0.7, 12.0, 850.0, 1.8e-5);

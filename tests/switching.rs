@@ -1,6 +1,8 @@
-//! What the solver does at a switch: a relation whose two laws agree on its
-//! surface switches without a restart, one that makes the residual jump
-//! restarts, and the answers stay those of the laws. (The dead zone into an
+//! What the solver does at a switch: a law declared `no_event` (continuous
+//! across its switching surface, as the tube regimes) is no event at all, a
+//! relation whose two laws agree on its surface switches without a restart,
+//! one that makes the residual jump restarts, and the answers stay those of
+//! the laws. (The dead zone into an
 //! integrator, exact through two switches without a restart, is in
 //! `physical_signals.rs`.)
 
@@ -12,9 +14,11 @@ mod hardstop;
 mod long_pipeline;
 
 #[test]
-fn tube_regime_switches_along_a_line_do_not_restart() {
+fn tube_regime_switches_along_a_line_are_no_events() {
     let r = long_pipeline::run(10, 0.1, None).unwrap();
-    assert!(r.stats.roots > 10, "{} crossings", r.stats.roots);
+    // the tubes' regime laws make no crossing; the one located is the end
+    // orifice's laminar-turbulent switch (an event, without a restart)
+    assert_eq!(r.stats.roots, 1, "{} crossings", r.stats.roots);
     assert_eq!(r.stats.restarts, 0);
     // the orifice at the end obeys its law at every output: q = Cd·A·√(2p/ρ)
     // in the turbulent regime (the whole run past the first wave)
@@ -23,8 +27,7 @@ fn tube_regime_switches_along_a_line_do_not_restart() {
     for k in 0..r.time.len() {
         if p[k] > 1e5 {
             let law = 0.7 * 0.1e-4 * (2.0 * p[k] / rho).sqrt();
-            // to the corrector's tolerance (rtol 1e-4) at the steps; the
-            // outputs at the roots are interpolated, to about ten times that
+            // to the corrector's tolerance at the steps
             assert!((q[k] / law - 1.0).abs() < 1e-3, "{} vs {law}", q[k]);
         }
     }

@@ -69,7 +69,7 @@ fn parameter_only(a: &Arena, roots: &[Id]) -> Vec<Id> {
     }
     fn cond_po(c: &Cond) -> bool {
         match c {
-            Cond::Mode(_) => false,
+            Cond::Mode(_) | Cond::NoEvent(..) => false,
             Cond::Enum(..) | Cond::Static(..) => true,
             Cond::Not(x) => cond_po(x),
             Cond::And(x, y) | Cond::Or(x, y) => cond_po(x) && cond_po(y),
@@ -148,7 +148,7 @@ impl Gen<'_> {
                 let i = *i as usize;
                 quote!(e.modes[#i])
             }
-            Cond::Static(r, x, y) => {
+            Cond::Static(r, x, y) | Cond::NoEvent(r, x, y) => {
                 let (x, y) = (self.operand(a, *x), self.operand(a, *y));
                 match r {
                     Rel::Lt => quote!((#x < #y)),

@@ -79,8 +79,8 @@
 //! gas, Constant Volume Chamber page), orifice_flow (area, p, cd, re_cr[, dh]:
 //! the sharp-edged orifice law every orifice and valve shares, laminar and
 //! turbulent with its event), ramp (x, x_lo, x_hi, y_lo, y_hi: a level
-//! rising linearly between two thresholds, with events; the valves' opening
-//! law); `time`, `PI` and `P_ATM`
+//! rising linearly between two thresholds, continuous, so with no events;
+//! the valves' opening law); `time`, `PI` and `P_ATM`
 //! (101325 Pa, with its unit). The differentiation rule of each is documented in `diff`.
 //! A number in an equation, intermediate or check may carry a unit, in any
 //! of three forms: `(1.0, "s")` (as the Rust setters take it), `{1.0, "s"}`
@@ -94,6 +94,14 @@
 //! relation `lhs op rhs` gets the zero-crossing function `lhs - rhs`, and the
 //! branch in force (the mode) is held between located events. `min`, `max`,
 //! `abs` and `sign` are evaluated directly and do not create events.
+//! `no_event(cond)` (Modelica's `noEvent`) declares a condition whose two
+//! sides agree on its surface, so that the expression it selects is
+//! continuous (a regime change with a continuous law, a saturation, a ramp):
+//! it is evaluated where the state is, at every residual and Jacobian, with
+//! no zero crossing and no mode, and the step's error test guards the kink.
+//! `if no_event(re <= re_l) { laminar } else { turbulent }`. The library's
+//! test `every_no_event_law_is_continuous_across_its_surface` sweeps every
+//! block's residual for jumps; a `no_event` in a `when` is an error.
 
 mod ast;
 mod codegen;

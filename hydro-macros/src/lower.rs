@@ -110,6 +110,8 @@ pub(crate) struct Lowerer<'a> {
     names: Names,
     fluid_used: bool,
     param_units: Vec<Unit>,
+    /// Inside `no_event(...)`: relations are evaluated directly, without events.
+    no_event: bool,
 }
 
 fn dim_of(d: &Dim) -> String {
@@ -150,6 +152,7 @@ impl<'a> Lowerer<'a> {
             names: Names::default(),
             fluid_used: false,
             param_units: Vec::new(),
+            no_event: false,
         }
     }
 
@@ -429,6 +432,13 @@ impl<'a> Lowerer<'a> {
         for ev in &def.events {
             let rel = match self.cond(&ev.cond) {
                 Cond::Mode(i) => i,
+                Cond::NoEvent(..) => {
+                    self.err(
+                        ev.cond.span(),
+                        "a `when` condition is an event; `no_event` declares a condition that is none",
+                    );
+                    continue;
+                }
                 _ => {
                     self.err(
                         ev.cond.span(),
@@ -617,16 +627,32 @@ impl<'a> Lowerer<'a> {
                     if matches!(rel, Rel::Eq | Rel::Ne) {
                         self.err(*span, "`==` and `!=` of time-varying quantities cannot be events; use `<`, `<=`, `>` or `>=`");
                     }
+                    if self.no_event {
+                        return Cond::NoEvent(rel, l, r);
+                    }
                     let g = self.arena.sub(l, r);
                     self.relation(g, rel)
                 } else {
                     Cond::Static(rel, l, r)
                 }
             }
+            Expr::Call(f, args) if f == "no_event" => {
+                if args.len() != 1 {
+                    self.err(
+                        f.span(),
+                        format!("`no_event` takes one condition, found {}", args.len()),
+                    );
+                    return Cond::Static(Rel::Eq, self.arena.num(0.0), self.arena.num(0.0));
+                }
+                let outer = std::mem::replace(&mut self.no_event, true);
+                let c = self.cond(&args[0]);
+                self.no_event = outer;
+                c
+            }
             other => {
                 self.err(
                     other.span(),
-                    "expected a condition (a comparison, `&&`, `||` or `!`)",
+                    "expected a condition (a comparison, `&&`, `||` or `!`, or `no_event` of one)",
                 );
                 Cond::Static(Rel::Eq, self.arena.num(0.0), self.arena.num(0.0))
             }
@@ -712,7 +738,7 @@ impl<'a> Lowerer<'a> {
         let (area, p, cd, re) = (ids[0], ids[1], ids[2], ids[3]);
         let rho = a.intern(Node::Fluid(0));
         let nu = a.intern(Node::Fluid(1));
-        let (one, two, four) = (a.num(1.0), a.num(2.0), a.num(4.0));
+        let (two, four) = (a.num(2.0), a.num(4.0));
         let dh = match ids.get(4) {
             Some(d) => *d,
             None => {
@@ -747,7 +773,6 @@ impl<'a> Lowerer<'a> {
         let t = a.mul(cd, area);
         let t = a.mul(t, root);
         let turbulent = a.mul(t, sign);
-        let _ = one;
         let c = self.relation(g, Rel::Ge);
         (
             self.arena.add(Node::Select(c, turbulent, laminar)),
@@ -756,8 +781,11 @@ impl<'a> Lowerer<'a> {
     }
 
     /// `ramp(x, x_lo, x_hi, y_lo, y_hi)`: y_lo up to x_lo, y_hi from x_hi,
-    /// linear in between; both thresholds are zero-crossing events. The
-    /// opening law of every pressure-operated valve (area against pressure).
+    /// linear in between. The opening law of every pressure-operated valve
+    /// (area against pressure). Continuous at both thresholds by
+    /// construction, so they are `no_event` conditions: evaluated where the
+    /// state is, with no zero crossing (ARCHITECTURE.md, "Continuous laws
+    /// without events").
     fn ramp(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
         if !self.arity(f, args, 5) {
             return (self.arena.num(0.0), POISON);
@@ -783,16 +811,14 @@ impl<'a> Lowerer<'a> {
         );
         let [x, lo, hi, y_lo, y_hi] = [0, 1, 2, 3, 4].map(|k| lowered[k].0);
         let a = &mut self.arena;
-        let g_lo = a.sub(x, lo);
-        let g_hi = a.sub(x, hi);
         let rise = a.sub(y_hi, y_lo);
         let run = a.sub(hi, lo);
         let slope = a.div(rise, run);
         let dxl = a.sub(x, lo);
         let t = a.mul(slope, dxl);
         let mid = a.sum(y_lo, t);
-        let below = self.relation(g_lo, Rel::Le);
-        let above = self.relation(g_hi, Rel::Ge);
+        let below = Cond::NoEvent(Rel::Le, x, lo);
+        let above = Cond::NoEvent(Rel::Ge, x, hi);
         let upper = self.arena.add(Node::Select(above, y_hi, mid));
         (self.arena.add(Node::Select(below, y_lo, upper)), dy)
     }

@@ -8,8 +8,8 @@
 //! Interpretations (errata): the manual's undefined d is D_H = √(4A/π); Re
 //! is signed (the default table covers B → A flow with negative Re); the law
 //! is purely quadratic (no laminar branch in this version); the table
-//! methods default to Cubic and From last point. The K switch at q = 0 is an
-//! event, harmless there since q·|q| = 0. Note: ∂p/∂q = 0 at q = 0, so a
+//! methods default to Cubic and From last point. The K switch at q = 0 is
+//! continuous since q·|q| = 0 there: a `no_event` condition. Note: ∂p/∂q = 0 at q = 0, so a
 //! node fed only through such resistances is singular at zero flow.
 //! Elbow, Pipe Bend, the area changes and the T-junction are built from it.
 
@@ -61,7 +61,7 @@ component! {
             dh = sqrt(4.0 * area / PI);
             re = q * dh / (area * nu);
             k = if parameterization == "By semi-empirical formulas" {
-                if q >= 0.0 { k_direct } else { k_reverse }
+                if no_event(q >= 0.0) { k_direct } else { k_reverse }
             } else {
                 interp1(re_table, k_table, re, method, extrapolation)
             };

@@ -6,8 +6,9 @@
 //! D = 0                                   for p ≥ p_max
 //! q = D·ω − k_leak·p,   T = D·p/η_mech,   p = p_P − p_T,   k_HP sized with D_max
 //! ```
-//! The leakage persists at D = 0 (errata). Both pressure thresholds are
-//! zero-crossing events; D is continuous across them.
+//! The leakage persists at D = 0 (errata). D is continuous across both
+//! pressure thresholds, so they are `no_event` conditions (no zero
+//! crossing).
 
 use super::machine::machine;
 
@@ -30,9 +31,9 @@ machine! {
     }
     intermediates {
         p = P.p - T.p;
-        displacement = if p <= p_set {
+        displacement = if no_event(p <= p_set) {
             d_max
-        } else if p < p_set + p_reg {
+        } else if no_event(p < p_set + p_reg) {
             d_max / p_reg * (p_set + p_reg - p)
         } else {
             0.0

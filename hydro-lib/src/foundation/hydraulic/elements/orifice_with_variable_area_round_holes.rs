@@ -10,8 +10,9 @@
 //! z holes of diameter d₀ uncovered by a sliding spool. Interpretation
 //! (errata): the fully open area is z·π·d₀²/4 (the manual prints one hole's
 //! area, which would jump at h = d₀); the partly open branch keeps the
-//! manual's + A_leak, so A(h) is continuous. Both ends of the opening and
-//! the regime are zero-crossing events. Defaults as the manual (Re_cr 10).
+//! manual's + A_leak, so A(h) is continuous. Both ends of the opening are
+//! therefore `no_event` conditions (no zero crossing); the regime is an
+//! event. Defaults as the manual (Re_cr 10).
 
 use hydro_macros::component;
 
@@ -60,9 +61,9 @@ component! {
             or = if orientation == "Opens in positive direction" { 1.0 } else { -1.0 };
             h = x0 + S * or;
             theta = 2.0 * acos(1.0 - 2.0 * h / d0);
-            area = if h <= 0.0 {
+            area = if no_event(h <= 0.0) {
                 area_leak
-            } else if h < d0 {
+            } else if no_event(h < d0) {
                 holes * d0^2 / 8.0 * (theta - sin(theta)) + area_leak
             } else {
                 holes * PI * d0^2 / 4.0 + area_leak

@@ -7,7 +7,7 @@
 //! A rectangular slot of width b uncovered by a spool. Interpretations
 //! (errata): sign(p) stands outside the square root; the area has no upper
 //! limit; the leakage is additive, as the manual prints. The opening's edge
-//! and the regime are zero-crossing events.
+//! is continuous, a `no_event` condition; the regime is an event.
 
 use hydro_macros::component;
 
@@ -52,7 +52,7 @@ component! {
         intermediates {
             or = if orientation == "Opens in positive direction" { 1.0 } else { -1.0 };
             h = x0 + S * or;
-            area = if h > 0.0 { width * h + area_leak } else { area_leak };
+            area = if no_event(h > 0.0) { width * h + area_leak } else { area_leak };
         }
         equations {
             q == orifice_flow(area, A.p - B.p, cd, re_cr);

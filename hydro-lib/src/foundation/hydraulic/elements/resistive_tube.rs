@@ -8,8 +8,12 @@
 //! ```
 //! Interpretations (errata): Re uses |q|; the laminar law is written
 //! linearly (no s/Re singularity at q = 0); the friction factors the manual
-//! only names are Haaland's; p is continuous at Re_L and Re_T, which are
-//! zero-crossing events. Circular: A = π·d²/4, D_H = d; non-circular: the
+//! only names are Haaland's; p is continuous at Re_L and Re_T. The errata
+//! list these hard switches as events; since both sides agree on them they
+//! are `no_event` conditions here: the switch stays sharp, but it is taken
+//! where the state is, inside the step, with no zero crossing (ARCHITECTURE.md,
+//! "Continuous laws without events": a line of tubes no longer stops at
+//! every regime change, and its answer converges with the tolerance). Circular: A = π·d²/4, D_H = d; non-circular: the
 //! given area and hydraulic diameter. Positive direction A → B.
 //! See also: Linear Hydraulic Resistance, Hydraulic Pipeline.
 
@@ -76,9 +80,9 @@ component! {
             quad = leff / dh * rho / (2.0 * area^2) * q * abs(q);
         }
         equations {
-            A.p - B.p == if re <= re_l {
+            A.p - B.p == if no_event(re <= re_l) {
                 shape_factor * nu * rho * leff * q / (2.0 * dh^2 * area)
-            } else if re < re_t {
+            } else if no_event(re < re_t) {
                 f_mid * quad
             } else {
                 f_turb * quad

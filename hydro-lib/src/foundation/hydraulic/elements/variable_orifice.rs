@@ -16,8 +16,10 @@
 //! Linear and From last 2 points. The default flow-rate table as printed has
 //! positive exponents (0.6e13, 0.1e12, 0.4e7, 0.8e7) where small negative
 //! ones are meant; the minus signs are restored here (errata: proposed,
-//! unverified; our choice). The saturation, the leakage floor and the regime
-//! switch are zero-crossing events; table breakpoints are not.
+//! unverified; our choice). The saturation and the leakage floor are
+//! continuous, so `no_event` conditions (taken where the state is, with no
+//! zero crossing); the regime switch of the orifice law is an event; table
+//! breakpoints are not.
 //! See also: Fixed Orifice.
 
 use hydro_macros::component;
@@ -101,10 +103,10 @@ component! {
             p = A.p - B.p;
             or = if orientation == "Opens in positive direction" { 1.0 } else { -1.0 };
             h = x0 + S * or;
-            h_sat = if h > opening_max { opening_max } else { h };
-            area_linear = if h > 0.0 { area_max / opening_max * h_sat + area_leak } else { area_leak };
+            h_sat = if no_event(h > opening_max) { opening_max } else { h };
+            area_linear = if no_event(h > 0.0) { area_max / opening_max * h_sat + area_leak } else { area_leak };
             area_tab = interp1(openings, areas, h, method, extrapolation);
-            area_floored = if area_tab > area_leak { area_tab } else { area_leak };
+            area_floored = if no_event(area_tab > area_leak) { area_tab } else { area_leak };
             area = if parameterization == "By maximum area and opening" { area_linear } else { area_floored };
         }
         equations {

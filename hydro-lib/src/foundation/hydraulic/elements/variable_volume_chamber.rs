@@ -6,8 +6,8 @@
 //! ```
 //! x is the signal at P (piston displacement, m); or = +1 "Increases at
 //! positive", −1 "Decreases at positive". Interpretations (errata): the
-//! volume is floored at 1e-6 m³ (a zero-crossing event: the value is
-//! continuous, its slope jumps); only the compressibility flow is here (the
+//! volume is floored at 1e-6 m³ (the value is continuous, its slope
+//! jumps: a `no_event` condition, with no zero crossing); only the compressibility flow is here (the
 //! displacement flow is the converter's); the hidden initial pressure p0
 //! (default 0) is a high-priority start value. Flow positive into the chamber.
 
@@ -52,7 +52,7 @@ component! {
         intermediates {
             or = if orientation == "Increases at positive" { 1.0 } else { -1.0 };
             v_geom = dead_volume + area * P * or;
-            vol = if v_geom > 1e-6 { v_geom } else { 1e-6 };
+            vol = if no_event(v_geom > 1e-6) { v_geom } else { 1e-6 };
         }
         equations {
             p == A.p;

@@ -7,8 +7,9 @@
 //! q = orifice law (errata §0),   p = p_A − p_B
 //! ```
 //! Flow A → B when the pressure differential exceeds the cracking
-//! pressure; the area is continuous (errata). Both thresholds and the
-//! regime are zero-crossing events. The area law is the DSL's `ramp`.
+//! pressure; the area is continuous (errata). The area law is the DSL's
+//! `ramp`, whose thresholds are continuous and no zero crossings; the
+//! regime is an event.
 
 use hydro_macros::component;
 

@@ -5,7 +5,8 @@
 //! A(p_e) = the Check Valve's area law on p_e
 //! q = orifice law on p = p_A − p_B (errata §0)
 //! ```
-//! The pilot port X draws no flow (errata). Thresholds and regime are events.
+//! The pilot port X draws no flow (errata). The thresholds are the `ramp`'s
+//! (no zero crossing); the regime is an event.
 
 use hydro_macros::component;
 

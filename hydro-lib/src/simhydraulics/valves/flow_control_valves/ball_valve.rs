@@ -64,9 +64,9 @@ component! {
             area_max = PI * d_orifice^2 / 4.0;
             d_full = (r_o + sqrt(r_o^2 + 4.0 * r_b^2)) / 2.0;
             h_max = sqrt(d_full^2 - r_o^2) - seat;
-            area = if h <= 0.0 {
+            area = if no_event(h <= 0.0) {
                 area_leak
-            } else if h < h_max {
+            } else if no_event(h < h_max) {
                 PI * r_o * (1.0 - r_b^2 / d_edge^2) * d_edge + area_leak
             } else {
                 area_max + area_leak

@@ -61,9 +61,9 @@ component! {
             a1 = PI * d_stem * sin(beta);
             a2 = PI * sin(beta)^2 * cos(beta);
             h_max = (-a1 + sqrt(a1^2 + 4.0 * a2 * area_max)) / (2.0 * a2);
-            area = if h <= 0.0 {
+            area = if no_event(h <= 0.0) {
                 area_leak
-            } else if h < h_max {
+            } else if no_event(h < h_max) {
                 PI * h * sin(beta) * (d_stem + h * sin(beta) * cos(beta)) + area_leak
             } else {
                 area_max + area_leak

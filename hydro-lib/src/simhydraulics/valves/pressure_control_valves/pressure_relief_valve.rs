@@ -6,7 +6,8 @@
 //! ```
 //! Interpretation (errata): the slope is (A_max − A_leak)/p_reg, so the area
 //! is continuous at p_max (the manual prints A_max/p_reg). The default
-//! setting "50e5" is 5 MPa. Thresholds and regime are events.
+//! setting "50e5" is 5 MPa. The thresholds are the `ramp`'s, continuous
+//! and with no zero crossing; the regime is an event.
 
 use hydro_macros::component;
 

@@ -7,7 +7,8 @@
 //! block diagram is lost). K is the integrator gain (1/s; 377 ≈ 2π·60), the
 //! lag has unit static gain; the output speed is limited to K·S by the
 //! saturation of the error. Both states start at 0. Ports unlabeled in the
-//! manual: I, O. The saturation limits are events.
+//! manual: I, O. The saturation is continuous: its limits are `no_event`
+//! conditions.
 
 use hydro_macros::component;
 
@@ -43,7 +44,7 @@ component! {
         }
         intermediates {
             e = I - O;
-            u = if e > saturation { saturation } else if e < -saturation { -saturation } else { e };
+            u = if no_event(e > saturation) { saturation } else if no_event(e < -saturation) { -saturation } else { e };
         }
         equations {
             der(x1) == gain * u;
