@@ -98,7 +98,7 @@ fn compliant_chamber_lags_its_diameter() {
 
 #[test]
 fn variable_volume_chamber_uses_the_moving_volume() {
-    // slots A.p, P(x), q, p; no modes (the volume floor is `no_event`)
+    // slots A.p, P(x), q, p
     let (p, x, dpdt) = (5e5, 0.02, 1e6);
     let (e, _) = mixture_bulk_modulus(8e8, 0.005, p, 1.4);
     let q = (1e-4 + 5e-4 * x) / e * dpdt;
@@ -107,7 +107,7 @@ fn variable_volume_chamber_uses_the_moving_volume() {
         &mut b,
         &[p, x, q, p],
         &[0.0, 0.0, 0.0, dpdt],
-        &[],
+        &[true],
         "growing",
     );
     let mut shrinking = VariableVolumeChamber::default().orientation("Decreases at positive");
@@ -116,16 +116,16 @@ fn variable_volume_chamber_uses_the_moving_volume() {
         &mut shrinking,
         &[p, x, q2, p],
         &[0.0, 0.0, 0.0, dpdt],
-        &[],
+        &[true],
         "shrinking",
     );
-    // below the 1e-6 m³ floor: the floor volume
+    // below the 1e-6 m³ floor (mode off): the floor volume
     let q3 = 1e-6 / e * dpdt;
     check(
         &mut shrinking,
         &[p, 0.5, q3, p],
         &[0.0, 0.0, 0.0, dpdt],
-        &[],
+        &[false],
         "floored",
     );
 }
@@ -329,18 +329,24 @@ fn bad_parameters_name_block_and_parameter() {
 
 #[test]
 fn resistive_tube_is_hagen_poiseuille_when_laminar_and_haaland_when_turbulent() {
-    // slots A.p, B.p, q; no modes (the regimes are `no_event`: Re decides)
+    // slots A.p, B.p, q; modes [Re <= Re_L, Re < Re_T]
     let (rho, nu, d, l) = (850.0, 1.8e-5, 0.01, 6.0);
     let area = std::f64::consts::PI * d * d / 4.0;
     let mut b = ResistiveTube::default();
     let q = 1e-5; // Re = 70
     let p = 128.0 * nu * rho * l * q / (std::f64::consts::PI * d.powi(4));
-    check(&mut b, &[p, 0.0, q], &[0.0; 3], &[], "laminar");
+    check(&mut b, &[p, 0.0, q], &[0.0; 3], &[true, true], "laminar");
     let q = 2e-3; // Re ≈ 14 000
     let re = q * d / (area * nu);
     let f = (-1.8 * (6.9 / re + (1.5e-5 / (3.7 * d)).powf(1.11)).log10()).powi(-2);
     let p = f * l / d * rho / (2.0 * area * area) * q * q;
-    check(&mut b, &[p, 0.0, q], &[0.0; 3], &[], "turbulent");
+    check(
+        &mut b,
+        &[p, 0.0, q],
+        &[0.0; 3],
+        &[false, false],
+        "turbulent",
+    );
 }
 
 #[test]
@@ -372,12 +378,12 @@ fn round_holes_and_slot_open_as_their_geometry() {
     let a_half = z * d0 * d0 / 8.0 * std::f64::consts::PI + 1e-15;
     let q = 0.6 * a_half * (2.0 / 850.0 * p).sqrt();
     let mut rh = OrificeWithVariableAreaRoundHoles::default();
-    // modes: [|p| >= p_cr] (the area's kinks at 0 and d0 are `no_event`)
+    // modes: [h <= 0, h < d0, |p| >= p_cr]
     check(
         &mut rh,
         &[p, 0.0, d0 / 2.0, q],
         &[0.0; 4],
-        &[true],
+        &[false, true, true],
         "round holes",
     );
     let a_full = z * std::f64::consts::PI * d0 * d0 / 4.0 + 1e-15;
@@ -386,14 +392,20 @@ fn round_holes_and_slot_open_as_their_geometry() {
         &mut rh,
         &[p, 0.0, 2.0 * d0, q],
         &[0.0; 4],
-        &[true],
+        &[false, false, true],
         "fully open",
     );
     // slot: A = b·h + leak
     let mut slot = OrificeWithVariableAreaSlot::default();
     let a = 1e-2 * 1e-3 + 1e-12;
     let q = 0.7 * a * (2.0 / 850.0 * p).sqrt();
-    check(&mut slot, &[p, 0.0, 1e-3, q], &[0.0; 4], &[true], "slot");
+    check(
+        &mut slot,
+        &[p, 0.0, 1e-3, q],
+        &[0.0; 4],
+        &[true, true],
+        "slot",
+    );
 }
 
 #[test]

@@ -239,13 +239,15 @@ fn every_block_time_derivative_matches_finite_differences_along_the_trajectory()
 /// The jumps of `b`'s residual along each slot: every slot is swept over
 /// ±10^-12 … 10^8 (40 points a decade) from random points, and every
 /// interval whose change is half as large again as a neighbour's (a jump or
-/// a kink) is bisected down to
-/// adjacent floating-point numbers. A law that is continuous there leaves a
-/// change of round-off size; a jump stays. A jump is reported when it is
-/// there with every mode off and with every mode on: a mode's law may jump
-/// outside the mode's own region (the slip law's sign(v) at v = 0, where the
-/// stick mode holds), but what jumps whatever the modes is a `no_event`
-/// condition (or a law outside any mode) whose sides disagree.
+/// a kink) is bisected down to adjacent floating-point numbers. A law that
+/// is continuous there leaves a change of round-off size; a jump stays. The
+/// modes of the continuous switches (`no_event`) follow the state, as the
+/// solver sets them; the event relations' modes are held, all off and all
+/// on in turn, and a jump is reported when it is there in both: a mode's
+/// law may jump outside the mode's own region (the slip law's sign(v) at
+/// v = 0, where the stick mode holds), but what jumps whatever the event
+/// modes is a `no_event` switch (or a law outside any mode) whose sides
+/// disagree.
 fn jumps(b: &mut dyn Block) -> Vec<String> {
     b.prepare().unwrap();
     let info = b.info();
@@ -269,10 +271,29 @@ fn jumps(b: &mut dyn Block) -> Vec<String> {
         let per_modes: Vec<Vec<(usize, usize, f64, f64)>> = [false, true]
             .iter()
             .map(|on| {
-                let modes = vec![*on; nrel];
                 let r = |j: usize, x: f64| {
                     let mut y = base.clone();
                     y[j] = x;
+                    let mut modes = vec![*on; nrel];
+                    let mut g = vec![0.0; nrel];
+                    // the continuous switches follow the state (twice: one's
+                    // function may depend on another's side)
+                    for _ in 0..2 {
+                        let e = Eval {
+                            t: 0.3,
+                            y: &y,
+                            yp: &yp,
+                            modes: &modes,
+                            discrete: &discrete,
+                            fluid: &fluid,
+                        };
+                        b.zero_crossings(&e, &mut g);
+                        for k in 0..nrel {
+                            if info.continuous[k] {
+                                modes[k] = info.relations[k].holds(g[k]);
+                            }
+                        }
+                    }
                     let mut r = vec![0.0; nv];
                     let e = Eval {
                         t: 0.3,

@@ -5,9 +5,7 @@ use hydro::core::component::{Block, Eval};
 use hydro::core::fluid::FluidProps;
 use hydro::prelude::*;
 
-/// Flow the block's equation gives at slot values `y` (its `q` slot set to 0),
-/// in `modes`: the orifice law's regime (turbulent when true). The opening
-/// ramps are `no_event` laws, evaluated where the state is, with no mode.
+/// Flow the block's equation gives at slot values `y` (its `q` slot set to 0), in `modes`.
 fn flow(b: &mut dyn Block, y: &mut [f64], q_slot: usize, modes: &[bool]) -> f64 {
     b.prepare().unwrap();
     y[q_slot] = 0.0;
@@ -36,10 +34,15 @@ fn turbulent_cd(cd: f64, area: f64, p: f64) -> f64 {
 
 #[test]
 fn check_and_relief_valves_open_linearly_between_thresholds() {
-    // check valve: slots A.p, B.p, q; modes [turbulent]
+    // check valve: slots A.p, B.p, q; modes [p ≤ p_crack, p ≥ p_max, turbulent]
     let p = 7.5e4; // halfway between 3e4 and 1.2e5
     let area = 1e-12 + (1e-4 - 1e-12) * 0.5;
-    let q = flow(&mut CheckValve::default(), &mut [p, 0.0, 0.0], 2, &[true]);
+    let q = flow(
+        &mut CheckValve::default(),
+        &mut [p, 0.0, 0.0],
+        2,
+        &[false, false, true],
+    );
     assert!((q / turbulent(area, p) - 1.0).abs() < 1e-12);
     // relief valve halfway through its regulation range (5e6 .. 5.5e6)
     let p = 5.25e6;
@@ -48,7 +51,7 @@ fn check_and_relief_valves_open_linearly_between_thresholds() {
         &mut PressureReliefValve::default(),
         &mut [p, 0.0, 0.0],
         2,
-        &[true],
+        &[false, false, true],
     );
     assert!((q / turbulent(area, p) - 1.0).abs() < 1e-12);
 }
@@ -63,7 +66,7 @@ fn pilot_pressure_opens_the_pilot_operated_check_valve() {
         &mut PilotOperatedCheckValve::default(),
         &mut [pa, 0.0, px, 0.0],
         3,
-        &[true],
+        &[false, false, true],
     );
     assert!((q / turbulent(area, pa) - 1.0).abs() < 1e-12);
 }
@@ -91,18 +94,29 @@ fn ball_needle_and_poppet_reach_full_area_at_their_h_max() {
     let p = 1e6;
     for (mut b, h_max, a_max) in cases {
         let name = b.info().name;
-        // modes: [turbulent]
-        let at =
-            |b: &mut Box<dyn Block>, h: f64| flow(b.as_mut(), &mut [p, 0.0, h, 0.0], 3, &[true]);
+        // modes: [h ≤ 0, h < h_max, turbulent]
+        let at = |b: &mut Box<dyn Block>, h: f64| {
+            flow(b.as_mut(), &mut [p, 0.0, h, 0.0], 3, &[false, true, true])
+        };
         let just_below = at(&mut b, h_max * (1.0 - 1e-4));
         let full = turbulent_cd(0.65, a_max + 1e-12, p);
         assert!(
             (just_below / full - 1.0).abs() < 2e-3,
             "{name}: middle branch at h_max {just_below} vs {full}"
         );
-        let open = flow(b.as_mut(), &mut [p, 0.0, 1.0, 0.0], 3, &[true]);
+        let open = flow(
+            b.as_mut(),
+            &mut [p, 0.0, 1.0, 0.0],
+            3,
+            &[false, false, true],
+        );
         assert!((open / full - 1.0).abs() < 1e-12, "{name} fully open");
-        let closed = flow(b.as_mut(), &mut [p, 0.0, -1e-3, 0.0], 3, &[true]);
+        let closed = flow(
+            b.as_mut(),
+            &mut [p, 0.0, -1e-3, 0.0],
+            3,
+            &[true, true, true],
+        );
         assert!(
             (closed / turbulent_cd(0.65, 1e-12, p) - 1.0).abs() < 1e-12,
             "{name} closed"
@@ -118,8 +132,8 @@ fn shuttle_valve_connects_the_higher_inlet() {
     let fluid = FluidProps::default();
     let y = [1e6, 9.8e5, 0.0, 0.0, 0.0];
     let yp = [0.0; 5];
-    // modes: regime AB, regime A1B (the area ramps on p_c have none)
-    let modes = [true, true];
+    // modes: the ramps' thresholds on p_c (shared by both areas), regime AB, regime A1B
+    let modes = [false, true, true, true];
     let e = Eval {
         t: 0.0,
         y: &y,

@@ -296,8 +296,14 @@ pub struct ComponentInfo {
     pub branches: &'static [BranchInfo],
     /// Parameters.
     pub parameters: &'static [ParamInfo],
-    /// Zero-crossing relations.
+    /// Relations: each has a mode (the branch in force) and a function g
+    /// whose sign decides it.
     pub relations: &'static [RelOp],
+    /// Per relation: a continuous law's switch (`no_event`): no zero
+    /// crossing is located; the solver sets its mode from the sign at each
+    /// step's converged end and re-corrects the step when it changed.
+    /// Otherwise a zero-crossing event.
+    pub continuous: &'static [bool],
     /// Discrete variables (values held between events, changed by event actions).
     pub discrete: &'static [VarInfo],
     /// Whether the block reads the fluid properties of its loop.

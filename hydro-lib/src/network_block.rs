@@ -46,6 +46,7 @@ macro_rules! network_block {
                         branches: &[],
                         parameters: $params,
                         relations: &[],
+                        continuous: &[],
                         discrete: &[],
                         uses_fluid: false,
                         jac_y: &[],

@@ -69,7 +69,7 @@ fn parameter_only(a: &Arena, roots: &[Id]) -> Vec<Id> {
     }
     fn cond_po(c: &Cond) -> bool {
         match c {
-            Cond::Mode(_) | Cond::NoEvent(..) => false,
+            Cond::Mode(_) => false,
             Cond::Enum(..) | Cond::Static(..) => true,
             Cond::Not(x) => cond_po(x),
             Cond::And(x, y) | Cond::Or(x, y) => cond_po(x) && cond_po(y),
@@ -148,7 +148,7 @@ impl Gen<'_> {
                 let i = *i as usize;
                 quote!(e.modes[#i])
             }
-            Cond::Static(r, x, y) | Cond::NoEvent(r, x, y) => {
+            Cond::Static(r, x, y) => {
                 let (x, y) = (self.operand(a, *x), self.operand(a, *y));
                 match r {
                     Rel::Lt => quote!((#x < #y)),
@@ -479,9 +479,10 @@ fn equations_text(m: &Model, arena: &Arena, jac: &[Entry]) -> String {
     for (k, (g, rel)) in m.relations.iter().enumerate() {
         let _ = writeln!(
             s,
-            "mode{k}: {} {} 0",
+            "mode{k}: {} {} 0{}",
             print(arena, *g, &m.names),
-            rel.symbol()
+            rel.symbol(),
+            if m.continuous[k] { " (no event)" } else { "" }
         );
     }
     let rows: Vec<(usize, Id)> = m.residuals.iter().copied().enumerate().collect();
@@ -992,6 +993,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         let t = t.map_or(quote!(None), |x| quote!(Some(#x)));
         quote!(::hydro_core::component::BranchInfo { var: #v, from: #f, to: #t })
     });
+    let continuous = m.continuous.iter();
     let rels = m.relations.iter().map(|(_, r)| match r {
         Rel::Lt => quote!(Lt),
         Rel::Le => quote!(Le),
@@ -1261,6 +1263,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                     branches: &[#(#branches),*],
                     parameters: &[#(#infos),*],
                     relations: &[#(::hydro_core::component::RelOp::#rels),*],
+                    continuous: &[#(#continuous),*],
                     discrete: &[#(#discrete_infos),*],
                     uses_fluid: #uses_fluid,
                     jac_y: &[#(#jy_pat),*],

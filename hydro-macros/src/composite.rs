@@ -666,6 +666,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                     branches: &[],
                     parameters: &[#(#infos),*],
                     relations: &[],
+                    continuous: &[],
                     discrete: &[],
                     uses_fluid: false,
                     jac_y: &[],

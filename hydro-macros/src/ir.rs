@@ -133,10 +133,6 @@ pub(crate) enum Cond {
     Mode(u32),
     /// A relation between parameter-only expressions, evaluated directly.
     Static(Rel, Id, Id),
-    /// A relation of time-varying quantities declared `no_event`: evaluated
-    /// directly at every point, with no zero crossing and no mode (the law
-    /// it selects is continuous across it, which the compiler checks).
-    NoEvent(Rel, Id, Id),
     /// Enumerated parameter `param` has option `option`.
     Enum(u32, u32),
     Not(Box<Cond>),
@@ -294,7 +290,7 @@ pub(crate) fn children(n: &Node) -> Vec<Id> {
 
 pub(crate) fn cond_operands(c: &Cond) -> Vec<Id> {
     match c {
-        Cond::Static(_, a, b) | Cond::NoEvent(_, a, b) => vec![*a, *b],
+        Cond::Static(_, a, b) => vec![*a, *b],
         Cond::Mode(_) | Cond::Enum(..) => vec![],
         Cond::Not(x) => cond_operands(x),
         Cond::And(a, b) | Cond::Or(a, b) => {
@@ -357,9 +353,7 @@ pub(crate) fn eval(a: &Arena, id: Id, env: &Env) -> f64 {
 pub(crate) fn eval_cond(a: &Arena, c: &Cond, env: &Env) -> bool {
     match c {
         Cond::Mode(i) => env.modes[*i as usize],
-        Cond::Static(r, x, y) | Cond::NoEvent(r, x, y) => {
-            r.holds(eval(a, *x, env), eval(a, *y, env))
-        }
+        Cond::Static(r, x, y) => r.holds(eval(a, *x, env), eval(a, *y, env)),
         Cond::Enum(p, o) => env.enums[*p as usize] == *o,
         Cond::Not(x) => !eval_cond(a, x, env),
         Cond::And(x, y) => eval_cond(a, x, env) && eval_cond(a, y, env),
@@ -512,13 +506,6 @@ pub(crate) fn write_cond(a: &Arena, c: &Cond, names: &Names, s: &mut String) {
             write_node(a, *x, names, 0, s);
             let _ = write!(s, " {} ", r.symbol());
             write_node(a, *y, names, 0, s);
-        }
-        Cond::NoEvent(r, x, y) => {
-            s.push_str("no_event(");
-            write_node(a, *x, names, 0, s);
-            let _ = write!(s, " {} ", r.symbol());
-            write_node(a, *y, names, 0, s);
-            s.push(')');
         }
         Cond::Enum(p, o) => {
             let (name, opts) = &names.enums[*p as usize];

@@ -61,6 +61,9 @@ pub(crate) struct Model {
     pub slots: Vec<Slot>,
     pub residuals: Vec<Id>,
     pub relations: Vec<(Id, Rel)>,
+    /// Per relation: whether every use of it is `no_event` (a continuous
+    /// law's switch, taken at the steps' ends with no zero crossing).
+    pub continuous: Vec<bool>,
     pub starts: Vec<Id>,
     pub tables: Vec<TableSpec>,
     /// Branches: (variable index, from node, to node).
@@ -106,11 +109,13 @@ pub(crate) struct Lowerer<'a> {
     syms: HashMap<String, Sym>,
     slots: Vec<Slot>,
     relations: Vec<(Id, Rel)>,
+    /// Per relation: used as an event somewhere (not only in `no_event`).
+    event_use: Vec<bool>,
     tables: Vec<TableSpec>,
     names: Names,
     fluid_used: bool,
     param_units: Vec<Unit>,
-    /// Inside `no_event(...)`: relations are evaluated directly, without events.
+    /// Inside `no_event(...)`: relations are continuous switches, not events.
     no_event: bool,
 }
 
@@ -148,6 +153,7 @@ impl<'a> Lowerer<'a> {
             syms: HashMap::new(),
             slots: Vec::new(),
             relations: Vec::new(),
+            event_use: Vec::new(),
             tables: Vec::new(),
             names: Names::default(),
             fluid_used: false,
@@ -430,15 +436,15 @@ impl<'a> Lowerer<'a> {
         }
         let mut events = Vec::new();
         for ev in &def.events {
+            if matches!(&ev.cond, Expr::Call(f, _) if f == "no_event") {
+                self.err(
+                    ev.cond.span(),
+                    "a `when` condition is an event; `no_event` declares a condition that is none",
+                );
+                continue;
+            }
             let rel = match self.cond(&ev.cond) {
                 Cond::Mode(i) => i,
-                Cond::NoEvent(..) => {
-                    self.err(
-                        ev.cond.span(),
-                        "a `when` condition is an event; `no_event` declares a condition that is none",
-                    );
-                    continue;
-                }
                 _ => {
                     self.err(
                         ev.cond.span(),
@@ -502,6 +508,7 @@ impl<'a> Lowerer<'a> {
             names: self.names,
             slots: self.slots,
             residuals,
+            continuous: self.event_use.iter().map(|e| !e).collect(),
             relations: self.relations,
             starts,
             tables: self.tables,
@@ -627,11 +634,9 @@ impl<'a> Lowerer<'a> {
                     if matches!(rel, Rel::Eq | Rel::Ne) {
                         self.err(*span, "`==` and `!=` of time-varying quantities cannot be events; use `<`, `<=`, `>` or `>=`");
                     }
-                    if self.no_event {
-                        return Cond::NoEvent(rel, l, r);
-                    }
                     let g = self.arena.sub(l, r);
-                    self.relation(g, rel)
+                    let event = !self.no_event;
+                    self.relation(g, rel, event)
                 } else {
                     Cond::Static(rel, l, r)
                 }
@@ -693,15 +698,20 @@ impl<'a> Lowerer<'a> {
         }
     }
 
-    /// The mode of zero-crossing relation `g rel 0` (shared when it already exists).
-    fn relation(&mut self, g: Id, rel: Rel) -> Cond {
+    /// The mode of relation `g rel 0` (shared when it already exists): a
+    /// zero-crossing event if `event`, else (`no_event`, and no event use
+    /// elsewhere) a continuous switch that the solver takes at its steps'
+    /// ends without locating it.
+    fn relation(&mut self, g: Id, rel: Rel, event: bool) -> Cond {
         let i = match self.relations.iter().position(|x| *x == (g, rel)) {
             Some(i) => i,
             None => {
                 self.relations.push((g, rel));
+                self.event_use.push(false);
                 self.relations.len() - 1
             }
         };
+        self.event_use[i] |= event;
         Cond::Mode(i as u32)
     }
 
@@ -773,7 +783,7 @@ impl<'a> Lowerer<'a> {
         let t = a.mul(cd, area);
         let t = a.mul(t, root);
         let turbulent = a.mul(t, sign);
-        let c = self.relation(g, Rel::Ge);
+        let c = self.relation(g, Rel::Ge, true);
         (
             self.arena.add(Node::Select(c, turbulent, laminar)),
             Some(si("m^3/s")),
@@ -783,9 +793,9 @@ impl<'a> Lowerer<'a> {
     /// `ramp(x, x_lo, x_hi, y_lo, y_hi)`: y_lo up to x_lo, y_hi from x_hi,
     /// linear in between. The opening law of every pressure-operated valve
     /// (area against pressure). Continuous at both thresholds by
-    /// construction, so they are `no_event` conditions: evaluated where the
-    /// state is, with no zero crossing (ARCHITECTURE.md, "Continuous laws
-    /// without events").
+    /// construction, so both are continuous switches, as `no_event` makes
+    /// them: no zero crossing is located, the solver sets their modes from
+    /// the state (ARCHITECTURE.md, "Continuous switches without events").
     fn ramp(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
         if !self.arity(f, args, 5) {
             return (self.arena.num(0.0), POISON);
@@ -811,14 +821,16 @@ impl<'a> Lowerer<'a> {
         );
         let [x, lo, hi, y_lo, y_hi] = [0, 1, 2, 3, 4].map(|k| lowered[k].0);
         let a = &mut self.arena;
+        let g_lo = a.sub(x, lo);
+        let g_hi = a.sub(x, hi);
         let rise = a.sub(y_hi, y_lo);
         let run = a.sub(hi, lo);
         let slope = a.div(rise, run);
         let dxl = a.sub(x, lo);
         let t = a.mul(slope, dxl);
         let mid = a.sum(y_lo, t);
-        let below = Cond::NoEvent(Rel::Le, x, lo);
-        let above = Cond::NoEvent(Rel::Ge, x, hi);
+        let below = self.relation(g_lo, Rel::Le, false);
+        let above = self.relation(g_hi, Rel::Ge, false);
         let upper = self.arena.add(Node::Select(above, y_hi, mid));
         (self.arena.add(Node::Select(below, y_lo, upper)), dy)
     }

@@ -12,6 +12,10 @@
 use super::linalg::{self, LinearSolver};
 use super::{DaeSystem, ErrorTest, Options, SolveError, Stats, wrms};
 
+/// How many times a step is corrected again after its continuous switches
+/// changed sides at its end.
+const SETTLE_PASSES: usize = 3;
+
 /// Highest supported order.
 pub(crate) const MAXORD: usize = 5;
 const U: f64 = f64::EPSILON;
@@ -597,6 +601,22 @@ impl<S: DaeSystem> Ida<S> {
         }
     }
 
+    /// The corrector, then the continuous switches: their modes are set
+    /// from the signs at the converged end and, if one changed, the step is
+    /// corrected again with the laws of the side it ends on (at most
+    /// [`SETTLE_PASSES`] times: both laws agree on the surface, so a state
+    /// still on it after that is right by either).
+    fn correct_settled(&mut self) -> Result<(), SolveError> {
+        self.correct()?;
+        for _ in 0..SETTLE_PASSES {
+            if !self.sys.settle_continuous(self.tn, &self.yy, &self.yp) {
+                break;
+            }
+            self.correct()?;
+        }
+        Ok(())
+    }
+
     fn take_step(&mut self) -> Result<(), SolveError> {
         let saved_t = self.tn;
         let mut ncf = 0;
@@ -609,7 +629,7 @@ impl<S: DaeSystem> Ida<S> {
             self.set_coeffs();
             self.tn = saved_t + self.h;
             // Newton corrector.
-            let nls = self.correct();
+            let nls = self.correct_settled();
             let (knew, err_knew, errs) = match nls {
                 Ok(()) => {
                     let t = self.error_test();

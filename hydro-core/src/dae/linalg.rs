@@ -47,6 +47,8 @@ pub trait LinearSolver {
     fn factor(&mut self, values: &[f64]) -> Result<(), Singular>;
     /// Solves in place with the last factorisation.
     fn solve(&mut self, b: &mut [f64]) -> Result<(), Singular>;
+    /// Whether a factorisation is in place (the last `factor` succeeded).
+    fn is_factored(&self) -> bool;
 }
 
 /// Builds the solver `choice` selects for an n×n matrix with `pattern`.
@@ -132,6 +134,10 @@ impl LinearSolver for DenseLu {
         }
         self.factored = true;
         Ok(())
+    }
+
+    fn is_factored(&self) -> bool {
+        self.factored
     }
 
     fn solve(&mut self, b: &mut [f64]) -> Result<(), Singular> {
@@ -242,6 +248,10 @@ impl LinearSolver for SparseLu {
             .map_err(|_| Singular)?;
         self.factored = true;
         Ok(())
+    }
+
+    fn is_factored(&self) -> bool {
+        self.factored
     }
 
     fn solve(&mut self, b: &mut [f64]) -> Result<(), Singular> {

@@ -54,8 +54,18 @@ pub trait DaeSystem {
     fn n_roots(&self) -> usize {
         0
     }
-    /// Evaluates the root functions into `g`.
+    /// Evaluates the root functions into `g`. A continuous switch's function
+    /// (which is no event) is given as a constant that never crosses zero.
     fn roots(&mut self, _t: f64, _y: &[f64], _yp: &[f64], _g: &mut [f64]) {}
+    /// A new correction (Newton solve) begins: continuous switches may flip again.
+    fn begin_correction(&mut self) {}
+    /// At a step's converged end: sets the modes of the continuous switches
+    /// (laws that agree on their switching surface, declared `no_event`)
+    /// from the signs of their functions; whether any changed, in which case
+    /// the step is corrected again with the new modes.
+    fn settle_continuous(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
+        false
+    }
     /// During initialisation: re-evaluates the modes at the iterate; whether any changed.
     fn refresh_modes(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false

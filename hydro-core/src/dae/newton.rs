@@ -59,8 +59,25 @@ impl<S: DaeSystem> Ida<S> {
         Some(self.norm(dr))
     }
 
+    /// [`Ida::correction_norm`] of `dr` at the state (y, y'), factorising a
+    /// fresh iteration matrix there when none is (the last factorisation, a
+    /// restart's, may have failed). `dr` is overwritten.
+    pub(crate) fn correction_norm_at(
+        &mut self,
+        y: &[f64],
+        yp: &[f64],
+        dr: &mut [f64],
+    ) -> Option<f64> {
+        if !self.lin.is_factored() {
+            self.setup_matrix(y, yp, self.cj).ok()?;
+            self.force_setup = true;
+        }
+        self.correction_norm(dr)
+    }
+
     /// Solves the corrector equation; on success `yy`, `yp`, `ee` hold the corrected step.
     pub(crate) fn correct(&mut self) -> Result<(), SolveError> {
+        self.sys.begin_correction();
         self.predict();
         self.ypred.copy_from_slice(&self.yy);
         self.yppred.copy_from_slice(&self.yp);

@@ -64,6 +64,18 @@ pub struct Network {
     pub(crate) semi_smooth: bool,
     /// The comparison of every relation, in network order.
     ops: Vec<RelOp>,
+    /// Per relation: a continuous switch (no event; `ComponentInfo::continuous`).
+    continuous: Vec<bool>,
+    /// Whether any relation is a continuous switch.
+    any_continuous: bool,
+    /// Per relation: how often a continuous switch flipped in the current
+    /// correction (it is frozen at [`MAX_FLIPS`], so that Newton cannot
+    /// cycle between the two sides of a kink).
+    flips: Vec<u8>,
+    /// Continuous-switch changes so far (a counter, to tell whether a pass changed any).
+    switched: u64,
+    /// Scratch for one block's relation functions.
+    scratch_g: Vec<f64>,
     /// Modes the event iteration may not change: those a located crossing
     /// just set, while the restart after it settles.
     pub(crate) held: Vec<bool>,
@@ -182,6 +194,18 @@ impl Network {
             .iter()
             .flat_map(|(_, b)| b.info().relations.iter().copied())
             .collect();
+        let continuous: Vec<bool> = blocks
+            .iter()
+            .flat_map(|(_, b)| {
+                let info = b.info();
+                (0..info.relations.len()).map(|k| info.continuous.get(k).copied().unwrap_or(false))
+            })
+            .collect();
+        let max_relations = blocks
+            .iter()
+            .map(|(_, b)| b.info().relations.len())
+            .max()
+            .unwrap_or(0);
         let max_slots = blocks
             .iter()
             .map(|(_, b)| b.info().slots())
@@ -201,6 +225,11 @@ impl Network {
             aliases,
             n_eq,
             n_rel: rel,
+            any_continuous: continuous.contains(&true),
+            flips: vec![0; continuous.len()],
+            continuous,
+            switched: 0,
+            scratch_g: vec![0.0; max_relations],
             modes: vec![false; rel],
             ops,
             held: vec![false; rel],
@@ -437,12 +466,69 @@ impl Network {
         self.update_modes(t, y, yp, false)
     }
 
+    /// Every relation's function at (t, y, y') into `g`, the continuous
+    /// switches following the state first.
+    fn zero_crossings(&mut self, t: f64, y: &[f64], yp: &[f64], g: &mut [f64]) {
+        let yhat = self.take_velocities(y, yp);
+        for k in 0..self.entries.len() {
+            let (bi, roff) = (self.entries[k].block, self.entries[k].relation_offset);
+            let nr = self.entries[k].info.relations.len();
+            if nr == 0 {
+                continue;
+            }
+            self.gather(bi, y, velocities(&yhat, yp));
+            self.follow(k, t);
+            self.blocks[bi]
+                .1
+                .zero_crossings(&self.eval_of(k, t), &mut g[roff..roff + nr]);
+        }
+        self.yhat = yhat;
+    }
+
+    /// The continuous switches of entry `k` follow the gathered state: each
+    /// mode is set from the sign of its function (twice, since one switch's
+    /// function may depend on another's side, as an orifice's critical
+    /// pressure on its opening's ramp), unless it is exactly zero or the
+    /// switch flipped [`MAX_FLIPS`] times in this correction already.
+    fn follow(&mut self, k: usize, t: f64) {
+        let info = self.entries[k].info;
+        if !info.continuous.contains(&true) {
+            return;
+        }
+        let (roff, nr) = (self.entries[k].relation_offset, info.relations.len());
+        let mut g = std::mem::take(&mut self.scratch_g);
+        for _ in 0..2 {
+            self.blocks[self.entries[k].block]
+                .1
+                .zero_crossings(&self.eval_of(k, t), &mut g[..nr]);
+            let mut changed = false;
+            for (j, gj) in g[..nr].iter().enumerate() {
+                let i = roff + j;
+                if !info.continuous[j] || *gj == 0.0 || self.flips[i] >= MAX_FLIPS {
+                    continue;
+                }
+                let m = self.ops[i].holds(*gj);
+                if m != self.modes[i] {
+                    self.modes[i] = m;
+                    self.flips[i] += 1;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+            self.switched += 1;
+        }
+        self.scratch_g = g;
+    }
+
     /// Event iteration: re-evaluates the modes; with `keep_zero`, a relation
     /// whose function is exactly zero keeps its mode (it sits on its switching
     /// point, where the side is set by the crossing). Returns whether any changed.
     pub(crate) fn update_modes(&mut self, t: f64, y: &[f64], yp: &[f64], keep_zero: bool) -> bool {
+        self.flips.iter_mut().for_each(|f| *f = 0);
         let mut g = vec![0.0; self.n_rel];
-        DaeSystem::roots(self, t, y, yp, &mut g);
+        self.zero_crossings(t, y, yp, &mut g);
         let mut changed = false;
         for (k, op) in self.ops.iter().enumerate() {
             if (keep_zero && g[k] == 0.0) || self.held[k] {
@@ -853,6 +939,10 @@ impl Nonzero {
     }
 }
 
+/// How often a continuous switch may flip within one correction before it
+/// is frozen there (A → B → A: Newton cycling between a kink's two sides).
+const MAX_FLIPS: u8 = 2;
+
 impl DaeSystem for Network {
     fn len(&self) -> usize {
         self.names.len()
@@ -866,9 +956,32 @@ impl DaeSystem for Network {
         format!("`{}`", self.names()[i])
     }
     fn mode_contradicts(&self, k: usize, g: f64) -> bool {
-        self.ops
-            .get(k)
-            .is_some_and(|op| op.holds(g) != self.modes[k])
+        !self.continuous[k]
+            && self
+                .ops
+                .get(k)
+                .is_some_and(|op| op.holds(g) != self.modes[k])
+    }
+
+    fn begin_correction(&mut self) {
+        self.flips.iter_mut().for_each(|f| *f = 0);
+    }
+
+    fn settle_continuous(&mut self, t: f64, y: &[f64], yp: &[f64]) -> bool {
+        if !self.any_continuous {
+            return false;
+        }
+        self.begin_correction();
+        let before = self.switched;
+        let yhat = self.take_velocities(y, yp);
+        for k in 0..self.entries.len() {
+            if self.entries[k].info.continuous.contains(&true) {
+                self.gather(self.entries[k].block, y, velocities(&yhat, yp));
+                self.follow(k, t);
+            }
+        }
+        self.yhat = yhat;
+        self.switched != before
     }
 
     fn residual(
@@ -883,6 +996,7 @@ impl DaeSystem for Network {
         for k in 0..self.entries.len() {
             let bi = self.entries[k].block;
             self.gather(bi, y, velocities(&yhat, yp));
+            self.follow(k, t);
             let nv = self.entries[k].info.variables.len();
             self.blocks[bi]
                 .1
@@ -926,6 +1040,7 @@ impl DaeSystem for Network {
         for k in 0..self.entries.len() {
             let bi = self.entries[k].block;
             self.gather(bi, y, velocities(&yhat, yp));
+            self.follow(k, t);
             let (mut jy, mut jyp) = (
                 std::mem::take(&mut self.jy[bi]),
                 std::mem::take(&mut self.jyp[bi]),
@@ -979,18 +1094,12 @@ impl DaeSystem for Network {
     }
 
     fn roots(&mut self, t: f64, y: &[f64], yp: &[f64], g: &mut [f64]) {
-        let yhat = self.take_velocities(y, yp);
-        for k in 0..self.entries.len() {
-            let (bi, roff) = (self.entries[k].block, self.entries[k].relation_offset);
-            let nr = self.entries[k].info.relations.len();
-            if nr == 0 {
-                continue;
+        self.begin_correction();
+        self.zero_crossings(t, y, yp, g);
+        for (g, c) in g.iter_mut().zip(&self.continuous) {
+            if *c {
+                *g = 1.0;
             }
-            self.gather(bi, y, velocities(&yhat, yp));
-            self.blocks[bi]
-                .1
-                .zero_crossings(&self.eval_of(k, t), &mut g[roff..roff + nr]);
         }
-        self.yhat = yhat;
     }
 }

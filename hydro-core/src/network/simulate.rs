@@ -354,6 +354,7 @@ pub fn simulate_observed(
                 // through that restart; elsewhere the residual before the
                 // switch is what the one after it is compared with
                 let mut r_before = vec![0.0; n];
+                ida.system_mut().begin_correction();
                 let evaluated = t < stop - reach
                     && ida
                         .system_mut()
@@ -421,13 +422,14 @@ fn switch_without_restart(
     mut r_before: Vec<f64>,
 ) -> bool {
     let mut r_after = vec![0.0; y.len()];
+    ida.system_mut().begin_correction();
     if ida.system_mut().residual(t, y, yp, &mut r_after).is_err() {
         return false;
     }
     for (b, a) in r_before.iter_mut().zip(&r_after) {
         *b = a - *b;
     }
-    let jump = ida.correction_norm(&mut r_before);
+    let jump = ida.correction_norm_at(y, yp, &mut r_before);
     jump.is_some_and(|j| j <= CONTINUOUS_SWITCH) && ida.resume_at(t)
 }
 

@@ -61,6 +61,7 @@ impl ConnectionPort {
                 },
             ],
             relations: &[],
+            continuous: &[],
             discrete: &[],
             uses_fluid: false,
             jac_y: &[],

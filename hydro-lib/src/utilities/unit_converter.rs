@@ -181,6 +181,7 @@ pub(crate) const fn info(name: &'static str, doc: &'static str) -> ComponentInfo
             doc: "Unit: a unit name or expression (e.g. rpm, rad/s); 1 for none.",
         }],
         relations: &[],
+        continuous: &[],
         discrete: &[],
         uses_fluid: false,
         jac_y: &[(0, 0), (0, 1)],
