@@ -97,8 +97,11 @@
 //! `no_event(cond)` (Modelica's `noEvent`) declares a condition whose two
 //! sides agree on its surface, so that the expression it selects is
 //! continuous (a regime change with a continuous law, a saturation, a ramp):
-//! it is evaluated where the state is, at every residual and Jacobian, with
-//! no zero crossing and no mode, and the step's error test guards the kink.
+//! its mode is not held between located events but set by the solver from
+//! the state, at every residual and Jacobian and at each step's end, with
+//! no zero crossing; the step's error test guards the kink (ARCHITECTURE.md,
+//! "Continuous switches without events"). A relation used both inside and
+//! outside `no_event` is an event.
 //! `if no_event(re <= re_l) { laminar } else { turbulent }`. The library's
 //! test `every_no_event_law_is_continuous_across_its_surface` sweeps every
 //! block's residual for jumps; a `no_event` in a `when` is an error.

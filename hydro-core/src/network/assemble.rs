@@ -40,6 +40,8 @@ struct Entry {
     rows: Vec<Option<usize>>,
     relation_offset: usize,
     discrete_offset: usize,
+    /// Whether any of the block's relations is a continuous switch.
+    continuous: bool,
 }
 
 /// The assembled network, ready to simulate.
@@ -183,6 +185,7 @@ impl Network {
                 rows,
                 relation_offset: rel,
                 discrete_offset: disc.len(),
+                continuous: b.info().continuous.contains(&true),
             });
             rel += b.info().relations.len();
             let k = disc.len();
@@ -490,11 +493,12 @@ impl Network {
     /// function may depend on another's side, as an orifice's critical
     /// pressure on its opening's ramp), unless it is exactly zero or the
     /// switch flipped [`MAX_FLIPS`] times in this correction already.
+    #[inline]
     fn follow(&mut self, k: usize, t: f64) {
-        let info = self.entries[k].info;
-        if !info.continuous.contains(&true) {
+        if !self.entries[k].continuous {
             return;
         }
+        let info = self.entries[k].info;
         let (roff, nr) = (self.entries[k].relation_offset, info.relations.len());
         let mut g = std::mem::take(&mut self.scratch_g);
         for _ in 0..2 {
@@ -964,7 +968,9 @@ impl DaeSystem for Network {
     }
 
     fn begin_correction(&mut self) {
-        self.flips.iter_mut().for_each(|f| *f = 0);
+        if self.any_continuous {
+            self.flips.iter_mut().for_each(|f| *f = 0);
+        }
     }
 
     fn settle_continuous(&mut self, t: f64, y: &[f64], yp: &[f64]) -> bool {
@@ -975,7 +981,7 @@ impl DaeSystem for Network {
         let before = self.switched;
         let yhat = self.take_velocities(y, yp);
         for k in 0..self.entries.len() {
-            if self.entries[k].info.continuous.contains(&true) {
+            if self.entries[k].continuous {
                 self.gather(self.entries[k].block, y, velocities(&yhat, yp));
                 self.follow(k, t);
             }

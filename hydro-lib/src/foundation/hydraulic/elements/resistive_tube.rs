@@ -10,10 +10,10 @@
 //! linearly (no s/Re singularity at q = 0); the friction factors the manual
 //! only names are Haaland's; p is continuous at Re_L and Re_T. The errata
 //! list these hard switches as events; since both sides agree on them they
-//! are `no_event` conditions here: the switch stays sharp, but it is taken
-//! where the state is, inside the step, with no zero crossing (ARCHITECTURE.md,
-//! "Continuous laws without events": a line of tubes no longer stops at
-//! every regime change, and its answer converges with the tolerance). Circular: A = π·d²/4, D_H = d; non-circular: the
+//! are `no_event` conditions here: the switch stays sharp, but the solver
+//! takes it where the state is, with no zero crossing (ARCHITECTURE.md,
+//! "Continuous switches without events": a line of tubes no longer stops
+//! at every regime change, and its answer converges with the tolerance). Circular: A = π·d²/4, D_H = d; non-circular: the
 //! given area and hydraulic diameter. Positive direction A → B.
 //! See also: Linear Hydraulic Resistance, Hydraulic Pipeline.
 
