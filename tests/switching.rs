@@ -57,3 +57,28 @@ fn a_line_at_rest_keeps_no_subnormal_value() {
     }
     assert!(values > 1000);
 }
+
+#[test]
+fn a_line_of_tube_switches_converges_as_the_tolerance_tightens() {
+    // the tubes' regime changes are taken without location: the answer at
+    // rtol 1e-5 is within 5e-4 (of the signal's range) of the one at 1e-7;
+    // located one by one with restarts it was 9.3e-4 off on this line
+    use hydro::prelude::*;
+    let run = |rtol: f64| {
+        let opts = SimOptions {
+            t1: 0.1,
+            rtol,
+            output_step: Some(1e-3),
+            ..SimOptions::default()
+        };
+        simulate(long_pipeline::circuit(30).build().unwrap(), &opts).unwrap()
+    };
+    let (coarse, fine) = (run(1e-5), run(1e-7));
+    for name in ["pipe.B.p", "orifice.q"] {
+        let (c, f) = (coarse.get(name).unwrap(), fine.get(name).unwrap());
+        assert_eq!(c.len(), f.len());
+        let range = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let worst = c.iter().zip(&f).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(worst <= 5e-4 * range, "{name}: {:e} of its range", worst / range);
+    }
+}
