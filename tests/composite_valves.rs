@@ -80,6 +80,47 @@ fn flow_control_valve_keeps_the_orifice_drop_at_its_setting() {
 }
 
 #[test]
+fn flow_control_valve_starts_regulating_cold_at_full_pressure() {
+    // an ideal source at full pressure from t = 0, no ramp: the consistent
+    // start must find the compensator's regulating branch (it used to
+    // alternate between its two ends, or freeze a side in the line search)
+    for supply in [1e6, 2e6, 5e6, 1e7] {
+        for h in [5e-5, 1e-4, 2e-4, 4e-4] {
+            let mut c = Circuit::new();
+            let s = c.add("p", Source::new(Signal::Constant(supply)));
+            let x = c.add("x", Source::new(Signal::Constant(h)));
+            let src = c.add("src", IdealHydraulicPressureSource::default());
+            let v = c.add("fcv", PressureCompensatedFlowControlValve::default());
+            let tank = c.add("tank", HydraulicReference);
+            let fluid = c.add("fluid", CustomHydraulicFluid::default());
+            c.connect_signal(s.Y, src.S);
+            c.connect_signal(x.Y, v.C);
+            c.connect(src.T, tank.A);
+            c.connect(src.P, v.A);
+            c.connect(v.B, tank.A);
+            c.connect(fluid.A, src.P);
+            let opts = SimOptions {
+                t1: 0.01,
+                ..SimOptions::default()
+            };
+            let r = simulate(c.build().unwrap(), &opts)
+                .unwrap_or_else(|e| panic!("{supply} Pa, h = {h} m: {e}"));
+            // the orifice's drop within the compensator's band, 6e5 … 6.5e5 Pa,
+            // and its flow the turbulent law there (C_D·A(h)·√(2Δp/ρ))
+            let dp = last(&r, "fcv.compensator.B.p");
+            assert!(
+                (6e5..=6.5e5).contains(&dp),
+                "{supply} Pa, h = {h} m: drop {dp}"
+            );
+            let area = 5e-5 / 5e-4 * h + 1e-12;
+            let by_hand = 0.7 * area * (2.0 / 850.0 * dp).sqrt();
+            let q = last(&r, "fcv.orifice.q");
+            assert!((q / by_hand - 1.0).abs() < 1e-6, "{q} vs {by_hand}");
+        }
+    }
+}
+
+#[test]
 fn four_way_valve_routes_p_to_a_and_b_to_t() {
     // spool at +1 mm: P→A and B→T open (1e-5 m² each), P→B and A→T closed
     let mut c = Circuit::new();

@@ -78,7 +78,14 @@ fn a_line_of_tube_switches_converges_as_the_tolerance_tightens() {
         let (c, f) = (coarse.get(name).unwrap(), fine.get(name).unwrap());
         assert_eq!(c.len(), f.len());
         let range = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let worst = c.iter().zip(&f).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-        assert!(worst <= 5e-4 * range, "{name}: {:e} of its range", worst / range);
+        let worst = c
+            .iter()
+            .zip(&f)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(
+            worst <= 5e-4 * range,
+            "{name}: {:e} of its range",
+            worst / range
+        );
     }
 }
