@@ -13,6 +13,11 @@ use common::at;
 #[test]
 fn neutral_balance_and_settling() {
     let r = demo::run(1.5).unwrap();
+    // the rod line's orifice sits at its critical pressure (0.3 Pa) once the
+    // piston settles: its regime must not chatter there (it made 2,726
+    // located crossings when restarts re-initialised the continuous
+    // switches without freezing them)
+    assert!(r.stats.roots < 50, "{} crossings", r.stats.roots);
     let x = r.get("position.P").unwrap();
     let early = x
         .iter()
