@@ -41,26 +41,33 @@ fn pressure_reducing_valve_holds_its_outlet_near_the_setting() {
     assert!((last(&r, "load.q") - last(&r, "prv.compensator.q")).abs() < 1e-9);
 }
 
+/// A Pressure-Compensated Flow Control Valve with its defaults between an
+/// ideal pressure source following `supply` and tank, opened `h` (m).
+fn flow_control_circuit(supply: Signal, h: f64) -> Circuit {
+    let mut c = Circuit::new();
+    let s = c.add("p", Source::new(supply));
+    let x = c.add("x", Source::new(Signal::Constant(h)));
+    let src = c.add("src", IdealHydraulicPressureSource::default());
+    let v = c.add("fcv", PressureCompensatedFlowControlValve::default());
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", CustomHydraulicFluid::default());
+    c.connect_signal(s.Y, src.S);
+    c.connect_signal(x.Y, v.C);
+    c.connect(src.T, tank.A);
+    c.connect(src.P, v.A);
+    c.connect(v.B, tank.A);
+    c.connect(fluid.A, src.P);
+    c
+}
+
 #[test]
 fn flow_control_valve_keeps_the_orifice_drop_at_its_setting() {
     // flow ≈ C_D·A(h)·√(2/ρ·Δp_set) whatever the supply, within the regulation range
     let run = |supply: f64| {
-        let mut c = Circuit::new();
         // the supply rises over 0.1 s: the valve's regulation loop is followed
         // continuously from rest instead of being solved cold at full pressure
         let rise = std::sync::Arc::new(move |t: f64| supply * (t / 0.1).min(1.0));
-        let s = c.add("p", Source::new(Signal::Function(rise, vec![0.1])));
-        let x = c.add("x", Source::new(Signal::Constant(2.5e-4)));
-        let src = c.add("src", IdealHydraulicPressureSource::default());
-        let v = c.add("fcv", PressureCompensatedFlowControlValve::default());
-        let tank = c.add("tank", HydraulicReference);
-        let fluid = c.add("fluid", CustomHydraulicFluid::default());
-        c.connect_signal(s.Y, src.S);
-        c.connect_signal(x.Y, v.C);
-        c.connect(src.T, tank.A);
-        c.connect(src.P, v.A);
-        c.connect(v.B, tank.A);
-        c.connect(fluid.A, src.P);
+        let c = flow_control_circuit(Signal::Function(rise, vec![0.1]), 2.5e-4);
         let r = simulate(c.build().unwrap(), &opts()).unwrap();
         last(&r, "fcv.orifice.q")
     };
@@ -86,19 +93,7 @@ fn flow_control_valve_starts_regulating_cold_at_full_pressure() {
     // alternate between its two ends, or freeze a side in the line search)
     for supply in [1e6, 2e6, 5e6, 1e7] {
         for h in [5e-5, 1e-4, 2e-4, 4e-4] {
-            let mut c = Circuit::new();
-            let s = c.add("p", Source::new(Signal::Constant(supply)));
-            let x = c.add("x", Source::new(Signal::Constant(h)));
-            let src = c.add("src", IdealHydraulicPressureSource::default());
-            let v = c.add("fcv", PressureCompensatedFlowControlValve::default());
-            let tank = c.add("tank", HydraulicReference);
-            let fluid = c.add("fluid", CustomHydraulicFluid::default());
-            c.connect_signal(s.Y, src.S);
-            c.connect_signal(x.Y, v.C);
-            c.connect(src.T, tank.A);
-            c.connect(src.P, v.A);
-            c.connect(v.B, tank.A);
-            c.connect(fluid.A, src.P);
+            let c = flow_control_circuit(Signal::Constant(supply), h);
             let opts = SimOptions {
                 t1: 0.01,
                 ..SimOptions::default()
