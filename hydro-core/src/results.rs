@@ -13,7 +13,11 @@ pub struct Results {
     pub time: Vec<f64>,
     names: Vec<String>,
     units: Vec<String>,
-    data: Vec<Vec<f64>>,
+    /// Every output point's unknowns, row after row (one row per time):
+    /// recording a point is one copy, whatever the circuit's size. It
+    /// serialises column by column (one series per unknown).
+    #[cfg_attr(feature = "serde", serde(with = "columns", rename = "data"))]
+    rows: Rows,
     aliases: Vec<(String, Option<usize>)>,
     /// Solver counters.
     pub stats: Stats,
@@ -28,7 +32,10 @@ impl Results {
             time: Vec::new(),
             names: net.names().to_vec(),
             units: net.units().iter().map(|u| u.to_string()).collect(),
-            data: vec![Vec::new(); net.names().len()],
+            rows: Rows {
+                width: net.names().len(),
+                values: Vec::new(),
+            },
             aliases: net.port_aliases(),
             stats: Stats::default(),
             warnings: Vec::new(),
@@ -37,9 +44,12 @@ impl Results {
 
     pub(crate) fn push(&mut self, t: f64, y: &[f64]) {
         self.time.push(t);
-        for (d, v) in self.data.iter_mut().zip(y) {
-            d.push(*v);
-        }
+        self.rows.values.extend_from_slice(&y[..self.rows.width]);
+    }
+
+    /// The series of unknown `i`.
+    fn column(&self, i: usize) -> Vec<f64> {
+        self.rows.column(i)
     }
 
     /// Names of the recorded unknowns.
@@ -80,13 +90,13 @@ impl Results {
     /// The series of `name` (`block.var` or `block.PORT.p`): SI values at [`Results::time`].
     pub fn get(&self, name: &str) -> Option<Vec<f64>> {
         if let Some(i) = self.names.iter().position(|n| n == name) {
-            return Some(self.data[i].clone());
+            return Some(self.column(i));
         }
         self.aliases
             .iter()
             .find(|(n, _)| n == name)
             .map(|(_, u)| match u {
-                Some(i) => self.data[*i].clone(),
+                Some(i) => self.column(*i),
                 None => vec![0.0; self.time.len()],
             })
     }
@@ -212,5 +222,50 @@ impl Results {
             w.write_record(&row).map_err(err)?;
         }
         Ok(())
+    }
+}
+
+/// Recorded values, row-major: `width` unknowns per output point.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Rows {
+    width: usize,
+    values: Vec<f64>,
+}
+
+impl Rows {
+    fn column(&self, i: usize) -> Vec<f64> {
+        self.values
+            .iter()
+            .skip(i)
+            .step_by(self.width.max(1))
+            .copied()
+            .collect()
+    }
+}
+
+/// The serialised form of [`Rows`]: one series per unknown.
+#[cfg(feature = "serde")]
+mod columns {
+    use super::Rows;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub(super) fn serialize<S: Serializer>(rows: &Rows, s: S) -> Result<S::Ok, S::Error> {
+        let columns: Vec<Vec<f64>> = (0..rows.width).map(|i| rows.column(i)).collect();
+        columns.serialize(s)
+    }
+
+    pub(super) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Rows, D::Error> {
+        let columns = Vec::<Vec<f64>>::deserialize(d)?;
+        let len = columns.first().map_or(0, Vec::len);
+        if columns.iter().any(|c| c.len() != len) {
+            return Err(serde::de::Error::custom("series of unequal lengths"));
+        }
+        let values = (0..len)
+            .flat_map(|j| columns.iter().map(move |c| c[j]))
+            .collect();
+        Ok(Rows {
+            width: columns.len(),
+            values,
+        })
     }
 }

@@ -466,9 +466,9 @@ impl<S: DaeSystem> Ida<S> {
             d = d * gam + c / self.psi[j - 1];
             c *= gam;
             gam = (delt + self.psi[j - 1]) / self.psi[j];
-            for i in 0..self.n {
-                y[i] += c * self.phi[j][i];
-                yp[i] += d * self.phi[j][i];
+            for ((yi, ypi), p) in y.iter_mut().zip(yp.iter_mut()).zip(&self.phi[j]) {
+                *yi += c * p;
+                *ypi += d * p;
             }
         }
     }

@@ -129,14 +129,13 @@ impl<S: DaeSystem> Ida<S> {
     }
 
     fn newton_iterate(&mut self) -> Result<(), SolveError> {
-        let n = self.n;
         let mut r = std::mem::take(&mut self.work);
-        let result = self.newton_loop(n, &mut r);
+        let result = self.newton_loop(&mut r);
         self.work = r;
         result
     }
 
-    fn newton_loop(&mut self, n: usize, r: &mut [f64]) -> Result<(), SolveError> {
+    fn newton_loop(&mut self, r: &mut [f64]) -> Result<(), SolveError> {
         let mut oldnrm = 0.0;
         let toldel = 1e-4 * EPCON;
         for m in 0..MAXIT {
@@ -165,10 +164,16 @@ impl<S: DaeSystem> Ida<S> {
             }
             flush_negligible(r);
             let cj = self.cj;
-            for i in 0..n {
-                self.ee[i] -= r[i];
-                self.yy[i] -= r[i];
-                self.yp[i] -= cj * r[i];
+            for (((e, y), yp), d) in self
+                .ee
+                .iter_mut()
+                .zip(&mut self.yy)
+                .zip(&mut self.yp)
+                .zip(&*r)
+            {
+                *e -= d;
+                *y -= d;
+                *yp -= cj * d;
             }
             let delnrm = self.norm(r);
             if m == 0 {

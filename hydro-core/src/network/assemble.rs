@@ -40,8 +40,14 @@ struct Entry {
     rows: Vec<Option<usize>>,
     relation_offset: usize,
     discrete_offset: usize,
+    /// The block's slot, relation and discrete-value counts (from `info`).
+    slots: usize,
+    relations: usize,
+    discrete: usize,
     /// Whether any of the block's relations is a continuous switch.
     continuous: bool,
+    /// Whether any of the block's relations is an event (not continuous).
+    events: bool,
 }
 
 /// The assembled network, ready to simulate.
@@ -185,7 +191,12 @@ impl Network {
                 rows,
                 relation_offset: rel,
                 discrete_offset: disc.len(),
+                slots: b.info().slots(),
+                relations: b.info().relations.len(),
+                discrete: b.info().discrete.len(),
                 continuous: b.info().continuous.contains(&true),
+                events: (0..b.info().relations.len())
+                    .any(|j| !b.info().continuous.get(j).copied().unwrap_or(false)),
             });
             rel += b.info().relations.len();
             let k = disc.len();
@@ -383,14 +394,17 @@ impl Network {
         v
     }
 
+    #[inline]
     fn gather(&mut self, bi: usize, y: &[f64], yp: &[f64]) {
-        for (k, s) in self.slots[bi].iter().enumerate() {
-            let (v, vp) = match s {
+        for ((s, v), vp) in self.slots[bi]
+            .iter()
+            .zip(&mut self.scratch_y)
+            .zip(&mut self.scratch_yp)
+        {
+            (*v, *vp) = match s {
                 Slot::Zero => (0.0, 0.0),
                 Slot::Unknown(u) => (y[*u], yp[*u]),
             };
-            self.scratch_y[k] = v;
-            self.scratch_yp[k] = vp;
         }
     }
 
@@ -470,13 +484,15 @@ impl Network {
     }
 
     /// Every relation's function at (t, y, y') into `g`, the continuous
-    /// switches following the state first.
-    fn zero_crossings(&mut self, t: f64, y: &[f64], yp: &[f64], g: &mut [f64]) {
+    /// switches following the state first. With `events_only`, a block
+    /// whose relations are all continuous switches is left out (its
+    /// entries of `g` are left as they are).
+    fn zero_crossings(&mut self, t: f64, y: &[f64], yp: &[f64], g: &mut [f64], events_only: bool) {
         let yhat = self.take_velocities(y, yp);
         for k in 0..self.entries.len() {
             let (bi, roff) = (self.entries[k].block, self.entries[k].relation_offset);
             let nr = self.entries[k].info.relations.len();
-            if nr == 0 {
+            if nr == 0 || (events_only && !self.entries[k].events) {
                 continue;
             }
             self.gather(bi, y, velocities(&yhat, yp));
@@ -532,7 +548,7 @@ impl Network {
     pub(crate) fn update_modes(&mut self, t: f64, y: &[f64], yp: &[f64], keep_zero: bool) -> bool {
         self.flips.iter_mut().for_each(|f| *f = 0);
         let mut g = vec![0.0; self.n_rel];
-        self.zero_crossings(t, y, yp, &mut g);
+        self.zero_crossings(t, y, yp, &mut g, false);
         let mut changed = false;
         for (k, op) in self.ops.iter().enumerate() {
             if (keep_zero && g[k] == 0.0) || self.held[k] {
@@ -816,16 +832,15 @@ impl Network {
     }
 
     /// An evaluation of block `bi` at the gathered slots.
+    #[inline]
     fn eval_of(&self, k: usize, t: f64) -> Eval<'_> {
         let e = &self.entries[k];
-        let info = e.info;
-        let ns = info.slots();
         Eval {
             t,
-            y: &self.scratch_y[..ns],
-            yp: &self.scratch_yp[..ns],
-            modes: &self.modes[e.relation_offset..e.relation_offset + info.relations.len()],
-            discrete: &self.discrete[e.discrete_offset..e.discrete_offset + info.discrete.len()],
+            y: &self.scratch_y[..e.slots],
+            yp: &self.scratch_yp[..e.slots],
+            modes: &self.modes[e.relation_offset..e.relation_offset + e.relations],
+            discrete: &self.discrete[e.discrete_offset..e.discrete_offset + e.discrete],
             fluid: &self.fluids[e.block],
         }
     }
@@ -1101,7 +1116,7 @@ impl DaeSystem for Network {
 
     fn roots(&mut self, t: f64, y: &[f64], yp: &[f64], g: &mut [f64]) {
         self.begin_correction();
-        self.zero_crossings(t, y, yp, g);
+        self.zero_crossings(t, y, yp, g, true);
         for (g, c) in g.iter_mut().zip(&self.continuous) {
             if *c {
                 *g = 1.0;
