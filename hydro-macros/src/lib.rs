@@ -117,6 +117,8 @@ mod parse;
 mod simplify;
 
 #[cfg(test)]
+mod fuzz;
+#[cfg(test)]
 mod tests;
 
 use proc_macro::TokenStream;
@@ -128,23 +130,32 @@ pub fn component(input: TokenStream) -> TokenStream {
 }
 
 fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
-    let def: ast::ComponentDef = match syn::parse2(input) {
-        Ok(d) => d,
-        Err(e) => return e.into_compile_error(),
-    };
-    let result = lower::Lowerer::new(&def).lower().and_then(|model| {
-        if def.components.is_empty() {
-            codegen::generate(&def, model)
-        } else {
-            composite::generate(&def, &model)
-        }
-    });
-    match result {
+    match try_expand(input) {
         Ok(tokens) => tokens,
-        Err(e) => {
+        Err((e, def)) => {
             let mut out = e.into_compile_error();
-            out.extend(fallback::stub(&def));
+            if let Some(def) = def {
+                out.extend(fallback::stub(&def));
+            }
             out
         }
     }
+}
+
+/// The expansion, or the errors with the declaration when it parsed (for
+/// the fallback stub).
+fn try_expand(
+    input: proc_macro2::TokenStream,
+) -> Result<proc_macro2::TokenStream, (syn::Error, Option<Box<ast::ComponentDef>>)> {
+    let def = parse::declaration(input).map_err(|e| (e, None))?;
+    lower::Lowerer::new(&def)
+        .lower()
+        .and_then(|model| {
+            if def.components.is_empty() {
+                codegen::generate(&def, model)
+            } else {
+                composite::generate(&def, &model)
+            }
+        })
+        .map_err(|e| (e, Some(Box::new(def))))
 }

@@ -42,13 +42,68 @@ fn number(input: ParseStream) -> syn::Result<f64> {
     }
     let la = input.lookahead1();
     let v = if la.peek(syn::LitFloat) {
-        input.parse::<syn::LitFloat>()?.base10_parse::<f64>()?
+        let l = input.parse::<syn::LitFloat>()?;
+        finite(l.base10_parse()?, l.span())?
     } else if la.peek(syn::LitInt) {
-        input.parse::<syn::LitInt>()?.base10_parse::<f64>()?
+        let l = input.parse::<syn::LitInt>()?;
+        finite(l.base10_parse()?, l.span())?
     } else {
         return Err(la.error());
     };
     Ok(if neg { -v } else { v })
+}
+
+/// A number literal's value, refused where it overflows f64 (`1e400`).
+fn finite(v: f64, span: proc_macro2::Span) -> syn::Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(syn::Error::new(span, "number out of range of f64"))
+    }
+}
+
+/// The macro's input as a declaration. An unfinished one is reported at
+/// its last token (the input is parsed as the contents of a group spanning
+/// that token, whose end is where syn places an unexpected end of input).
+pub(crate) fn declaration(input: proc_macro2::TokenStream) -> syn::Result<ComponentDef> {
+    let end = input
+        .clone()
+        .into_iter()
+        .last()
+        .map_or_else(proc_macro2::Span::call_site, |t| t.span());
+    let mut group = proc_macro2::Group::new(proc_macro2::Delimiter::Brace, input);
+    group.set_span(end);
+    let wrapped = proc_macro2::TokenTree::Group(group).into();
+    syn::parse::Parser::parse2(
+        |outer: ParseStream| {
+            let content;
+            braced!(content in outer);
+            let def: ComponentDef = content.parse()?;
+            if !content.is_empty() {
+                return Err(content.error("unexpected token after the declaration"));
+            }
+            Ok(def)
+        },
+        wrapped,
+    )
+}
+
+/// `parser` over `tokens`, a group's contents parsed afresh: an
+/// "unexpected end of input" is placed at `end` (the group's closing
+/// delimiter), where a fresh parse would place it at the whole invocation.
+fn parse_group<T>(
+    parser: impl syn::parse::Parser<Output = T>,
+    tokens: proc_macro2::TokenStream,
+    end: proc_macro2::Span,
+) -> syn::Result<T> {
+    parser.parse2(tokens).map_err(|e| {
+        let message = e.to_string();
+        if message.starts_with("unexpected end of input") {
+            syn::Error::new(end, message)
+        } else {
+            e
+        }
+    })
 }
 
 fn numbers(input: ParseStream) -> syn::Result<Vec<f64>> {
@@ -153,7 +208,7 @@ impl Parse for VarDecl {
     fn parse(input: ParseStream) -> syn::Result<Self> {
         let docs = docs(&input.call(Attribute::parse_outer)?)?;
         let name = input.parse()?;
-        input.parse::<Token![:]>()?;
+        let colon = input.parse::<Token![:]>()?;
         let mut tokens: Vec<proc_macro2::TokenTree> = Vec::new();
         while !input.is_empty() && !input.peek(Token![,]) {
             tokens.push(input.parse()?);
@@ -173,8 +228,9 @@ impl Parse for VarDecl {
             unit = Some(lit);
             tokens.pop();
         }
+        let end = tokens.last().map_or(colon.span, |t| t.span());
         let stream: proc_macro2::TokenStream = tokens.into_iter().collect();
-        let start = convert(&syn::parse2::<syn::Expr>(stream)?)?;
+        let start = convert(&parse_group(syn::Expr::parse, stream, end)?)?;
         Ok(VarDecl {
             docs,
             name,
@@ -208,9 +264,13 @@ impl Parse for BranchDecl {
 
 fn stmts(input: ParseStream) -> syn::Result<Vec<syn::Stmt>> {
     let content;
-    braced!(content in input);
+    let brace = braced!(content in input);
     let tokens = quantities(content.parse::<proc_macro2::TokenStream>()?);
-    syn::parse::Parser::parse2(syn::Block::parse_within, tokens)
+    let mut stmts = parse_group(syn::Block::parse_within, tokens, brace.span.close())?;
+    // a stray `;` (an empty statement) says nothing, as in Rust
+    stmts
+        .retain(|s| !matches!(s, syn::Stmt::Expr(syn::Expr::Verbatim(v), Some(_)) if v.is_empty()));
+    Ok(stmts)
 }
 
 /// The name the quantity forms are rewritten to before syn parses them.
@@ -701,8 +761,8 @@ fn raw(e: &syn::Expr) -> syn::Result<Expr> {
     use syn::Expr as E;
     Ok(match e {
         E::Lit(l) => match &l.lit {
-            syn::Lit::Float(f) => Expr::Num(f.base10_parse()?, f.span()),
-            syn::Lit::Int(i) => Expr::Num(i.base10_parse()?, i.span()),
+            syn::Lit::Float(f) => Expr::Num(finite(f.base10_parse()?, f.span())?, f.span()),
+            syn::Lit::Int(i) => Expr::Num(finite(i.base10_parse()?, i.span())?, i.span()),
             syn::Lit::Str(s) => Expr::Str(s.clone()),
             syn::Lit::Bool(b) => Expr::Num(if b.value { 1.0 } else { 0.0 }, b.span),
             other => return Err(syn::Error::new_spanned(other, "unsupported literal")),
