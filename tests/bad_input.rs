@@ -178,6 +178,33 @@ fn a_port_of_another_circuit_is_refused() {
 }
 
 #[test]
+fn a_port_of_another_circuit_is_refused_even_where_its_indices_fit() {
+    // the same blocks in the same order: every index of `other`'s handles
+    // is valid in `c` too, and still names another circuit's block
+    let build = || {
+        let mut c = Circuit::new();
+        let tank = c.add("tank", HydraulicReference);
+        let orifice = c.add("orifice", FixedOrifice::default());
+        let gain = c.add("gain", PsGain::default());
+        (c, tank, orifice, gain)
+    };
+    let (_other, _, stray, stray_gain) = build();
+    let (mut c, tank, orifice, _) = build();
+    c.connect(stray.B, tank.A);
+    c.connect(orifice.A, tank.A);
+    assert!(matches!(c.build(), Err(BuildError::ForeignPort(_))));
+    let (mut c, _, _, gain) = build();
+    c.connect_signal(stray_gain.O, gain.I);
+    match c.build() {
+        Err(e @ BuildError::ForeignPort(_)) => assert_eq!(
+            e.to_string(),
+            "output #0 of block #2 is not a port of this circuit (a handle from another circuit?)"
+        ),
+        other => panic!("{:?}", other.err()),
+    }
+}
+
+#[test]
 fn a_circuit_with_nothing_to_solve_says_so() {
     let mut c = Circuit::new();
     let tank = c.add("tank", HydraulicReference);

@@ -81,9 +81,38 @@ pub mod domain {
     );
 }
 
-/// Index of a block in its circuit.
+/// A block of a circuit: its index there, and which circuit it is of (so
+/// that a handle from another circuit is refused, not taken for the block
+/// of that index here).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct BlockId(pub usize);
+pub struct BlockId {
+    circuit: u64,
+    index: usize,
+}
+
+impl BlockId {
+    /// A handle of no circuit's block (what a composite that could not be
+    /// built hands out): every circuit refuses it.
+    pub const NOWHERE: BlockId = BlockId {
+        circuit: 0,
+        index: usize::MAX,
+    };
+
+    /// Block `index` of circuit `circuit` (a circuit's own tag).
+    pub(crate) fn new(circuit: u64, index: usize) -> Self {
+        BlockId { circuit, index }
+    }
+
+    /// The block's index in its circuit (order of addition).
+    pub fn index(self) -> usize {
+        self.index
+    }
+
+    /// The tag of the circuit the block is of.
+    pub(crate) fn circuit(self) -> u64 {
+        self.circuit
+    }
+}
 
 /// A conserving port of domain `D` of a block in a circuit.
 #[derive(Clone, Copy, Debug)]

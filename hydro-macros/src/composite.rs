@@ -443,7 +443,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             continue;
         };
         let first_tokens = arrays.part_port(def, first, &[], &mut errors);
-        let nowhere = quote!(::hydro_core::component::BlockId(usize::MAX));
+        let nowhere = quote!(::hydro_core::component::BlockId::NOWHERE);
         match kind {
             Kind::Node(d) => {
                 for other in &list[1..] {

@@ -5,6 +5,7 @@ use crate::component::{
 };
 
 use super::assemble::{Network, Slot};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// A structural or parameter error found before any numerics.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -67,8 +68,9 @@ pub enum BuildError {
 }
 
 /// A circuit under construction.
-#[derive(Default)]
 pub struct Circuit {
+    /// This circuit's tag, which its block handles carry.
+    id: u64,
     pub(crate) blocks: Vec<(String, Box<dyn Block>)>,
     pub(crate) links: Vec<((BlockId, usize), (BlockId, usize))>,
     pub(crate) signals: Vec<(Output, Input)>,
@@ -116,10 +118,38 @@ impl Connectable<Input> for Output {
     }
 }
 
+impl Default for Circuit {
+    fn default() -> Self {
+        // tags from 1 (0 is no circuit's: `BlockId::NOWHERE`)
+        static NEXT: AtomicU64 = AtomicU64::new(1);
+        Circuit {
+            id: NEXT.fetch_add(1, Ordering::Relaxed),
+            blocks: Vec::new(),
+            links: Vec::new(),
+            signals: Vec::new(),
+            deferred: Vec::new(),
+            port_names: Vec::new(),
+            output_names: Vec::new(),
+            foreign: Vec::new(),
+            expanding: Vec::new(),
+            too_deep: false,
+        }
+    }
+}
+
 impl Circuit {
     /// An empty circuit.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// The block `id` stands for here, if it is one of this circuit's.
+    fn block(&self, id: BlockId) -> Option<&(String, Box<dyn Block>)> {
+        if id.circuit() == self.id {
+            self.blocks.get(id.index())
+        } else {
+            None
+        }
     }
 
     /// Adds a block or a composite under `name`; returns its typed port handles.
@@ -130,7 +160,7 @@ impl Circuit {
 
     /// Adds one block under `name`.
     pub fn add_block<C: Component>(&mut self, name: &str, block: C) -> C::Ports {
-        let id = BlockId(self.blocks.len());
+        let id = BlockId::new(self.id, self.blocks.len());
         self.blocks.push((name.to_string(), Box::new(block)));
         C::ports(id)
     }
@@ -140,7 +170,7 @@ impl Circuit {
     /// with [`Circuit::connect_nodes`], its signals with
     /// [`Circuit::connect_signal`].
     pub fn add_dyn(&mut self, name: &str, block: Box<dyn Block>) -> BlockId {
-        let id = BlockId(self.blocks.len());
+        let id = BlockId::new(self.id, self.blocks.len());
         self.blocks.push((name.to_string(), block));
         id
     }
@@ -156,14 +186,14 @@ impl Circuit {
         b_node: usize,
     ) -> Result<(), BuildError> {
         let node = |id: BlockId, k: usize| {
-            self.blocks
-                .get(id.0)
+            self.block(id)
                 .and_then(|(name, blk)| blk.info().nodes.get(k).map(|n| (name, n)))
         };
         let (Some((na, da)), Some((nb, db))) = (node(a, a_node), node(b, b_node)) else {
             return Err(BuildError::ForeignPort(format!(
                 "node #{a_node} of block #{} or node #{b_node} of block #{}",
-                a.0, b.0
+                a.index(),
+                b.index()
             )));
         };
         if da.domain != db.domain {
@@ -242,7 +272,7 @@ impl Circuit {
     /// Connects two conserving ports of one domain.
     pub fn connect<D: DomainType>(&mut self, a: Port<D>, b: Port<D>) {
         for p in [&a, &b] {
-            let fits = self.blocks.get(p.block.0).is_some_and(|(_, blk)| {
+            let fits = self.block(p.block).is_some_and(|(_, blk)| {
                 blk.info()
                     .nodes
                     .get(p.index)
@@ -250,7 +280,7 @@ impl Circuit {
             });
             if !fits {
                 self.foreign
-                    .push(format!("port #{} of block #{}", p.index, p.block.0));
+                    .push(format!("port #{} of block #{}", p.index, p.block.index()));
             }
         }
         self.links.push(((a.block, a.index), (b.block, b.index)));
@@ -259,26 +289,30 @@ impl Circuit {
     /// Connects a signal output to a signal input.
     pub fn connect_signal(&mut self, from: Output, to: Input) {
         let output_fits = self
-            .blocks
-            .get(from.block.0)
+            .block(from.block)
             .is_some_and(|(_, b)| from.var < b.info().variables.len());
         let input_fits = self
-            .blocks
-            .get(to.block.0)
+            .block(to.block)
             .is_some_and(|(_, b)| to.index < b.info().inputs.len());
         if !output_fits {
-            self.foreign
-                .push(format!("output #{} of block #{}", from.var, from.block.0));
+            self.foreign.push(format!(
+                "output #{} of block #{}",
+                from.var,
+                from.block.index()
+            ));
         }
         if !input_fits {
-            self.foreign
-                .push(format!("input #{} of block #{}", to.index, to.block.0));
+            self.foreign.push(format!(
+                "input #{} of block #{}",
+                to.index,
+                to.block.index()
+            ));
         }
         self.signals.push((from, to));
     }
 
     fn port_name(&self, b: BlockId, node: usize) -> String {
-        let (name, blk) = &self.blocks[b.0];
+        let (name, blk) = &self.blocks[b.index()];
         format!("{name}.{}", blk.info().nodes[node].name)
     }
 
@@ -317,7 +351,7 @@ impl Circuit {
         }
         let mut uf = UnionFind::new(total);
         for ((a, i), (b, j)) in &self.links {
-            uf.union(offsets[a.0] + i, offsets[b.0] + j);
+            uf.union(offsets[a.index()] + i, offsets[b.index()] + j);
         }
         let mut members = vec![0usize; total];
         for k in 0..total {
@@ -326,7 +360,9 @@ impl Circuit {
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
             for n in 0..b.info().nodes.len() {
                 if members[uf.find(offsets[bi] + n)] < 2 {
-                    return Err(BuildError::UnconnectedPort(self.port_name(BlockId(bi), n)));
+                    return Err(BuildError::UnconnectedPort(
+                        self.port_name(BlockId::new(self.id, bi), n),
+                    ));
                 }
             }
         }
@@ -344,17 +380,17 @@ impl Circuit {
             .map(|(_, b)| vec![None; b.info().inputs.len()])
             .collect();
         for (from, to) in &self.signals {
-            let slot = &mut sources[to.block.0][to.index];
+            let slot = &mut sources[to.block.index()][to.index];
             if let Some(first) = slot {
                 let name = |o: &Output| {
-                    let (n, b) = &self.blocks[o.block.0];
+                    let (n, b) = &self.blocks[o.block.index()];
                     let var = b.info().variables[o.var].name;
                     format!("{n}.{var}")
                 };
                 let input = format!(
                     "{}.{}",
-                    self.blocks[to.block.0].0,
-                    self.blocks[to.block.0].1.info().inputs[to.index].name
+                    self.blocks[to.block.index()].0,
+                    self.blocks[to.block.index()].1.info().inputs[to.index].name
                 );
                 return Err(BuildError::TwoSources {
                     input,
@@ -486,7 +522,7 @@ impl Circuit {
             }
             for src in &sources[bi] {
                 let o = src.expect("checked above");
-                s.push(Slot::Unknown(var_base[o.block.0] + o.var));
+                s.push(Slot::Unknown(var_base[o.block.index()] + o.var));
             }
             for v in 0..info.variables.len() {
                 s.push(Slot::Unknown(var_base[bi] + v));
@@ -495,17 +531,17 @@ impl Circuit {
         }
         // composites' own ports read as their first part's port
         for (alias, (b, n)) in &self.port_names {
-            let r = uf.find(offsets[b.0] + n);
+            let r = uf.find(offsets[b.index()] + n);
             let slot = if grounded[r] {
                 Slot::Zero
             } else {
                 Slot::Unknown(set_unknown[r])
             };
-            let (across, _, _, _) = self.blocks[b.0].1.info().nodes[*n].domain.variables();
+            let (across, _, _, _) = self.blocks[b.index()].1.info().nodes[*n].domain.variables();
             aliases.push((format!("{alias}.{across}"), slot));
         }
         for (alias, o, unit) in &self.output_names {
-            let u = var_base[o.block.0] + o.var;
+            let u = var_base[o.block.index()] + o.var;
             if units[u] == "1" {
                 units[u] = unit.to_string();
             }
