@@ -43,12 +43,16 @@ fn pressure_reducing_valve_holds_its_outlet_near_the_setting() {
 
 /// A Pressure-Compensated Flow Control Valve with its defaults between an
 /// ideal pressure source following `supply` and tank, opened `h` (m).
-fn flow_control_circuit(supply: Signal, h: f64) -> Circuit {
+fn flow_control_circuit(
+    valve: PressureCompensatedFlowControlValve,
+    supply: Signal,
+    h: f64,
+) -> Circuit {
     let mut c = Circuit::new();
     let s = c.add("p", Source::new(supply));
     let x = c.add("x", Source::new(Signal::Constant(h)));
     let src = c.add("src", IdealHydraulicPressureSource::default());
-    let v = c.add("fcv", PressureCompensatedFlowControlValve::default());
+    let v = c.add("fcv", valve);
     let tank = c.add("tank", HydraulicReference);
     let fluid = c.add("fluid", CustomHydraulicFluid::default());
     c.connect_signal(s.Y, src.S);
@@ -67,7 +71,11 @@ fn flow_control_valve_keeps_the_orifice_drop_at_its_setting() {
         // the supply rises over 0.1 s: the valve's regulation loop is followed
         // continuously from rest instead of being solved cold at full pressure
         let rise = std::sync::Arc::new(move |t: f64| supply * (t / 0.1).min(1.0));
-        let c = flow_control_circuit(Signal::Function(rise, vec![0.1]), 2.5e-4);
+        let c = flow_control_circuit(
+            PressureCompensatedFlowControlValve::default(),
+            Signal::Function(rise, vec![0.1]),
+            2.5e-4,
+        );
         let r = simulate(c.build().unwrap(), &opts()).unwrap();
         last(&r, "fcv.orifice.q")
     };
@@ -93,7 +101,11 @@ fn flow_control_valve_starts_regulating_cold_at_full_pressure() {
     // alternate between its two ends, or freeze a side in the line search)
     for supply in [1e6, 2e6, 5e6, 1e7] {
         for h in [5e-5, 1e-4, 2e-4, 4e-4] {
-            let c = flow_control_circuit(Signal::Constant(supply), h);
+            let c = flow_control_circuit(
+                PressureCompensatedFlowControlValve::default(),
+                Signal::Constant(supply),
+                h,
+            );
             let opts = SimOptions {
                 t1: 0.01,
                 ..SimOptions::default()
@@ -243,4 +255,51 @@ fn a_segmented_pipeline_without_segments_is_refused_by_name() {
         msg.contains("`pipe`") && msg.contains("segments >= 1") && !msg.contains("inertia"),
         "{msg}"
     );
+}
+
+#[test]
+fn an_area_table_of_any_length_is_taken_and_the_unused_tables_are_not_checked() {
+    // five points, where the (unused) 4x4 flow table of the Variable
+    // Orifice inside has four rows: the orifice's area at h = 1 mm is
+    // interpolated between (0, 4e-12) and (2 mm, 5e-6)
+    let openings = vec![-2e-3, 0.0, 2e-3, 5e-3, 15e-3];
+    let areas = vec![1e-12, 4e-12, 5e-6, 1e-5, 1.02e-5];
+    let valve = PressureCompensatedFlowControlValve::default()
+        .parameterization("By area vs. opening table")
+        .openings(openings.clone())
+        .areas(areas.clone());
+    let c = flow_control_circuit(valve, Signal::Constant(1e6), 1e-3);
+    let r = simulate(c.build().expect("a 5-point table is taken"), &opts()).unwrap();
+    let (q, dp) = (last(&r, "fcv.orifice.q"), last(&r, "fcv.orifice.A.p"));
+    let area = 4e-12 + (5e-6 - 4e-12) / 2.0;
+    let hand = 0.7 * area * (2.0 * dp / 850.0).sqrt();
+    assert!((q - hand).abs() <= 1e-6 * hand, "{q} vs {hand}");
+    assert!(
+        (6e5..=6.5e5).contains(&dp),
+        "the compensator regulates: {dp}"
+    );
+    // the Variable Orifice alone, in every parameterization but the
+    // pressure-flow one, with the same five points and its 4x4 flow table
+    for p in ["By maximum area and opening", "By area vs. opening table"] {
+        let orifice = VariableOrifice::default()
+            .parameterization(p)
+            .openings(openings.clone())
+            .areas(areas.clone());
+        let mut c = Circuit::new();
+        let _ = c.add("orifice", orifice);
+        if let Err(hydro::core::network::BuildError::Parameters { errors, .. }) = c.build() {
+            panic!("{p}: {errors:?}");
+        }
+    }
+    // the table the parameterization uses is still checked
+    let mut c = Circuit::new();
+    let _ = c.add(
+        "orifice",
+        VariableOrifice::default()
+            .parameterization("By area vs. opening table")
+            .openings(openings)
+            .areas(vec![1e-12, 4e-12, 1e-5, 1.02e-5]),
+    );
+    let err = c.build().err().expect("4 areas for 5 openings").to_string();
+    assert!(err.contains("`orifice`") && err.contains("areas"), "{err}");
 }

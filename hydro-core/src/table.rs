@@ -254,6 +254,11 @@ pub enum Table {
         /// Extrapolation.
         extrapolation: Extrapolation,
     },
+    /// A table of a parameterization the block's options do not select:
+    /// not built, so its data is not checked. Generated code computes
+    /// every branch of a parameter switch and keeps the selected one, so
+    /// its lookups are evaluated but never used: they give 0.
+    Unused,
 }
 
 impl Table {
@@ -299,18 +304,22 @@ impl Table {
         })
     }
 
-    /// 1D lookup: derivative of order `d` at x (NaN for a 2D table).
+    /// 1D lookup: derivative of order `d` at x (NaN for a 2D table, 0 for
+    /// an unused one).
     pub fn eval1(&self, x: f64, d: usize) -> f64 {
         match self {
             Table::One(c) => c.eval(x, d),
             Table::Two { .. } => f64::NAN,
+            Table::Unused => 0.0,
         }
     }
 
-    /// 2D lookup: ∂^(dx+dy) z / ∂x^dx ∂y^dy at (x, y) (NaN for a 1D table).
+    /// 2D lookup: ∂^(dx+dy) z / ∂x^dx ∂y^dy at (x, y) (NaN for a 1D table,
+    /// 0 for an unused one).
     pub fn eval2(&self, x: f64, y: f64, dx: usize, dy: usize) -> f64 {
         match self {
             Table::One(_) => f64::NAN,
+            Table::Unused => 0.0,
             Table::Two {
                 columns,
                 y: ys,

@@ -922,28 +922,40 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         arms,
         dims,
     } = params(def, m)?;
+    let guards = Gen {
+        def,
+        m,
+        hoisted: &Default::default(),
+    };
     let tables = m.tables.iter().map(|t| {
         let axes = &t.axes;
         let vals = &t.values;
         let method = choice_tokens(def, &t.method);
         let extrap = choice_tokens(def, &t.extrapolation);
         let vs = vals.to_string();
-        if axes.len() == 1 {
+        let build = if axes.len() == 1 {
             let ax = &axes[0];
-            quote! {
-                match ::hydro_core::table::Table::new1(&self.#ax, &self.#vals, #method, #extrap) {
-                    Ok(t) => tables.push(t),
-                    Err(message) => errs.push(::hydro_core::component::ParamError { param: #vs.into(), message }),
-                }
-            }
+            quote!(::hydro_core::table::Table::new1(&self.#ax, &self.#vals, #method, #extrap))
         } else {
             let (ax, ay) = (&axes[0], &axes[1]);
-            quote! {
-                match ::hydro_core::table::Table::new2(&self.#ax, &self.#ay, &self.#vals, #method, #extrap) {
-                    Ok(t) => tables.push(t),
-                    Err(message) => errs.push(::hydro_core::component::ParamError { param: #vs.into(), message }),
+            quote!(::hydro_core::table::Table::new2(&self.#ax, &self.#ay, &self.#vals, #method, #extrap))
+        };
+        let build = quote! {
+            match #build {
+                Ok(t) => tables.push(t),
+                Err(message) => errs.push(::hydro_core::component::ParamError { param: #vs.into(), message }),
+            }
+        };
+        // a table of a configuration the parameters do not select is not
+        // built (nor checked): its lookups are never the selected branch
+        match &t.guard {
+            Some(g) => {
+                let g = guards.cond(&m.arena, g);
+                quote! {
+                    if #g { #build } else { tables.push(::hydro_core::table::Table::Unused); }
                 }
             }
+            None => build,
         }
     });
 

@@ -74,8 +74,10 @@
 //! `^` is power and binds tighter than `*`, `/` and unary minus. Functions:
 //! der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan,
 //! asin, acos, atan, atan2, sinh, cosh, tanh, interp1 (xs, ys, x, method,
-//! extrapolation), interp2 (xs, ys, zs, x, y, method, extrapolation),
-//! mixture_bulk_modulus (p, n: the loop fluid's bulk modulus with entrained
+//! extrapolation), interp2 (xs, ys, zs, x, y, method, extrapolation; a
+//! table looked up only in branches of `if`s on enumerated parameters is
+//! built and checked only when they select it, so the tables of an unused
+//! parameterization may have any size), mixture_bulk_modulus (p, n: the loop fluid's bulk modulus with entrained
 //! gas, Constant Volume Chamber page), orifice_flow (area, p, cd, re_cr[, dh]:
 //! the sharp-edged orifice law every orifice and valve shares, laminar and
 //! turbulent with its event), ramp (x, x_lo, x_hi, y_lo, y_hi: a level

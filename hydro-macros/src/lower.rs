@@ -46,6 +46,31 @@ pub(crate) struct TableSpec {
     pub values: Ident,
     pub method: Choice,
     pub extrapolation: Choice,
+    /// A condition on enumerated parameters without which the table is
+    /// never looked up (its lookups sit in branches of such `if`s); None:
+    /// it may always be. An unused table is not built, so a table of a
+    /// parameterization the block does not use is not checked.
+    pub guard: Option<Cond>,
+}
+
+impl TableSpec {
+    /// Whether `other` looks up the same table (whatever its guard).
+    fn same_table(&self, other: &TableSpec) -> bool {
+        self.axes == other.axes
+            && self.values == other.values
+            && self.method == other.method
+            && self.extrapolation == other.extrapolation
+    }
+}
+
+/// Whether `c` depends on enumerated parameters only.
+fn enum_only(c: &Cond) -> bool {
+    match c {
+        Cond::Enum(..) => true,
+        Cond::Not(x) => enum_only(x),
+        Cond::And(x, y) | Cond::Or(x, y) => enum_only(x) && enum_only(y),
+        Cond::Mode(_) | Cond::Static(..) => false,
+    }
 }
 
 /// A node or signal slot.
@@ -117,6 +142,8 @@ pub(crate) struct Lowerer<'a> {
     param_units: Vec<Unit>,
     /// Inside `no_event(...)`: relations are continuous switches, not events.
     no_event: bool,
+    /// The enumerated-parameter conditions of the branches being lowered.
+    guards: Vec<Cond>,
 }
 
 fn dim_of(d: &Dim) -> String {
@@ -158,6 +185,7 @@ impl<'a> Lowerer<'a> {
             names: Names::default(),
             fluid_used: false,
             param_units: Vec::new(),
+            guards: Vec::new(),
             no_event: false,
         }
     }
@@ -549,10 +577,35 @@ impl<'a> Lowerer<'a> {
                 otherwise,
                 span,
             } => {
-                let mut out: Vec<Id> = otherwise.iter().flat_map(|e| self.equation(e)).collect();
-                for (cond, eqs) in arms.iter().rev() {
-                    let c = self.cond(cond);
-                    let branch: Vec<Id> = eqs.iter().flat_map(|e| self.equation(e)).collect();
+                // the conditions on enumerated parameters, lowered first (they
+                // make no relations) so that every branch knows its guard
+                let early: Vec<Option<Cond>> = arms
+                    .iter()
+                    .map(|(c, _)| self.enum_only_expr(c).then(|| self.cond(c)))
+                    .collect();
+                let not = |c: &Cond| Cond::Not(Box::new(c.clone()));
+                let none_before = |k: usize| {
+                    early[..k]
+                        .iter()
+                        .flatten()
+                        .map(not)
+                        .reduce(|a, b| Cond::And(Box::new(a), Box::new(b)))
+                };
+                let otherwise_guard = none_before(arms.len());
+                let mut out: Vec<Id> = self.guarded(otherwise_guard, |l| {
+                    otherwise.iter().flat_map(|e| l.equation(e)).collect()
+                });
+                for (k, (cond, eqs)) in arms.iter().enumerate().rev() {
+                    let c = match &early[k] {
+                        Some(c) => c.clone(),
+                        None => self.cond(cond),
+                    };
+                    let guard = match (early[k].clone(), none_before(k)) {
+                        (Some(a), Some(b)) => Some(Cond::And(Box::new(b), Box::new(a))),
+                        (a, b) => a.or(b),
+                    };
+                    let branch: Vec<Id> =
+                        self.guarded(guard, |l| eqs.iter().flat_map(|e| l.equation(e)).collect());
                     if branch.len() != out.len() {
                         self.err(
                             *span,
@@ -572,6 +625,35 @@ impl<'a> Lowerer<'a> {
                 }
                 out
             }
+        }
+    }
+
+    /// `f` lowered under `guard` (a condition on enumerated parameters
+    /// that holds wherever its result is used), if any.
+    fn guarded<T>(&mut self, guard: Option<Cond>, f: impl FnOnce(&mut Self) -> T) -> T {
+        let pushed = guard.map(|g| self.guards.push(g)).is_some();
+        let out = f(self);
+        if pushed {
+            self.guards.pop();
+        }
+        out
+    }
+
+    /// Whether condition `e` compares enumerated parameters with their
+    /// options only (so that lowering it makes no relation).
+    fn enum_only_expr(&self, e: &Expr) -> bool {
+        match e {
+            Expr::Paren(x) | Expr::Not(x, _) => self.enum_only_expr(x),
+            Expr::Binary(BinOp::And | BinOp::Or, a, b, _) => {
+                self.enum_only_expr(a) && self.enum_only_expr(b)
+            }
+            Expr::Binary(BinOp::Eq | BinOp::Ne, a, b, _) => match (&**a, &**b) {
+                (Expr::Name(n), Expr::Str(_)) | (Expr::Str(_), Expr::Name(n)) => {
+                    matches!(self.syms.get(&n.to_string()), Some(Sym::Enum(_)))
+                }
+                _ => false,
+            },
+            _ => false,
         }
     }
 
@@ -924,8 +1006,9 @@ impl<'a> Lowerer<'a> {
             }
             Expr::If(c, a, b, span) => {
                 let c = self.cond(c);
-                let (x, dx) = self.expr(a);
-                let (y, dy) = self.expr(b);
+                let guard = enum_only(&c).then(|| c.clone());
+                let (x, dx) = self.guarded(guard.clone(), |l| l.expr(a));
+                let (y, dy) = self.guarded(guard.map(|g| Cond::Not(Box::new(g))), |l| l.expr(b));
                 let d = self.same_dim(*span, dx, dy, "the branches of the `if`");
                 (self.arena.add(Node::Select(c, x, y)), d)
             }
@@ -1247,14 +1330,28 @@ impl<'a> Lowerer<'a> {
         };
         let method = choice(self, &args[2 * n_axes + 1]);
         let extrapolation = choice(self, &args[2 * n_axes + 2]);
+        let guard = self
+            .guards
+            .iter()
+            .cloned()
+            .reduce(|a, b| Cond::And(Box::new(a), Box::new(b)));
         let spec = TableSpec {
             axes: tables[..n_axes].to_vec(),
             values: tables[n_axes].clone(),
             method,
             extrapolation,
+            guard,
         };
-        let t = match self.tables.iter().position(|s| *s == spec) {
-            Some(t) => t,
+        let t = match self.tables.iter().position(|s| s.same_table(&spec)) {
+            Some(t) => {
+                // used under either guard
+                let known = &mut self.tables[t].guard;
+                *known = match (known.take(), spec.guard) {
+                    (Some(a), Some(b)) => Some(Cond::Or(Box::new(a), Box::new(b))),
+                    _ => None,
+                };
+                t
+            }
             None => {
                 self.tables.push(spec);
                 self.names.tables.push(tables[n_axes].to_string());

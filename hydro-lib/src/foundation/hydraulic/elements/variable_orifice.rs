@@ -19,7 +19,9 @@
 //! unverified; our choice). The saturation and the leakage floor are
 //! continuous, so `no_event` conditions (taken where the state is, with no
 //! zero crossing); the regime switch of the orifice law is an event; table
-//! breakpoints are not.
+//! breakpoints are not. Only the tables of the chosen parameterization are
+//! built and checked (the manual lists the others' parameters as unused),
+//! so an area table of any length goes with the 4x4 default flow table.
 //! See also: Fixed Orifice.
 
 use hydro_macros::component;
@@ -105,7 +107,13 @@ component! {
             h = x0 + S * or;
             h_sat = if no_event(h > opening_max) { opening_max } else { h };
             area_linear = if no_event(h > 0.0) { area_max / opening_max * h_sat + area_leak } else { area_leak };
-            area_tab = interp1(openings, areas, h, method, extrapolation);
+            // looked up only in the table parameterization, so that the
+            // others do not build (nor check) the area table
+            area_tab = if parameterization == "By area vs. opening table" {
+                interp1(openings, areas, h, method, extrapolation)
+            } else {
+                area_leak
+            };
             area_floored = if no_event(area_tab > area_leak) { area_tab } else { area_leak };
             area = if parameterization == "By maximum area and opening" { area_linear } else { area_floored };
         }
