@@ -437,6 +437,35 @@ fn a_value_that_is_not_a_number_is_named() {
 }
 
 #[test]
+fn a_step_that_cannot_meet_the_tolerance_names_its_largest_error() {
+    // a chamber fed q = 1e-6/(0.5 - t)^2: the flow has a pole at 0.5 s,
+    // where the step shrinks to the resolution of t and the error test
+    // gives up; the message names the unknown with the largest error
+    let mut c = Circuit::new();
+    let pole = std::sync::Arc::new(|t: f64| 1e-6 / (0.5 - t).powi(2));
+    let s = c.add("s", Source::new(Signal::Function(pole, vec![])));
+    let src = c.add("src", IdealHydraulicFlowRateSource::default());
+    let chamber = c.add("chamber", ConstantVolumeChamber::default());
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", CustomHydraulicFluid::default());
+    c.connect_signal(s.Y, src.S);
+    c.connect(src.T, tank.A);
+    c.connect(src.P, chamber.A);
+    c.connect(fluid.A, chamber.A);
+    let err = simulate(c.build().unwrap(), &SimOptions::default()).unwrap_err();
+    assert!(
+        err.reason.contains("error test failed")
+            && err
+                .reason
+                .contains("the largest local error is in `chamber."),
+        "{}",
+        err.reason
+    );
+    assert!(err.t > 0.49 && err.t < 0.5, "{}", err.t);
+    assert!(err.partial.stats.steps > 0, "{:?}", err.partial.stats);
+}
+
+#[test]
 fn the_variable_orifice_checks_the_tables_its_parameterization_uses() {
     let orifice = |o: VariableOrifice| {
         let mut c = Circuit::new();

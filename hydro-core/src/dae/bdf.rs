@@ -446,6 +446,17 @@ impl<S: DaeSystem> Ida<S> {
         true
     }
 
+    /// The entry of `v` largest in the weights `w` (|v_i·w_i|), None if `v`
+    /// is empty: where a failed step's correction or error is.
+    pub(crate) fn largest_weighted(&self, v: &[f64], w: &[f64]) -> Option<usize> {
+        v.iter()
+            .zip(w)
+            .map(|(d, w)| (d * w).abs())
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i)
+    }
+
     /// Solution and derivative at `t` by the interpolating polynomial (IDAGetSolution).
     pub fn solution_at(&self, t: f64, y: &mut [f64], yp: &mut [f64]) {
         y.copy_from_slice(&self.phi[0]);
@@ -664,9 +675,13 @@ impl<S: DaeSystem> Ida<S> {
             nef += 1;
             self.phase = 1;
             if nef >= 10 || self.h.abs() <= 1e-14 * saved_t.abs().max(1.0) {
+                let ewt = self.term_scale.as_ref().map_or(&self.ewt, |ts| &ts.ewt);
                 return Err(SolveError::ErrorTest {
                     t: saved_t,
                     h: self.h,
+                    detail: self.largest_weighted(&self.ee, ewt).map(|i| {
+                        format!("the largest local error is in {}", self.sys.unknown_name(i))
+                    }),
                 });
             }
             // the ratio the error estimate asks for at the new order, at least `floor`

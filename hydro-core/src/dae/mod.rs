@@ -200,12 +200,14 @@ pub struct Stats {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SolveError {
     /// The error test failed too often in one step, or the step became too small.
-    #[error("error test failed repeatedly at t = {t:e} s with h = {h:e} s")]
+    #[error("error test failed repeatedly at t = {t:e} s with h = {h:e} s{}", detail.as_ref().map(|d| format!("; {d}")).unwrap_or_default())]
     ErrorTest {
         /// Time reached.
         t: f64,
         /// Last step size tried.
         h: f64,
+        /// The unknown with the largest local error, if known.
+        detail: Option<String>,
     },
     /// The corrector failed to converge too often in one step.
     #[error("newton iteration failed to converge at t = {t:e} s with h = {h:e} s{}", detail.as_ref().map(|d| format!("; {d}")).unwrap_or_default())]

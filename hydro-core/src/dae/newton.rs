@@ -198,13 +198,7 @@ impl<S: DaeSystem> Ida<S> {
     /// A corrector that converges too slowly, naming the unknown that took
     /// the largest last correction `r` (weighted).
     fn slow_error(&self, r: &[f64]) -> SolveError {
-        let worst = r
-            .iter()
-            .zip(&self.ewt)
-            .map(|(d, w)| (d * w).abs())
-            .enumerate()
-            .max_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(i, _)| i);
+        let worst = self.largest_weighted(r, &self.ewt);
         SolveError::Convergence {
             t: self.tn,
             h: self.h,
