@@ -341,31 +341,45 @@ fn a_composite_that_contains_itself_is_refused() {
 }
 
 #[test]
-fn an_option_index_past_its_list_is_refused_by_name() {
-    // options are stored as indices in public fields: set by hand, a bad
-    // one is refused before anything reads it (a composite's too)
-    let mut orifice = VariableOrifice::default();
-    orifice.orientation = 7;
-    let mut table = PsLookupTable1d::default();
-    table.method = 9;
-    let mut c = Circuit::new();
-    let _ = c.add("orifice", orifice);
-    let _ = c.add("table", table);
-    match c.build() {
-        Err(BuildError::Parameters { block, errors }) => {
-            assert!(block == "orifice" || block == "table", "{block}");
-            assert!(errors[0].message.starts_with("option index"), "{errors:?}");
-        }
-        other => panic!("{:?}", other.err()),
-    }
-    let mut cylinder = DoubleActingHydraulicCylinder::default();
-    cylinder.orientation = 5;
+fn options_are_typed_and_a_word_that_is_none_is_refused_by_name() {
+    use hydro::core::param::OptionSet;
+    // a field holds one of its options and nothing else; the setter takes
+    // the option or its name (any case), which give the same block
+    let typed = VariableOrifice::default()
+        .orientation(VariableOrificeOrientation::OpensInNegativeDirection);
+    let named = VariableOrifice::default().orientation("opens in NEGATIVE direction");
+    assert_eq!(typed.orientation, named.orientation);
+    assert_eq!(typed.orientation.name(), "Opens in negative direction");
+    assert_eq!(
+        VariableOrificeOrientation::NAMES,
+        ["Opens in positive direction", "Opens in negative direction"]
+    );
+    assert_eq!(
+        VariableOrifice::default().orientation,
+        VariableOrificeOrientation::OpensInPositiveDirection
+    );
+    assert_eq!(PsLookupTable1dMethod::Cubic.to_string(), "Cubic");
+    assert_eq!(PsLookupTable1dExtrapolation::ALL.len(), 2);
+    // a composite's option reaches its parts by name
+    let cylinder = DoubleActingHydraulicCylinder::default()
+        .orientation(DoubleActingHydraulicCylinderOrientation::ActsInNegativeDirection);
     let mut c = Circuit::new();
     let _ = c.add("cylinder", cylinder);
+    assert!(
+        !matches!(c.build(), Err(BuildError::Parameters { .. })),
+        "the cylinder's parts take its orientation"
+    );
+    // a word that is no option names the parameter and the nearest option
+    let mut c = Circuit::new();
+    let _ = c.add("table", PsLookupTable1d::default().method("Cubik"));
     match c.build() {
         Err(BuildError::Parameters { block, errors }) => {
-            assert_eq!(block, "cylinder");
-            assert_eq!(errors[0].param, "orientation", "{errors:?}");
+            assert_eq!(block, "table");
+            assert_eq!(errors[0].param, "method");
+            assert!(
+                errors[0].message.contains("did you mean \"Cubic\""),
+                "{errors:?}"
+            );
         }
         other => panic!("{:?}", other.err()),
     }

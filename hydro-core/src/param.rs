@@ -202,6 +202,11 @@ impl Value {
         }
     }
 
+    /// The option of enumerated type `E` this text names (see [`Value::option`]).
+    pub fn choice<E: OptionSet>(&self) -> Result<E, String> {
+        self.option(E::NAMES).map(|i| E::ALL[i])
+    }
+
     /// The index of the option among `options`, matched without regard to
     /// case; a wrong word gets the nearest options.
     pub fn option(&self, options: &[&str]) -> Result<usize, String> {
@@ -245,6 +250,44 @@ fn show(q: &Quantity) -> String {
     match &q.unit {
         Some(u) => format!("{} {u}", q.value),
         None => q.value.to_string(),
+    }
+}
+
+/// The type of an enumerated parameter: a Rust enum whose variants are the
+/// block's options in the manual's order (`component!` generates one per
+/// option parameter, named after the block and the parameter, as
+/// `VariableOrificeMethod`). A field of such a type cannot hold anything
+/// but one of its options.
+pub trait OptionSet: Copy + Sized + 'static {
+    /// The options' names, as the manual writes them.
+    const NAMES: &'static [&'static str];
+    /// Every option, in the order of [`OptionSet::NAMES`].
+    const ALL: &'static [Self];
+    /// The option's position in the list.
+    fn index(self) -> usize;
+    /// The option's name, as the manual writes it.
+    fn name(self) -> &'static str {
+        Self::NAMES[self.index()]
+    }
+}
+
+/// What an option's setter takes: the option itself
+/// (`VariableOrificeMethod::Cubic`) or its name (`"Cubic"`, in any case;
+/// a word that is no option is refused with the nearest ones).
+pub trait OptionArg<E: OptionSet> {
+    /// The option, or why the word names none.
+    fn resolve(self) -> Result<E, String>;
+}
+
+impl<E: OptionSet> OptionArg<E> for E {
+    fn resolve(self) -> Result<E, String> {
+        Ok(self)
+    }
+}
+
+impl<E: OptionSet> OptionArg<E> for &str {
+    fn resolve(self) -> Result<E, String> {
+        Value::Text(self.into()).choice()
     }
 }
 

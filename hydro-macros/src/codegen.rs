@@ -162,7 +162,7 @@ impl Gen<'_> {
             Cond::Enum(p, o) => {
                 let name = &self.def.params[self.m.enum_params[*p as usize]].name;
                 let o = *o as usize;
-                quote!((self.#name == #o))
+                quote!((self.#name as usize == #o))
             }
             Cond::Not(x) => {
                 let x = self.cond(a, x);
@@ -361,9 +361,9 @@ pub(crate) fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, 
                 ));
             };
             if *op == BinOp::Eq {
-                quote!((self.#name == #idx))
+                quote!((self.#name as usize == #idx))
             } else {
-                quote!((self.#name != #idx))
+                quote!((self.#name as usize != #idx))
             }
         }
         Expr::If(c, a, b, _) => {
@@ -452,21 +452,10 @@ fn first_param(def: &ComponentDef, e: &Expr) -> Option<String> {
     }
 }
 
-fn choice_tokens(def: &ComponentDef, c: &Choice) -> TokenStream {
+fn choice_tokens(c: &Choice) -> TokenStream {
     match c {
         Choice::Fixed(s) => quote!(#s),
-        Choice::Param(n) => {
-            let opts = def
-                .params
-                .iter()
-                .find(|p| p.name == *n)
-                .and_then(|p| match &p.kind {
-                    ParamKind::Enum { options, .. } => Some(options.clone()),
-                    _ => None,
-                });
-            let opts = opts.unwrap_or_default();
-            quote!([#(#opts),*][self.#n])
-        }
+        Choice::Param(n) => quote!(::hydro_core::param::OptionSet::name(self.#n)),
     }
 }
 
@@ -524,6 +513,112 @@ pub(crate) struct Params {
     /// `PARAM_DIMS`: each parameter's name and SI dimension, which a
     /// composite's values for the parameter are checked against.
     pub dims: TokenStream,
+    /// The enum type of every option parameter (beside the struct).
+    pub enums: TokenStream,
+}
+
+/// `snake_case` → `UpperCamelCase`.
+fn camel(name: &str) -> String {
+    name.split('_')
+        .map(|w| {
+            let mut c = w.chars();
+            c.next()
+                .map(|f| f.to_uppercase().chain(c).collect::<String>())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+/// The Rust name of an option: its words in UpperCamelCase, other
+/// characters dropped ("From last 2 points" → `FromLast2Points`, "Non-circular"
+/// → `NonCircular`); None if that is no identifier.
+fn variant_name(option: &str) -> Option<String> {
+    let v: String = option
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .map(|w| {
+            let mut c = w.chars();
+            c.next()
+                .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+                .unwrap_or_default()
+        })
+        .collect();
+    (v.starts_with(|c: char| c.is_ascii_alphabetic()) && v != "Self").then_some(v)
+}
+
+/// The enum type of option parameter `param` of `def`: the component's
+/// name and the parameter's, `VariableOrificeMethod`.
+pub(crate) fn option_type(def: &ComponentDef, param: &Ident) -> Ident {
+    format_ident!("{}{}", def.name, camel(&param.to_string()))
+}
+
+/// The enum of an option parameter: one variant per option, its
+/// `OptionSet` and `Display` (the option's name).
+fn option_enum(
+    def: &ComponentDef,
+    p: &crate::ast::ParamDecl,
+    options: &[syn::LitStr],
+    default: &syn::LitStr,
+) -> Result<TokenStream, syn::Error> {
+    let ty = option_type(def, &p.name);
+    let mut variants: Vec<Ident> = Vec::new();
+    for o in options {
+        let Some(v) = variant_name(&o.value()) else {
+            return Err(syn::Error::new(
+                o.span(),
+                format!(
+                    "option \"{}\" gives no Rust name (it needs a letter first)",
+                    o.value()
+                ),
+            ));
+        };
+        let v = Ident::new(&v, o.span());
+        if let Some(k) = variants.iter().position(|w| *w == v) {
+            return Err(syn::Error::new(
+                o.span(),
+                format!(
+                    "options \"{}\" and \"{}\" of `{}` have one Rust name, `{v}`",
+                    options[k].value(),
+                    o.value(),
+                    p.name
+                ),
+            ));
+        }
+        variants.push(v);
+    }
+    let (vis, block) = (&def.vis, &def.name);
+    let doc = format!(
+        "The options of [`{block}`]'s parameter `{}` ({}).",
+        p.name,
+        doc_text(&p.docs)
+            .lines()
+            .next()
+            .unwrap_or("")
+            .trim_end_matches('.')
+    );
+    let items = variants.iter().zip(options).map(|(v, o)| {
+        let d = format!("\"{}\"", o.value());
+        let default_attr = (o.value() == default.value()).then(|| quote!(#[default]));
+        quote!(#[doc = #d] #default_attr #v,)
+    });
+    Ok(quote! {
+        #[doc = #doc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        #vis enum #ty {
+            #(#items)*
+        }
+        impl ::hydro_core::param::OptionSet for #ty {
+            const NAMES: &'static [&'static str] = &[#(#options),*];
+            const ALL: &'static [Self] = &[#(Self::#variants),*];
+            fn index(self) -> usize {
+                self as usize
+            }
+        }
+        impl ::std::fmt::Display for #ty {
+            fn fmt(&self, f: &mut ::std::fmt::Formatter<'_>) -> ::std::fmt::Result {
+                f.write_str(::hydro_core::param::OptionSet::name(*self))
+            }
+        }
+    })
 }
 
 /// `Configure` for a component (parameters by name, through `arms`) and
@@ -569,28 +664,13 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
     let mut values = Vec::new();
     let mut arms = Vec::new();
     let mut dim_entries = Vec::new();
-    // an option is stored as its index: one set by hand past the list is
-    // refused by name, before any check or part reads it
     let mut checks = Vec::new();
+    let mut enums = Vec::new();
     for (k, p) in def.params.iter().enumerate() {
         let pn = &p.name;
         let ps = pn.to_string();
-        if let ParamKind::Enum { options, .. } = &p.kind {
-            let n = options.len();
-            let list = options
-                .iter()
-                .enumerate()
-                .map(|(i, o)| format!("{i}: \"{}\"", o.value()))
-                .collect::<Vec<_>>()
-                .join(", ");
-            checks.push(quote! {
-                if self.#pn >= #n {
-                    errs.push(::hydro_core::component::ParamError {
-                        param: #ps.into(),
-                        message: format!("option index {} is not one of {}", self.#pn, #list),
-                    });
-                }
-            });
+        if let ParamKind::Enum { options, default } = &p.kind {
+            enums.push(option_enum(def, p, options, default)?);
         }
         let unit = m.param_units[k];
         let unit_str = match &p.kind {
@@ -613,8 +693,8 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
                 quote!(#ps => { self.#pn = value.scalar()?.to_si(#unit_str)?; Ok(()) })
             }
             ParamKind::Integer { .. } => quote!(#ps => { self.#pn = value.integer()?; Ok(()) }),
-            ParamKind::Enum { options, .. } => {
-                quote!(#ps => { self.#pn = value.option(&[#(#options),*])?; Ok(()) })
+            ParamKind::Enum { .. } => {
+                quote!(#ps => { self.#pn = value.choice()?; Ok(()) })
             }
             ParamKind::Vector { .. } => {
                 quote!(#ps => { self.#pn = value.vector()?.to_si(#unit_str)?; Ok(()) })
@@ -655,19 +735,16 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
                 },
                 format!("{value}"),
             ),
-            ParamKind::Enum { default, options } => {
-                let idx = options
-                    .iter()
-                    .position(|o| o.value() == default.value())
-                    .unwrap_or(0);
+            ParamKind::Enum { default, .. } => {
+                let ty = option_type(def, pn);
                 (
-                    quote!(usize),
-                    quote!(#idx),
+                    quote!(#ty),
+                    quote!(#ty::default()),
                     quote!(::hydro_core::component::ParamDefault::Option(#default)),
                     quote! {
-                        pub fn #pn(mut self, option: &str) -> Self {
-                            match ::hydro_core::param::Value::Text(option.into()).option(&[#(#options),*]) {
-                                Ok(i) => self.#pn = i,
+                        pub fn #pn(mut self, option: impl ::hydro_core::param::OptionArg<#ty>) -> Self {
+                            match option.resolve() {
+                                Ok(o) => self.#pn = o,
                                 Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
                             }
                             self
@@ -753,7 +830,12 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
         infos.push(quote! {
             ::hydro_core::component::ParamInfo { name: #ps, unit: #si_str, default: #info_default, declared: #shown, options: &[#(#options),*], doc: #pdoc }
         });
-        values.push(quote!((#ps, format!("{:?}", self.#pn))));
+        values.push(match &p.kind {
+            ParamKind::Enum { .. } => {
+                quote!((#ps, format!("{:?}", ::hydro_core::param::OptionSet::name(self.#pn))))
+            }
+            _ => quote!((#ps, format!("{:?}", self.#pn))),
+        });
     }
 
     // checks
@@ -788,6 +870,7 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
             /// Each parameter's name and SI dimension (for composites' checks).
             pub const PARAM_DIMS: &'static [(&'static str, [i8; ::hydro_core::component::MAX_DIMS])] = &[#(#dim_entries),*];
         },
+        enums: quote!(#(#enums)*),
     })
 }
 
@@ -921,6 +1004,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         checks,
         arms,
         dims,
+        enums,
     } = params(def, m)?;
     let guards = Gen {
         def,
@@ -930,8 +1014,8 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
     let tables = m.tables.iter().map(|t| {
         let axes = &t.axes;
         let vals = &t.values;
-        let method = choice_tokens(def, &t.method);
-        let extrap = choice_tokens(def, &t.extrapolation);
+        let method = choice_tokens(&t.method);
+        let extrap = choice_tokens(&t.extrapolation);
         let vs = vals.to_string();
         let build = if axes.len() == 1 {
             let ax = &axes[0];
@@ -1223,6 +1307,8 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
     };
 
     Ok(quote! {
+        #enums
+
         #[doc = #doc]
         #[derive(Clone, Debug)]
         #vis struct #name {

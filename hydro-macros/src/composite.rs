@@ -354,7 +354,9 @@ fn arg_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
         && let Some(p) = def.params.iter().find(|p| p.name == *n)
     {
         match &p.kind {
-            ParamKind::Enum { options, .. } => return Ok(quote!([#(#options),*][self.#n])),
+            ParamKind::Enum { .. } => {
+                return Ok(quote!(::hydro_core::param::OptionSet::name(self.#n)));
+            }
             ParamKind::Vector { .. } | ParamKind::Matrix { .. } => {
                 return Ok(quote!(self.#n.clone()));
             }
@@ -595,6 +597,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         checks,
         arms,
         dims,
+        enums,
     } = params(def, m)?;
     let (vis, name) = (&def.vis, &def.name);
     let name_str = name.to_string();
@@ -634,6 +637,8 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         .collect();
     let text = format!("composite of: {}\n", part_list.join(", "));
     Ok(quote! {
+        #enums
+
         #[doc = #doc]
         #[derive(Clone, Debug)]
         #vis struct #name {

@@ -27,7 +27,7 @@
 //!             area: 1e-4 "m^2",                  // scalar, default in the given unit
 //!             cd: 0.7,                           // dimensionless
 //!             n: int 5,                          // integer
-//!             spec: "By volume" in ["By volume", "By length and diameter"],
+//!             spec: "By volume" in ["By volume", "By length and diameter"], // option: enum `NameSpec`
 //!             xs: [0.0, 1.0] "mm",               // vector
 //!             zs: [[1.0, 2.0], [3.0, 4.0]] "Pa", // matrix (rows)
 //!         }
@@ -84,6 +84,15 @@
 //! rising linearly between two thresholds, continuous, so with no events;
 //! the valves' opening law); `time`, `PI` and `P_ATM`
 //! (101325 Pa, with its unit). The differentiation rule of each is documented in `diff`.
+//! An option parameter (`spec: "By volume" in [...]`) is stored as a Rust
+//! enum generated beside the component and named after it and the
+//! parameter (`NameSpec`), one variant per option in UpperCamelCase
+//! (`ByVolume`, `ByLengthAndDiameter`; "From last 2 points" gives
+//! `FromLast2Points`), implementing `hydro_core::param::OptionSet` (the
+//! names, every variant) and `Display` (the option's words). Its setter
+//! takes the variant or the words (`OptionArg`); in equations, checks and
+//! composites the option is compared and passed by its words, as written.
+//! Two options that give one variant name are an error at the second.
 //! A number in an equation, intermediate or check may carry a unit, in any
 //! of three forms: `(1.0, "s")` (as the Rust setters take it), `{1.0, "s"}`
 //! (Simscape's) or `1.0 "s"`; it is converted to SI at expansion and its

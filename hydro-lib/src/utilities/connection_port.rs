@@ -12,21 +12,40 @@
 //! drawn from a model can keep them; it has no equations of its own.
 
 use hydro_core::component::{ComponentInfo, ParamDefault, ParamInfo};
+use hydro_core::param::OptionSet;
+
+/// The options of [`ConnectionPort`]'s parameter `location`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ConnectionPortLocation {
+    /// "Left"
+    #[default]
+    Left,
+    /// "Right"
+    Right,
+}
+
+impl OptionSet for ConnectionPortLocation {
+    const NAMES: &'static [&'static str] = &["Left", "Right"];
+    const ALL: &'static [Self] = &[Self::Left, Self::Right];
+    fn index(self) -> usize {
+        self as usize
+    }
+}
 
 /// Connection Port: a subsystem's port (number and side), as the composite declares it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConnectionPort {
     /// Port number (1 for the first port; unique on a subsystem).
     pub number: u32,
-    /// Port location on parent subsystem: "Left" or "Right".
-    pub location: &'static str,
+    /// Port location on parent subsystem.
+    pub location: ConnectionPortLocation,
 }
 
 impl Default for ConnectionPort {
     fn default() -> Self {
         ConnectionPort {
             number: 1,
-            location: "Left",
+            location: ConnectionPortLocation::Left,
         }
     }
 }
@@ -56,7 +75,7 @@ impl ConnectionPort {
                     unit: "1",
                     default: ParamDefault::Option("Left"),
                     declared: "\"Left\"",
-                    options: &["Left", "Right"],
+                    options: ConnectionPortLocation::NAMES,
                     doc: "Port location on parent subsystem.",
                 },
             ],

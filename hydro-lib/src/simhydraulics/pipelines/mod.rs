@@ -3,5 +3,5 @@
 mod hydraulic_pipeline;
 mod segmented_pipeline;
 
-pub use hydraulic_pipeline::{HydraulicPipeline, HydraulicPipelinePorts};
-pub use segmented_pipeline::{SegmentedPipeline, SegmentedPipelinePorts};
+pub use hydraulic_pipeline::*;
+pub use segmented_pipeline::*;

@@ -7,10 +7,8 @@ mod variable_displacement_motor;
 mod variable_displacement_pressure_compensated_pump;
 mod variable_displacement_pump;
 
-pub use fixed_displacement_pump::{FixedDisplacementPump, FixedDisplacementPumpPorts};
-pub use hydraulic_motor::{HydraulicMotor, HydraulicMotorPorts};
-pub use variable_displacement_motor::{VariableDisplacementMotor, VariableDisplacementMotorPorts};
-pub use variable_displacement_pressure_compensated_pump::{
-    VariableDisplacementPressureCompensatedPump, VariableDisplacementPressureCompensatedPumpPorts,
-};
-pub use variable_displacement_pump::{VariableDisplacementPump, VariableDisplacementPumpPorts};
+pub use fixed_displacement_pump::*;
+pub use hydraulic_motor::*;
+pub use variable_displacement_motor::*;
+pub use variable_displacement_pressure_compensated_pump::*;
+pub use variable_displacement_pump::*;

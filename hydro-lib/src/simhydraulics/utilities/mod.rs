@@ -3,5 +3,5 @@
 mod hydraulic_fluid;
 mod reservoir;
 
-pub use hydraulic_fluid::{HydraulicFluid, HydraulicFluidPorts};
-pub use reservoir::{Reservoir, ReservoirPorts};
+pub use hydraulic_fluid::*;
+pub use reservoir::*;

@@ -5,15 +5,7 @@ mod ideal_hydraulic_flow_rate_source;
 mod ideal_hydraulic_pressure_sensor;
 mod ideal_hydraulic_pressure_source;
 
-pub use ideal_hydraulic_flow_rate_sensor::{
-    IdealHydraulicFlowRateSensor, IdealHydraulicFlowRateSensorPorts,
-};
-pub use ideal_hydraulic_flow_rate_source::{
-    IdealHydraulicFlowRateSource, IdealHydraulicFlowRateSourcePorts,
-};
-pub use ideal_hydraulic_pressure_sensor::{
-    IdealHydraulicPressureSensor, IdealHydraulicPressureSensorPorts,
-};
-pub use ideal_hydraulic_pressure_source::{
-    IdealHydraulicPressureSource, IdealHydraulicPressureSourcePorts,
-};
+pub use ideal_hydraulic_flow_rate_sensor::*;
+pub use ideal_hydraulic_flow_rate_source::*;
+pub use ideal_hydraulic_pressure_sensor::*;
+pub use ideal_hydraulic_pressure_source::*;

@@ -2,4 +2,4 @@
 
 mod custom_hydraulic_fluid;
 
-pub use custom_hydraulic_fluid::{CustomHydraulicFluid, CustomHydraulicFluidPorts};
+pub use custom_hydraulic_fluid::*;

@@ -7,11 +7,9 @@ mod rotational_hard_stop;
 mod rotational_spring;
 
 mod rotational_friction;
-pub use inertia::{Inertia, InertiaPorts};
-pub use mechanical_rotational_reference::{
-    MechanicalRotationalReference, MechanicalRotationalReferencePorts,
-};
-pub use rotational_damper::{RotationalDamper, RotationalDamperPorts};
-pub use rotational_friction::{RotationalFriction, RotationalFrictionPorts};
-pub use rotational_hard_stop::{RotationalHardStop, RotationalHardStopPorts};
-pub use rotational_spring::{RotationalSpring, RotationalSpringPorts};
+pub use inertia::*;
+pub use mechanical_rotational_reference::*;
+pub use rotational_damper::*;
+pub use rotational_friction::*;
+pub use rotational_hard_stop::*;
+pub use rotational_spring::*;

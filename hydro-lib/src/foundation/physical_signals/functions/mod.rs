@@ -6,8 +6,8 @@ mod ps_gain;
 mod ps_product;
 mod ps_subtract;
 
-pub use ps_add::{PsAdd, PsAddPorts};
-pub use ps_divide::{PsDivide, PsDividePorts};
-pub use ps_gain::{PsGain, PsGainPorts};
-pub use ps_product::{PsProduct, PsProductPorts};
-pub use ps_subtract::{PsSubtract, PsSubtractPorts};
+pub use ps_add::*;
+pub use ps_divide::*;
+pub use ps_gain::*;
+pub use ps_product::*;
+pub use ps_subtract::*;

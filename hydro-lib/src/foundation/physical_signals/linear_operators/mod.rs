@@ -2,4 +2,4 @@
 
 mod ps_integrator;
 
-pub use ps_integrator::{PsIntegrator, PsIntegratorPorts};
+pub use ps_integrator::*;

@@ -3,5 +3,5 @@
 mod ps_lookup_table_1d;
 mod ps_lookup_table_2d;
 
-pub use ps_lookup_table_1d::{PsLookupTable1d, PsLookupTable1dPorts};
-pub use ps_lookup_table_2d::{PsLookupTable2d, PsLookupTable2dPorts};
+pub use ps_lookup_table_1d::*;
+pub use ps_lookup_table_2d::*;

@@ -3,5 +3,5 @@
 mod ps_dead_zone;
 mod ps_saturation;
 
-pub use ps_dead_zone::{PsDeadZone, PsDeadZonePorts};
-pub use ps_saturation::{PsSaturation, PsSaturationPorts};
+pub use ps_dead_zone::*;
+pub use ps_saturation::*;

@@ -8,9 +8,9 @@ mod spool_valve;
 mod three_way_directional_valve;
 mod two_way_directional_valve;
 
-pub use check_valve::{CheckValve, CheckValvePorts};
-pub use four_way_directional_valve::{FourWayDirectionalValve, FourWayDirectionalValvePorts};
-pub use pilot_operated_check_valve::{PilotOperatedCheckValve, PilotOperatedCheckValvePorts};
-pub use shuttle_valve::{ShuttleValve, ShuttleValvePorts};
-pub use three_way_directional_valve::{ThreeWayDirectionalValve, ThreeWayDirectionalValvePorts};
-pub use two_way_directional_valve::{TwoWayDirectionalValve, TwoWayDirectionalValvePorts};
+pub use check_valve::*;
+pub use four_way_directional_valve::*;
+pub use pilot_operated_check_valve::*;
+pub use shuttle_valve::*;
+pub use three_way_directional_valve::*;
+pub use two_way_directional_valve::*;

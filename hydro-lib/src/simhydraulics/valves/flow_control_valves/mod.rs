@@ -5,9 +5,7 @@ mod needle_valve;
 mod poppet_valve;
 mod pressure_compensated_flow_control_valve;
 
-pub use ball_valve::{BallValve, BallValvePorts};
-pub use needle_valve::{NeedleValve, NeedleValvePorts};
-pub use poppet_valve::{PoppetValve, PoppetValvePorts};
-pub use pressure_compensated_flow_control_valve::{
-    PressureCompensatedFlowControlValve, PressureCompensatedFlowControlValvePorts,
-};
+pub use ball_valve::*;
+pub use needle_valve::*;
+pub use poppet_valve::*;
+pub use pressure_compensated_flow_control_valve::*;

@@ -3,5 +3,5 @@
 mod pressure_reducing_valve;
 mod pressure_relief_valve;
 
-pub use pressure_reducing_valve::{PressureReducingValve, PressureReducingValvePorts};
-pub use pressure_relief_valve::{PressureReliefValve, PressureReliefValvePorts};
+pub use pressure_reducing_valve::*;
+pub use pressure_relief_valve::*;
