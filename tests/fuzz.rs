@@ -1,18 +1,26 @@
 //! Random circuits from the catalog, seeded: every one must build and run
 //! to a result or a structured error, never a panic or a hang.
 //!
-//! Each case takes one to five blocks with the manual's defaults, plus a
+//! Each case takes one to five blocks or composites of the catalog, in
+//! one case out of two with a third of their parameters changed at random
+//! (to values at or past their bounds: zero, negative, huge, not a number,
+//! tables cut short or reversed, words that are no option), plus a
 //! fluid and the three references, connects every node to a random node
 //! of its domain and every signal input to a random output or a source
 //! (constants from 0 to 1e7, negative, a sine), then simulates 0.01 to
-//! 0.2 s within 5,000 steps. CI runs 5,000 cases (a fifth of a second); more with
+//! 0.2 s within 5,000 steps; a case past 30 s ends the run as a hang,
+//! naming its seed. CI runs 5,000 cases (about a second); more with
 //! `HYDRO_FUZZ_CASES=100000 cargo test --release --test fuzz`
 //! (`HYDRO_FUZZ_SEED` picks the first seed).
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
 
-use hydro::core::component::{BlockId, Domain, Input, Output};
-use hydro::core::network::{Circuit, SimOptions, simulate};
+use hydro::core::component::{Domain, ParamDefault, ParamInfo};
+use hydro::core::network::{AnyPort, Circuit, SimOptions, simulate};
+use hydro::core::param::{Rows, Value};
 use hydro::core::signal::{Signal, Source};
 use hydro::lib::catalog::{Entry, catalog};
 
@@ -33,6 +41,125 @@ impl Rng {
 
 const VALUES: [f64; 9] = [0.0, 1.0, -1.0, 1e-3, 0.5, 1e6, -1e6, 1e7, 2e-4];
 
+/// Most a case may take: one that runs longer hangs (a circuit of five
+/// blocks within 5,000 steps takes milliseconds).
+const CASE_LIMIT: Duration = Duration::from_secs(30);
+
+/// The start time of "no case running".
+const DONE: u64 = u64::MAX;
+
+/// Ends the test process, naming the seed, when a case runs past
+/// [`CASE_LIMIT`]: a hang fails the run instead of stalling it.
+struct Watchdog {
+    /// The seed running and when it started (ms since the watchdog's start).
+    current: Arc<(AtomicU64, AtomicU64)>,
+    epoch: Instant,
+}
+
+impl Watchdog {
+    fn start() -> Self {
+        let current = Arc::new((AtomicU64::new(0), AtomicU64::new(0)));
+        let epoch = Instant::now();
+        let seen = Arc::clone(&current);
+        std::thread::spawn(move || {
+            loop {
+                std::thread::sleep(Duration::from_secs(1));
+                let (seed, at) = (
+                    seen.0.load(Ordering::Relaxed),
+                    seen.1.load(Ordering::Relaxed),
+                );
+                let running = (epoch.elapsed().as_millis() as u64).saturating_sub(at);
+                if at != DONE && running > CASE_LIMIT.as_millis() as u64 {
+                    eprintln!("fuzz: seed {seed} runs past {CASE_LIMIT:?}: a hang");
+                    std::process::exit(1);
+                }
+            }
+        });
+        Watchdog { current, epoch }
+    }
+
+    /// Every case has ended.
+    fn done(&self) {
+        self.current.1.store(DONE, Ordering::Relaxed);
+    }
+
+    fn started(&self, seed: u64) {
+        self.current.0.store(seed, Ordering::Relaxed);
+        self.current
+            .1
+            .store(self.epoch.elapsed().as_millis() as u64, Ordering::Relaxed);
+    }
+}
+
+/// A random value for parameter `p`: its default, or one at or past the
+/// bounds a block may refuse (zero, negative, tiny, huge, not a number,
+/// tables reversed, cut short or emptied, a word that is no option).
+fn random_value(p: &ParamInfo, rng: &mut Rng) -> Value {
+    let scalar = |v: f64| Value::Scalar(v.into());
+    match p.default {
+        ParamDefault::Scalar(d) => {
+            let pick = [
+                d,
+                -d,
+                0.0,
+                d * 1e3,
+                d * 1e-3,
+                1e300,
+                f64::NAN,
+                f64::INFINITY,
+            ];
+            scalar(pick[rng.below(pick.len())])
+        }
+        ParamDefault::Integer(n) => {
+            let pick = [n, 0, -1, 2 * n, 1000, i64::MAX];
+            scalar(pick[rng.below(pick.len())] as f64)
+        }
+        ParamDefault::Option(d) => {
+            let words: Vec<&str> = p.options.iter().copied().chain([d, "Nonsense"]).collect();
+            Value::Text(words[rng.below(words.len())].into())
+        }
+        ParamDefault::Vector(v) => {
+            let mut v = v.to_vec();
+            match rng.below(5) {
+                0 => v.reverse(),
+                1 => v.truncate(1),
+                2 => v.iter_mut().for_each(|x| *x = -*x),
+                3 => v.clear(),
+                _ => {}
+            }
+            Value::Vector(v.into())
+        }
+        ParamDefault::Matrix(m) => {
+            let mut rows: Vec<Vec<f64>> = m.iter().map(|r| r.to_vec()).collect();
+            match rng.below(4) {
+                0 => {
+                    rows.pop();
+                }
+                1 => rows.iter_mut().for_each(|r| r.truncate(1)),
+                2 => rows.iter_mut().flatten().for_each(|x| *x = f64::NAN),
+                _ => {}
+            }
+            Value::Matrix(Rows { rows, unit: None })
+        }
+    }
+}
+
+/// Adds catalog block `entry` (a composite adds its parts) under `name`,
+/// its parameters changed at random in one case out of two (a value the
+/// block refuses is a structured error, at `set` or at build); returns its
+/// ports.
+fn add(c: &mut Circuit, entry: &Entry, name: &str, rng: &mut Rng) -> Vec<(&'static str, AnyPort)> {
+    let mut item = (entry.item.expect("filtered"))();
+    if rng.below(2) == 0 {
+        for p in item.parameter_infos() {
+            if rng.below(3) == 0 {
+                let _ = item.set(p.name, &random_value(p, rng));
+            }
+        }
+    }
+    item.add_boxed(c, name)
+}
+
 /// One random circuit; what it ended with (a panic is caught by the caller).
 fn case(entries: &[Entry], seed: u64) -> String {
     let mut rng = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
@@ -41,24 +168,21 @@ fn case(entries: &[Entry], seed: u64) -> String {
         entries
             .iter()
             .find(|e| e.name == name)
-            .and_then(|e| e.make)
             .expect("a block of the catalog")
     };
-    let mut blocks: Vec<(BlockId, &'static hydro::core::component::ComponentInfo)> = Vec::new();
-    let makeable: Vec<&Entry> = entries.iter().filter(|e| e.make.is_some()).collect();
-    let count = 1 + rng.below(5);
-    for k in 0..count {
-        let entry = makeable[rng.below(makeable.len())];
-        let b = (entry.make.expect("filtered"))();
-        let info = b.info();
-        blocks.push((c.add_dyn(&format!("b{k}"), b), info));
+    let addable: Vec<&Entry> = entries.iter().filter(|e| e.item.is_some()).collect();
+    let mut ports: Vec<Vec<(&'static str, AnyPort)>> = Vec::new();
+    for k in 0..1 + rng.below(5) {
+        let entry = addable[rng.below(addable.len())];
+        ports.push(add(&mut c, entry, &format!("b{k}"), &mut rng));
     }
-    let random = blocks.len();
+    let random = ports.len();
     // a reference for each domain the blocks use, a fluid for hydraulics
     let used = |d: Domain| {
-        blocks
+        ports
             .iter()
-            .any(|(_, i)| i.nodes.iter().any(|n| n.domain == d))
+            .flatten()
+            .any(|(_, p)| matches!(p, AnyPort::Node { domain, .. } if *domain == d))
     };
     let mut support = Vec::new();
     if used(Domain::Hydraulic) {
@@ -71,46 +195,42 @@ fn case(entries: &[Entry], seed: u64) -> String {
         support.push("Mechanical Rotational Reference");
     }
     for name in support {
-        let b = by_name(name)();
-        let info = b.info();
-        blocks.push((c.add_dyn(name, b), info));
+        let item = (by_name(name).item.expect("a support block"))();
+        ports.push(item.add_boxed(&mut c, name));
     }
     // every node to a random node of its domain (of a random block for
     // the references and the fluid, which must join the circuit)
-    let nodes: Vec<(usize, BlockId, usize, Domain)> = blocks
+    let nodes: Vec<(usize, AnyPort, Domain)> = ports
         .iter()
         .enumerate()
-        .flat_map(|(i, (id, info))| {
-            info.nodes
-                .iter()
-                .enumerate()
-                .map(move |(k, n)| (i, *id, k, n.domain))
+        .flat_map(|(i, list)| {
+            list.iter().filter_map(move |(_, p)| match p {
+                AnyPort::Node { domain, .. } => Some((i, *p, *domain)),
+                _ => None,
+            })
         })
         .collect();
-    for &(i, id, k, domain) in &nodes {
-        let same: Vec<&(usize, BlockId, usize, Domain)> = nodes
+    for &(i, port, domain) in &nodes {
+        let same: Vec<&(usize, AnyPort, Domain)> = nodes
             .iter()
-            .filter(|(j, b, m, d)| {
-                *d == domain && (*b, *m) != (id, k) && (i < random || *j < random)
-            })
+            .filter(|(j, p, d)| *d == domain && *p != port && (i < random || *j < random))
             .collect();
-        if let Some(&&(_, b, m, _)) = same.get(rng.below(same.len())) {
-            c.connect_nodes(id, k, b, m).expect("same domain");
+        if let Some(&&(_, other, _)) = same.get(rng.below(same.len())) {
+            c.connect_any(port, other, ("a", "b")).expect("same domain");
         }
     }
     // every signal input to a random output, or to a new source
-    let outputs: Vec<Output> = blocks
+    let outputs: Vec<AnyPort> = ports
         .iter()
-        .flat_map(|(id, info)| {
-            info.outputs.iter().map(move |o| Output {
-                block: *id,
-                var: o.var,
-            })
-        })
+        .flatten()
+        .filter(|(_, p)| matches!(p, AnyPort::Output(_)))
+        .map(|(_, p)| *p)
         .collect();
-    let inputs: Vec<Input> = blocks
+    let inputs: Vec<AnyPort> = ports
         .iter()
-        .flat_map(|(id, info)| (0..info.inputs.len()).map(move |index| Input { block: *id, index }))
+        .flatten()
+        .filter(|(_, p)| matches!(p, AnyPort::Input(_)))
+        .map(|(_, p)| *p)
         .collect();
     for (k, input) in inputs.into_iter().enumerate() {
         let from = if !outputs.is_empty() && rng.below(3) == 0 {
@@ -126,9 +246,10 @@ fn case(entries: &[Entry], seed: u64) -> String {
             } else {
                 Signal::Constant(VALUES[rng.below(VALUES.len())])
             };
-            c.add(&format!("s{k}"), Source::new(signal)).Y
+            c.add(&format!("s{k}"), Source::new(signal)).Y.into()
         };
-        c.connect_signal(from, input);
+        c.connect_any(from, input, ("a", "b"))
+            .expect("an output to an input");
     }
     let net = match c.build() {
         Ok(n) => n,
@@ -156,11 +277,13 @@ fn random_circuits_give_a_result_or_an_error_never_a_panic() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(1);
     let entries = catalog();
+    let watchdog = Watchdog::start();
     let mut panics = Vec::new();
     let (mut built, mut ran) = (0, 0);
     let quiet = std::panic::take_hook();
     std::panic::set_hook(Box::new(|_| {}));
     for seed in first..first + count {
+        watchdog.started(seed);
         match catch_unwind(AssertUnwindSafe(|| case(&entries, seed))) {
             Ok(outcome) => {
                 built += usize::from(!outcome.starts_with("build"));
@@ -176,6 +299,7 @@ fn random_circuits_give_a_result_or_an_error_never_a_panic() {
             }
         }
     }
+    watchdog.done();
     std::panic::set_hook(quiet);
     eprintln!("fuzz: {count} cases from seed {first}: {built} built, {ran} ran to their end");
     assert!(

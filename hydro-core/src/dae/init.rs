@@ -240,6 +240,11 @@ impl<S: DaeSystem> Ida<S> {
                 let f0 = 0.5 * fnorm * fnorm;
                 let ratio = self.constrained_ratio(y, &delta, solve_y);
                 let step_norm = fnorm * ratio;
+                // a step of no finite size (a coefficient of 1e300 in the
+                // matrix) cannot be shortened to a better point
+                if !step_norm.is_finite() {
+                    return Err(SolveError::Initialization(self.residual_message(y, yp)));
+                }
                 if step_norm <= f64::EPSILON.powf(2.0 / 3.0) {
                     return Err(SolveError::Initialization(
                         "the constraints leave no room for the Newton step".into(),

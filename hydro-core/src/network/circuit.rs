@@ -189,6 +189,11 @@ impl Circuit {
             self.block(id)
                 .and_then(|(name, blk)| blk.info().nodes.get(k).map(|n| (name, n)))
         };
+        // a refused composite's placeholder: its parameter errors, which
+        // `build` reports first, say why it has no ports
+        if (a == BlockId::NOWHERE || b == BlockId::NOWHERE) && !self.deferred.is_empty() {
+            return Ok(());
+        }
         let (Some((na, da)), Some((nb, db))) = (node(a, a_node), node(b, b_node)) else {
             return Err(BuildError::ForeignPort(format!(
                 "node #{a_node} of block #{} or node #{b_node} of block #{}",
