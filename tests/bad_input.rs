@@ -613,3 +613,28 @@ fn a_runaway_pressure_is_reported() {
     let r = fed_chamber((1.0, "l"));
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
 }
+
+#[test]
+fn a_signal_source_whose_output_goes_nowhere_is_a_warning() {
+    // a source wired to nothing: the run goes on, and says so; a block
+    // fed by the circuit (a gain, a sensor) may be read from the results
+    // alone, so it is no mistake
+    let mut c = charge(Signal::Constant(1e6));
+    let _ = c.add("spare", Source::new(Signal::Constant(2.0)));
+    let gain = c.add("gain", PsGain::default());
+    let level = c.add("level2", Source::new(Signal::Constant(3.0)));
+    c.connect_signal(level.Y, gain.I);
+    let net = c.build().unwrap();
+    assert_eq!(
+        net.warnings(),
+        ["`spare.Y` connected to nothing: source `spare` has no effect on the circuit"]
+    );
+    let r = simulate(net, &SimOptions::default()).unwrap();
+    assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
+    let r = simulate(
+        charge(Signal::Constant(1e6)).build().unwrap(),
+        &SimOptions::default(),
+    )
+    .unwrap();
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+}

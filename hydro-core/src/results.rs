@@ -38,7 +38,7 @@ impl Results {
             },
             aliases: net.port_aliases(),
             stats: Stats::default(),
-            warnings: Vec::new(),
+            warnings: net.warnings().to_vec(),
         }
     }
 

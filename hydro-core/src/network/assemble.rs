@@ -108,6 +108,8 @@ pub struct Network {
     /// The slot derivatives blocks see: y' with the dummy derivatives in
     /// place (empty when the index was not reduced: they read y' itself).
     yhat: Vec<f64>,
+    /// What the build noticed but did not refuse.
+    pub(crate) warnings: Vec<String>,
 }
 
 /// The index-reduced form: differentiated equations and dummy derivatives.
@@ -260,6 +262,7 @@ impl Network {
             reduction: None,
             unreduced: None,
             yhat: Vec::new(),
+            warnings: Vec::new(),
         };
         net.n_base = net.names.len();
         net.base_pattern = net.full_pattern();
@@ -282,6 +285,12 @@ impl Network {
     /// Names of the unknowns (`block.var`, `block.A.p`).
     pub fn names(&self) -> &[String] {
         &self.names
+    }
+
+    /// What the build noticed but did not refuse (a signal source whose
+    /// outputs go nowhere); a run's [`Results::warnings`](crate::results::Results::warnings) start with them.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// SI units of the unknowns.

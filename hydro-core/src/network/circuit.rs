@@ -415,6 +415,34 @@ impl Circuit {
                 }
             }
         }
+        // a signal source (outputs, and no other port) none of whose
+        // outputs is used is a connection forgotten: its values are known
+        // without running anything (a block with inputs computes something
+        // of the circuit, which may be wanted in the results alone)
+        let warnings: Vec<String> = self
+            .blocks
+            .iter()
+            .enumerate()
+            .filter(|(bi, (_, b))| {
+                let info = b.info();
+                info.nodes.is_empty()
+                    && info.inputs.is_empty()
+                    && !info.outputs.is_empty()
+                    && !self.signals.iter().any(|(o, _)| o.block.index() == *bi)
+            })
+            .map(|(_, (name, b))| {
+                let outs: Vec<String> = b
+                    .info()
+                    .outputs
+                    .iter()
+                    .map(|o| format!("`{name}.{}`", o.name))
+                    .collect();
+                format!(
+                    "{} connected to nothing: source `{name}` has no effect on the circuit",
+                    outs.join(", ")
+                )
+            })
+            .collect();
         // fluids: loops of hydraulic node sets joined through blocks
         let mut loops = UnionFind::new(total);
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
@@ -577,7 +605,7 @@ impl Circuit {
             }
         }
         let blocks: Vec<(String, Box<dyn Block>)> = std::mem::take(&mut self.blocks);
-        Network::new(
+        let mut net = Network::new(
             blocks,
             slots,
             balances,
@@ -587,7 +615,9 @@ impl Circuit {
             fluids,
             settings,
             aliases,
-        )
+        )?;
+        net.warnings = warnings;
+        Ok(net)
     }
 }
 

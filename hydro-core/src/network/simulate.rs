@@ -233,7 +233,7 @@ pub fn simulate_observed(
     }
     if !steady {
         match hold_start_values(&mut ida, &y0, opts, opts.t0 + first_out) {
-            Ok(w) => results.warnings = w,
+            Ok(w) => results.warnings.extend(w),
             Err(e) => return Err(fail(results, ida.stats, opts.t0, e.to_string())),
         }
     }
