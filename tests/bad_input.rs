@@ -638,3 +638,35 @@ fn a_signal_source_whose_output_goes_nowhere_is_a_warning() {
     .unwrap();
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
 }
+
+#[test]
+fn every_mistake_of_a_circuit_is_reported_at_once() {
+    // a refused parameter, a duplicate name, then (once those are mended)
+    // two unconnected ports and an input without a source: each stage
+    // reports all of its mistakes, as the compiler does
+    let mut c = charge(Signal::Constant(1e6));
+    let _ = c.add("orifice", FixedOrifice::default());
+    let _ = c.add("bad", FixedOrifice::default().area(-1.0));
+    let err = c.build().err().expect("refused");
+    let kinds: Vec<String> = err.mistakes().iter().map(|e| e.to_string()).collect();
+    assert_eq!(kinds.len(), 2, "{err}");
+    assert!(matches!(err.mistakes()[0], BuildError::DuplicateName(n) if n == "orifice"));
+    assert!(matches!(err.mistakes()[1], BuildError::Parameters { block, .. } if block == "bad"));
+    assert!(err.to_string().starts_with("2 mistakes:"), "{err}");
+    let mut c = charge(Signal::Constant(1e6));
+    let _ = c.add("loose", FixedOrifice::default());
+    let _ = c.add("unfed", IdealHydraulicPressureSource::default());
+    let err = c.build().err().expect("refused");
+    let names: Vec<String> = err.mistakes().iter().map(|e| e.to_string()).collect();
+    assert_eq!(
+        names,
+        [
+            "port `loose.A` is not connected",
+            "port `loose.B` is not connected",
+            "port `unfed.P` is not connected",
+            "port `unfed.T` is not connected",
+            "signal input `unfed.S` has no source",
+        ],
+        "{err}"
+    );
+}

@@ -587,6 +587,11 @@ impl ModelFile {
                 .max_by_key(|b| b.name.len())
         };
         match e {
+            BuildError::Several(list) => {
+                for one in list {
+                    self.locate(one, sink);
+                }
+            }
             BuildError::Parameters { block, errors } => {
                 let b = block_of(block);
                 for pe in errors {

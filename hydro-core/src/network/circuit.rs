@@ -50,6 +50,11 @@ pub enum BuildError {
     /// circuit, or made by hand with a bad index).
     #[error("{0} is not a port of this circuit (a handle from another circuit?)")]
     ForeignPort(String),
+    /// Several independent mistakes, each as it would be reported alone
+    /// (every refused parameter, unconnected port or input, duplicate
+    /// name and foreign handle of the circuit), in the order of the blocks.
+    #[error("{} mistakes:\n  {}", .0.len(), .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n  "))]
+    Several(Vec<BuildError>),
     /// Two nodes of different domains connected by index.
     #[error("`{0}` is {1} and `{2}` is {3}: they cannot be connected")]
     DomainMismatch(String, &'static str, String, &'static str),
@@ -115,6 +120,25 @@ impl<D: DomainType> Connectable<Port<D>> for Port<D> {
 impl Connectable<Input> for Output {
     fn connect_in(self, circuit: &mut Circuit, b: Input) {
         circuit.connect_signal(self, b);
+    }
+}
+
+impl BuildError {
+    /// One mistake as itself, several as [`BuildError::Several`].
+    fn of(mut mistakes: Vec<BuildError>) -> BuildError {
+        if mistakes.len() == 1 {
+            mistakes.remove(0)
+        } else {
+            BuildError::Several(mistakes)
+        }
+    }
+
+    /// Every mistake this error reports (itself, or those it gathers).
+    pub fn mistakes(&self) -> Vec<&BuildError> {
+        match self {
+            BuildError::Several(list) => list.iter().collect(),
+            one => vec![one],
+        }
     }
 }
 
@@ -324,28 +348,40 @@ impl Circuit {
     /// Checks the circuit and assembles the network.
     pub fn build(mut self) -> Result<Network, BuildError> {
         // a refused composite returns placeholder handles: its parameter
-        // errors say why, so they come before the handles' complaint
-        if let Some((block, errors)) = self.deferred.first() {
-            return Err(BuildError::Parameters {
-                block: block.clone(),
-                errors: errors.clone(),
-            });
+        // errors say why, and what its ports were connected to is unknown,
+        // so they are all that is reported
+        if !self.deferred.is_empty() {
+            let refused = self
+                .deferred
+                .iter()
+                .map(|(block, errors)| BuildError::Parameters {
+                    block: block.clone(),
+                    errors: errors.clone(),
+                });
+            return Err(BuildError::of(refused.collect()));
         }
-        if let Some(port) = self.foreign.first() {
-            return Err(BuildError::ForeignPort(port.clone()));
-        }
+        // every independent mistake at once, as the compiler reports them
+        let mut mistakes: Vec<BuildError> = self
+            .foreign
+            .iter()
+            .cloned()
+            .map(BuildError::ForeignPort)
+            .collect();
         // names and parameters
         for i in 0..self.blocks.len() {
             if self.blocks[..i].iter().any(|(n, _)| *n == self.blocks[i].0) {
-                return Err(BuildError::DuplicateName(self.blocks[i].0.clone()));
+                mistakes.push(BuildError::DuplicateName(self.blocks[i].0.clone()));
             }
             let (name, blk) = &mut self.blocks[i];
             if let Err(errors) = blk.prepare() {
-                return Err(BuildError::Parameters {
+                mistakes.push(BuildError::Parameters {
                     block: name.clone(),
                     errors,
                 });
             }
+        }
+        if !mistakes.is_empty() {
+            return Err(BuildError::of(mistakes));
         }
         // node sets by union-find over (block, node)
         let mut offsets = Vec::new();
@@ -365,7 +401,7 @@ impl Circuit {
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
             for n in 0..b.info().nodes.len() {
                 if members[uf.find(offsets[bi] + n)] < 2 {
-                    return Err(BuildError::UnconnectedPort(
+                    mistakes.push(BuildError::UnconnectedPort(
                         self.port_name(BlockId::new(self.id, bi), n),
                     ));
                 }
@@ -397,23 +433,27 @@ impl Circuit {
                     self.blocks[to.block.index()].0,
                     self.blocks[to.block.index()].1.info().inputs[to.index].name
                 );
-                return Err(BuildError::TwoSources {
+                mistakes.push(BuildError::TwoSources {
                     input,
                     first: name(first),
                     second: name(from),
                 });
+                continue;
             }
             *slot = Some(*from);
         }
         for (bi, (name, b)) in self.blocks.iter().enumerate() {
             for (k, s) in sources[bi].iter().enumerate() {
                 if s.is_none() {
-                    return Err(BuildError::UnconnectedInput(format!(
+                    mistakes.push(BuildError::UnconnectedInput(format!(
                         "{name}.{}",
                         b.info().inputs[k].name
                     )));
                 }
             }
+        }
+        if !mistakes.is_empty() {
+            return Err(BuildError::of(mistakes));
         }
         // a signal source (outputs, and no other port) none of whose
         // outputs is used is a connection forgotten: its values are known
