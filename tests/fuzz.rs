@@ -11,7 +11,9 @@
 //! 0.2 s within 5,000 steps; a case past 30 s ends the run as a hang,
 //! naming its seed. CI runs 5,000 cases (about a second); more with
 //! `HYDRO_FUZZ_CASES=100000 cargo test --release --test fuzz`
-//! (`HYDRO_FUZZ_SEED` picks the first seed).
+//! (`HYDRO_FUZZ_SEED` picks the first seed). A second test sets every
+//! parameter of every block and composite to each of its bounds, one at
+//! a time, in a circuit wired at random around it.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
@@ -91,57 +93,71 @@ impl Watchdog {
     }
 }
 
-/// A random value for parameter `p`: its default, or one at or past the
-/// bounds a block may refuse (zero, negative, tiny, huge, not a number,
-/// tables reversed, cut short or emptied, a word that is no option).
-fn random_value(p: &ParamInfo, rng: &mut Rng) -> Value {
+/// The values of parameter `p` at or past the bounds a block may refuse:
+/// its default, zero, negative, tiny, huge, not a number, infinite;
+/// tables reversed, cut short, negated or emptied; every option and a
+/// word that is none.
+fn bounds(p: &ParamInfo) -> Vec<Value> {
     let scalar = |v: f64| Value::Scalar(v.into());
     match p.default {
-        ParamDefault::Scalar(d) => {
-            let pick = [
-                d,
-                -d,
-                0.0,
-                d * 1e3,
-                d * 1e-3,
-                1e300,
-                f64::NAN,
-                f64::INFINITY,
-            ];
-            scalar(pick[rng.below(pick.len())])
-        }
-        ParamDefault::Integer(n) => {
-            let pick = [n, 0, -1, 2 * n, 1000, i64::MAX];
-            scalar(pick[rng.below(pick.len())] as f64)
-        }
-        ParamDefault::Option(d) => {
-            let words: Vec<&str> = p.options.iter().copied().chain([d, "Nonsense"]).collect();
-            Value::Text(words[rng.below(words.len())].into())
-        }
+        ParamDefault::Scalar(d) => [
+            d,
+            -d,
+            0.0,
+            d * 1e3,
+            d * 1e-3,
+            1e300,
+            f64::NAN,
+            f64::INFINITY,
+        ]
+        .map(scalar)
+        .to_vec(),
+        ParamDefault::Integer(n) => [n, 0, -1, 2 * n, 1000, i64::MAX]
+            .map(|n| scalar(n as f64))
+            .to_vec(),
+        ParamDefault::Option(_) => p
+            .options
+            .iter()
+            .chain(&["Nonsense"])
+            .map(|w| Value::Text(w.to_string()))
+            .collect(),
         ParamDefault::Vector(v) => {
-            let mut v = v.to_vec();
-            match rng.below(5) {
-                0 => v.reverse(),
-                1 => v.truncate(1),
-                2 => v.iter_mut().for_each(|x| *x = -*x),
-                3 => v.clear(),
-                _ => {}
-            }
-            Value::Vector(v.into())
+            let changed = |f: fn(&mut Vec<f64>)| {
+                let mut v = v.to_vec();
+                f(&mut v);
+                Value::Vector(v.into())
+            };
+            vec![
+                changed(|_| {}),
+                changed(|v| v.reverse()),
+                changed(|v| v.truncate(1)),
+                changed(|v| v.iter_mut().for_each(|x| *x = -*x)),
+                changed(|v| v.clear()),
+            ]
         }
         ParamDefault::Matrix(m) => {
-            let mut rows: Vec<Vec<f64>> = m.iter().map(|r| r.to_vec()).collect();
-            match rng.below(4) {
-                0 => {
-                    rows.pop();
-                }
-                1 => rows.iter_mut().for_each(|r| r.truncate(1)),
-                2 => rows.iter_mut().flatten().for_each(|x| *x = f64::NAN),
-                _ => {}
-            }
-            Value::Matrix(Rows { rows, unit: None })
+            let changed = |f: fn(&mut Vec<Vec<f64>>)| {
+                let mut rows: Vec<Vec<f64>> = m.iter().map(|r| r.to_vec()).collect();
+                f(&mut rows);
+                Value::Matrix(Rows { rows, unit: None })
+            };
+            vec![
+                changed(|_| {}),
+                changed(|r| {
+                    r.pop();
+                }),
+                changed(|r| r.iter_mut().for_each(|r| r.truncate(1))),
+                changed(|r| r.iter_mut().flatten().for_each(|x| *x = f64::NAN)),
+            ]
         }
     }
+}
+
+/// A random value for parameter `p`, from its [`bounds`].
+fn random_value(p: &ParamInfo, rng: &mut Rng) -> Value {
+    let mut all = bounds(p);
+    let k = rng.below(all.len());
+    all.swap_remove(k)
 }
 
 /// Adds catalog block `entry` (a composite adds its parts) under `name`,
@@ -164,18 +180,30 @@ fn add(c: &mut Circuit, entry: &Entry, name: &str, rng: &mut Rng) -> Vec<(&'stat
 fn case(entries: &[Entry], seed: u64) -> String {
     let mut rng = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
     let mut c = Circuit::new();
-    let by_name = |name: &str| {
-        entries
-            .iter()
-            .find(|e| e.name == name)
-            .expect("a block of the catalog")
-    };
     let addable: Vec<&Entry> = entries.iter().filter(|e| e.item.is_some()).collect();
     let mut ports: Vec<Vec<(&'static str, AnyPort)>> = Vec::new();
     for k in 0..1 + rng.below(5) {
         let entry = addable[rng.below(addable.len())];
         ports.push(add(&mut c, entry, &format!("b{k}"), &mut rng));
     }
+    wire_and_run(entries, c, ports, &mut rng)
+}
+
+/// Completes a circuit of blocks with `ports` (references, a fluid, random
+/// connections by domain, sources for the inputs), builds and runs it;
+/// what it ended with.
+fn wire_and_run(
+    entries: &[Entry],
+    mut c: Circuit,
+    mut ports: Vec<Vec<(&'static str, AnyPort)>>,
+    rng: &mut Rng,
+) -> String {
+    let by_name = |name: &str| {
+        entries
+            .iter()
+            .find(|e| e.name == name)
+            .expect("a block of the catalog")
+    };
     let random = ports.len();
     // a reference for each domain the blocks use, a fluid for hydraulics
     let used = |d: Domain| {
@@ -264,6 +292,47 @@ fn case(entries: &[Entry], seed: u64) -> String {
         Ok(r) => format!("ran: {} steps", r.stats.steps),
         Err(e) => format!("stopped: {}", e.reason),
     }
+}
+
+#[test]
+fn every_parameter_at_each_bound_gives_a_result_or_an_error() {
+    // every parameter of every block and composite at each of its bounds,
+    // one at a time, in a circuit wired at random around it
+    let entries = catalog();
+    let watchdog = Watchdog::start();
+    let (mut cases, mut panics) = (0u64, Vec::new());
+    let quiet = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    for entry in entries.iter().filter(|e| e.item.is_some()) {
+        let infos = (entry.item.expect("filtered"))().parameter_infos();
+        for p in infos {
+            for (k, value) in bounds(p).into_iter().enumerate() {
+                cases += 1;
+                watchdog.started(cases);
+                let run = || {
+                    let mut rng = Rng(cases.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
+                    let mut item = (entry.item.expect("filtered"))();
+                    let _ = item.set(p.name, &value);
+                    let mut c = Circuit::new();
+                    let ports = vec![item.add_boxed(&mut c, "b0")];
+                    wire_and_run(&entries, c, ports, &mut rng)
+                };
+                if catch_unwind(AssertUnwindSafe(run)).is_err() {
+                    panics.push(format!("{}.{} at bound {k}", entry.name, p.name));
+                }
+            }
+        }
+    }
+    watchdog.done();
+    std::panic::set_hook(quiet);
+    eprintln!("fuzz: {cases} parameter bounds");
+    assert!(cases > 1000, "{cases} cases");
+    assert!(
+        panics.is_empty(),
+        "{} panics:\n{}",
+        panics.len(),
+        panics.join("\n")
+    );
 }
 
 #[test]
