@@ -179,7 +179,9 @@ impl Gen<'_> {
         }
     }
 
-    fn node(&self, a: &Arena, id: Id) -> TokenStream {
+    /// The value of a non-leaf node from its operands; a selection's
+    /// branches are blocks of their own, reading `outside` as computed.
+    fn node(&self, a: &Arena, id: Id, outside: &BTreeSet<Id>) -> TokenStream {
         let o = |i: &Id| self.operand(a, *i);
         match a.get(id) {
             Node::Neg(x) => {
@@ -234,13 +236,14 @@ impl Gen<'_> {
                 quote!(#y.atan2(#x))
             }
             Node::Le(p, q, x, y) => {
-                let (p, q, x, y) = (o(p), o(q), o(x), o(y));
-                quote!(if #p <= #q { #x } else { #y })
+                let (p, q) = (o(p), o(q));
+                let (x, y) = (self.branch(a, *x, outside), self.branch(a, *y, outside));
+                quote!(if #p <= #q #x else #y)
             }
             Node::Select(c, x, y) => {
                 let c = self.cond(a, c);
-                let (x, y) = (o(x), o(y));
-                quote!(if #c { #x } else { #y })
+                let (x, y) = (self.branch(a, *x, outside), self.branch(a, *y, outside));
+                quote!(if #c #x else #y)
             }
             Node::Table1(t, x, d) => {
                 let (t, x, d) = (*t as usize, o(x), *d as usize);
@@ -254,33 +257,96 @@ impl Gen<'_> {
         }
     }
 
-    /// `let` bindings for every non-leaf node that `roots` need, in topological order.
+    /// `let` bindings for every non-leaf node that `roots` need, in
+    /// topological order; what only one branch of a selection reads is
+    /// computed inside that branch ([`Gen::block`]).
     fn lets(&self, a: &Arena, roots: &[Id]) -> TokenStream {
+        self.block(a, roots, &BTreeSet::new())
+    }
+
+    /// The nodes whose values the code of node `id` reads: its children,
+    /// but for a subtraction the negated operand itself (printed `x - z`,
+    /// the negation is not computed), and for a selection only its
+    /// condition's operands unless `branches`.
+    fn reads(a: &Arena, id: Id, branches: bool) -> Vec<Id> {
+        match a.get(id) {
+            Node::Add(x, y) if matches!(a.get(*y), Node::Neg(_)) => {
+                let mut v = vec![*x];
+                v.extend(children(a.get(*y)));
+                v
+            }
+            Node::Select(c, ..) if !branches => cond_operands(c),
+            Node::Le(p, q, ..) if !branches => vec![*p, *q],
+            n => children(n),
+        }
+    }
+
+    /// The non-leaf nodes that `roots` read, not counting `avail`
+    /// (computed outside); within this level only (not inside the branches
+    /// of a selection, which are blocks of their own), or `deep`.
+    fn closure(&self, a: &Arena, roots: &[Id], avail: &BTreeSet<Id>, deep: bool) -> BTreeSet<Id> {
         let mut need = BTreeSet::new();
         let mut stack: Vec<Id> = roots.to_vec();
         while let Some(id) = stack.pop() {
-            if self.leaf(a, id).is_some() || !need.insert(id) {
+            if self.leaf(a, id).is_some() || avail.contains(&id) || !need.insert(id) {
                 continue;
             }
-            let n = a.get(id);
-            match n {
-                // printed as a subtraction: the negation itself is not read
-                Node::Add(x, y) if matches!(a.get(*y), Node::Neg(_)) => {
-                    stack.push(*x);
-                    stack.extend(children(a.get(*y)));
-                }
-                _ => stack.extend(children(n)),
-            }
-            if let Node::Select(c, ..) = n {
-                stack.extend(cond_operands(c));
-            }
+            stack.extend(Self::reads(a, id, deep));
         }
-        let lets = need.into_iter().map(|id| {
+        need
+    }
+
+    /// The branches of the selections among `nodes`.
+    fn branches(a: &Arena, nodes: &BTreeSet<Id>) -> Vec<Id> {
+        nodes
+            .iter()
+            .flat_map(|id| match a.get(*id) {
+                Node::Select(_, x, y) | Node::Le(_, _, x, y) => vec![*x, *y],
+                _ => vec![],
+            })
+            .collect()
+    }
+
+    /// The bindings of one block: the nodes `roots` read at this level,
+    /// and for each selection among them its branches as nested blocks, so
+    /// that a branch not taken costs nothing (the Resistive Tube computes
+    /// only the friction law of its regime). A node that two branches
+    /// read is computed at this level once, so that no node is computed
+    /// more often than when every node was computed up front.
+    fn block(&self, a: &Arena, roots: &[Id], avail: &BTreeSet<Id>) -> TokenStream {
+        let mut need = self.closure(a, roots, avail, false);
+        loop {
+            let outside: BTreeSet<Id> = avail.union(&need).copied().collect();
+            let mut readers: std::collections::HashMap<Id, usize> = Default::default();
+            for b in Self::branches(a, &need) {
+                for id in self.closure(a, &[b], &outside, true) {
+                    *readers.entry(id).or_default() += 1;
+                }
+            }
+            let shared: Vec<Id> = readers
+                .into_iter()
+                .filter(|(_, n)| *n > 1)
+                .map(|(id, _)| id)
+                .collect();
+            if shared.is_empty() {
+                break;
+            }
+            need.extend(self.closure(a, &shared, &outside, false));
+        }
+        let outside: BTreeSet<Id> = avail.union(&need).copied().collect();
+        let lets = need.iter().map(|&id| {
             let t = format_ident!("t{}", id.0);
-            let body = self.node(a, id);
+            let body = self.node(a, id, &outside);
             quote!(let #t: f64 = #body;)
         });
         quote!(#(#lets)*)
+    }
+
+    /// A branch of a selection as a block: its own bindings, then its value.
+    fn branch(&self, a: &Arena, x: Id, outside: &BTreeSet<Id>) -> TokenStream {
+        let lets = self.block(a, &[x], outside);
+        let v = self.operand(a, x);
+        quote!({ #lets #v })
     }
 }
 
