@@ -518,11 +518,15 @@ impl Network {
     /// function may depend on another's side, as an orifice's critical
     /// pressure on its opening's ramp), unless it is exactly zero or the
     /// switch flipped [`MAX_FLIPS`] times in this correction already.
-    #[inline]
+    #[inline(always)]
     fn follow(&mut self, k: usize, t: f64) {
-        if !self.entries[k].continuous {
-            return;
+        if self.entries[k].continuous {
+            self.follow_switches(k, t);
         }
+    }
+
+    /// [`Network::follow`] for an entry with continuous switches.
+    fn follow_switches(&mut self, k: usize, t: f64) {
         let info = self.entries[k].info;
         let (roff, nr) = (self.entries[k].relation_offset, info.relations.len());
         let mut g = std::mem::take(&mut self.scratch_g);
@@ -841,7 +845,7 @@ impl Network {
     }
 
     /// An evaluation of block `bi` at the gathered slots.
-    #[inline]
+    #[inline(always)]
     fn eval_of(&self, k: usize, t: f64) -> Eval<'_> {
         let e = &self.entries[k];
         Eval {
