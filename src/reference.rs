@@ -127,7 +127,15 @@ pub fn index(entries: &[Entry]) -> String {
     let mut out = String::from(
         "# Block reference\n\nOne page per block of the manual, generated from the catalog \
          (`cargo test --test block_reference` checks that the pages are up to date; \
-         `HYDRO_UPDATE_REFERENCE=1` rewrites them). `hydro block NAME` prints the same page.\n",
+         `HYDRO_UPDATE_REFERENCE=1` rewrites them). `hydro block NAME` prints the same page.\n\n\
+         A page's equations are those the compiler generated, printed for review: each \
+         residual `r0, r1, ...` is zero, `mode0, mode1, ...` are the relations of the \
+         switches (`(no event)`: a continuous law's switch, taken without locating it); \
+         a name defined on a line of its own stands for its expression in the lines after \
+         it: an intermediate of the declaration by its name, a parameter-only \
+         subexpression (computed once) as `c1, c2, ...`, another shared one as \
+         `w1, w2, ...`. The default options are shown in full, then what each other \
+         combination of options changes, under `with name = \"option\":`.\n",
     );
     let mut library = "";
     for e in entries {

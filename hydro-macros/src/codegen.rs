@@ -7,7 +7,6 @@
 //! subexpressions bound once with `let`), and `zero_crossings`.
 
 use std::collections::BTreeSet;
-use std::fmt::Write;
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -15,7 +14,7 @@ use syn::Ident;
 
 use crate::ast::{BinOp, ComponentDef, Expr, ParamKind};
 use crate::diff::{Differ, Var};
-use crate::ir::{Arena, Cond, Func, Id, Node, Rel, children, cond_operands, print};
+use crate::ir::{Arena, Cond, Func, Id, Node, Rel, children, cond_operands};
 use crate::lower::{Choice, Model};
 
 fn lit(v: f64) -> TokenStream {
@@ -525,47 +524,6 @@ fn choice_tokens(c: &Choice) -> TokenStream {
     }
 }
 
-/// The printout of the equations and their non-zero derivatives, for snapshots.
-/// The slots, the modes, then the residuals `r0, r1, ...` and their
-/// non-zero derivatives.
-fn equations_text(m: &Model, arena: &Arena, jac: &[Entry]) -> String {
-    let mut s = String::new();
-    let _ = writeln!(s, "slots: {}", m.names.slots.join(", "));
-    for (k, (g, rel)) in m.relations.iter().enumerate() {
-        let _ = writeln!(
-            s,
-            "mode{k}: {} {} 0{}",
-            print(arena, *g, &m.names),
-            rel.symbol(),
-            if m.continuous[k] { " (no event)" } else { "" }
-        );
-    }
-    let rows: Vec<(usize, Id)> = m.residuals.iter().copied().enumerate().collect();
-    s.push_str(&rows_text(m, arena, &rows, "r", jac));
-    s
-}
-
-/// Rows (equation index, expression) labelled `{label}{index}`, each with
-/// its non-zero derivatives.
-fn rows_text(m: &Model, arena: &Arena, rows: &[(usize, Id)], label: &str, jac: &[Entry]) -> String {
-    let mut s = String::new();
-    for &(i, r) in rows {
-        let _ = writeln!(s, "{label}{i} = {}", print(arena, r, &m.names));
-        for (eq, slot, prime, d) in jac {
-            if *eq == i {
-                let v = &m.names.slots[*slot];
-                let v = if *prime {
-                    format!("der({v})")
-                } else {
-                    v.clone()
-                };
-                let _ = writeln!(s, "  d/d {v} = {}", print(arena, *d, &m.names));
-            }
-        }
-    }
-    s
-}
-
 /// The parameter pieces shared by leaf and composite components.
 pub(crate) struct Params {
     pub fields: Vec<TokenStream>,
@@ -972,6 +930,9 @@ pub(crate) struct Derivatives {
     pub dt: Vec<(usize, Id)>,
     /// Non-zeros of their Jacobians.
     pub dt_jac: Vec<Entry>,
+    /// The derivatives of the intermediates that were taken, by name
+    /// (`[dRe/dq]`), for the printout.
+    pub named: Vec<(Id, String)>,
 }
 
 /// The non-zero derivatives of `rows` with respect to every slot and slot derivative.
@@ -1010,21 +971,33 @@ pub(crate) fn derivatives(model: &mut Model) -> Derivatives {
         dt.push((i, differ.time_derivative(&mut model.arena, r, n_slots)));
     }
     let dt_jac = jacobian_of(&mut differ, model, &dt);
-    Derivatives { jac, dt, dt_jac }
-}
-
-/// The printout snapshots pin: slots, modes, residuals, their derivatives,
-/// then the time derivatives and theirs.
-pub(crate) fn derivatives_text(model: &Model, d: &Derivatives) -> String {
-    let mut text = equations_text(model, &model.arena, &d.jac);
-    text.push_str(&rows_text(model, &model.arena, &d.dt, "dt r", &d.dt_jac));
-    text
+    let mut named = Vec::new();
+    for (name, id) in &model.intermediates {
+        for (j, slot) in model.names.slots.iter().enumerate() {
+            for (v, wrt) in [
+                (Var::Y(j as u32), slot.clone()),
+                (Var::Yp(j as u32), format!("der({slot})")),
+            ] {
+                if let Some(d) = differ.taken(*id, v) {
+                    named.push((d, format!("[d{name}/d{wrt}]")));
+                }
+            }
+        }
+    }
+    Derivatives {
+        jac,
+        dt,
+        dt_jac,
+        named,
+    }
 }
 
 pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStream, syn::Error> {
     let derivs = derivatives(&mut model);
-    let text = derivatives_text(&model, &derivs);
-    let Derivatives { jac, dt, dt_jac } = derivs;
+    let text = crate::text::derivatives_text(&model, &derivs);
+    let Derivatives {
+        jac, dt, dt_jac, ..
+    } = derivs;
     let m = &model;
     let a = &m.arena;
     // parameter-only subexpressions of the hot paths, computed in prepare

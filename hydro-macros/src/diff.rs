@@ -57,6 +57,11 @@ impl Differ {
         r
     }
 
+    /// The derivative of `id` with respect to `v`, if it was taken.
+    pub fn taken(&self, id: Id, v: Var) -> Option<Id> {
+        self.memo.get(&(id, v)).copied()
+    }
+
     /// The total time derivative Σ_j ∂f/∂y_j·der(y_j) + ∂f/∂t of an `f` over
     /// `n_slots` slots in which no slot derivative appears.
     pub fn time_derivative(&mut self, a: &mut Arena, f: Id, n_slots: usize) -> Id {

@@ -181,11 +181,13 @@ pub(crate) struct Names {
     pub slots: Vec<String>,
     pub tables: Vec<String>,
     pub enums: Vec<(String, Vec<String>)>,
+    /// The default option of each enumerated parameter.
+    pub enum_defaults: Vec<u32>,
     pub discrete: Vec<String>,
 }
 
 /// The interning arena.
-#[derive(Default)]
+#[derive(Default, Clone)]
 pub(crate) struct Arena {
     pub nodes: Vec<Node>,
     map: HashMap<Node, Id>,
@@ -362,9 +364,16 @@ pub(crate) fn eval_cond(a: &Arena, c: &Cond, env: &Env) -> bool {
 }
 
 /// Prints a node as infix mathematics.
+#[cfg(test)]
 pub(crate) fn print(a: &Arena, id: Id, names: &Names) -> String {
+    print_named(a, id, names, &HashMap::new())
+}
+
+/// Prints a node as infix mathematics, its operands that `named` names by
+/// their names (the node itself in full).
+pub(crate) fn print_named(a: &Arena, id: Id, names: &Names, named: &HashMap<Id, String>) -> String {
     let mut s = String::new();
-    write_node(a, id, names, 0, &mut s);
+    Writer { a, names, named }.node(id, 0, true, &mut s);
     s
 }
 
@@ -379,153 +388,190 @@ fn prec(n: &Node) -> u8 {
     }
 }
 
+/// A number as a reviewer writes it: `2`, `0.5`, `1.8`, `1e-6`, `1.5e9`,
+/// `pi`.
 fn fmt_num(v: f64) -> String {
-    if v == v.trunc() && v.abs() < 1e6 {
-        format!("{v:.1}")
+    if v == std::f64::consts::PI {
+        "pi".into()
+    } else if v == v.trunc() && v.abs() < 1e6 {
+        format!("{v:.0}")
+    } else if (1e-3..1e6).contains(&v.abs()) {
+        format!("{v}")
     } else {
         format!("{v:e}")
     }
 }
 
-fn write_node(a: &Arena, id: Id, names: &Names, outer: u8, s: &mut String) {
-    let n = a.get(id);
-    let p = prec(n);
-    let paren = p < outer;
-    if paren {
-        s.push('(');
-    }
-    let w = |i: Id, o: u8, s: &mut String| write_node(a, i, names, o, s);
-    match n {
-        Node::Num(b) => s.push_str(&fmt_num(f64::from_bits(*b))),
-        Node::Param(i) => s.push_str(&names.params[*i as usize]),
-        Node::Fluid(i) => s.push_str(FLUID_NAMES[*i as usize]),
-        Node::Time => s.push_str("time"),
-        Node::Discrete(i) => s.push_str(&names.discrete[*i as usize]),
-        Node::Y(i) => s.push_str(&names.slots[*i as usize]),
-        Node::Yp(i) => {
-            let _ = write!(s, "der({})", names.slots[*i as usize]);
+struct Writer<'a> {
+    a: &'a Arena,
+    names: &'a Names,
+    named: &'a HashMap<Id, String>,
+}
+
+impl Writer<'_> {
+    fn node(&self, id: Id, outer: u8, top: bool, s: &mut String) {
+        if !top && let Some(name) = self.named.get(&id) {
+            s.push_str(name);
+            return;
         }
-        Node::Neg(x) => {
-            s.push('-');
-            w(*x, 3, s);
+        let (a, names) = (self.a, self.names);
+        let n = a.get(id);
+        let p = prec(n);
+        let paren = p < outer;
+        if paren {
+            s.push('(');
         }
-        Node::Add(x, y) => {
-            w(*x, 1, s);
-            match a.get(*y) {
-                Node::Neg(z) => {
+        let w = |i: Id, o: u8, s: &mut String| self.node(i, o, false, s);
+        match n {
+            Node::Num(b) => s.push_str(&fmt_num(f64::from_bits(*b))),
+            Node::Param(i) => s.push_str(&names.params[*i as usize]),
+            Node::Fluid(i) => s.push_str(FLUID_NAMES[*i as usize]),
+            Node::Time => s.push_str("time"),
+            Node::Discrete(i) => s.push_str(&names.discrete[*i as usize]),
+            Node::Y(i) => s.push_str(&names.slots[*i as usize]),
+            Node::Yp(i) => {
+                let _ = write!(s, "der({})", names.slots[*i as usize]);
+            }
+            Node::Neg(x) => {
+                s.push('-');
+                w(*x, 3, s);
+            }
+            // a + -b reads as a - b, and -a + b as b - a
+            Node::Add(x, y) => match (self.negated(*x), self.negated(*y)) {
+                (_, Some(z)) => {
+                    w(*x, 1, s);
                     s.push_str(" - ");
-                    w(*z, 2, s);
+                    w(z, 2, s);
                 }
-                _ => {
+                (Some(z), None) => {
+                    w(*y, 1, s);
+                    s.push_str(" - ");
+                    w(z, 2, s);
+                }
+                (None, None) => {
+                    w(*x, 1, s);
                     s.push_str(" + ");
                     w(*y, 2, s);
                 }
+            },
+            Node::Mul(x, y) => {
+                w(*x, 3, s);
+                s.push('*');
+                w(*y, 4, s);
+            }
+            Node::Div(x, y) => {
+                w(*x, 3, s);
+                s.push('/');
+                w(*y, 4, s);
+            }
+            Node::Pow(x, y) if a.as_num(*y) == Some(0.5) => {
+                s.push_str("sqrt(");
+                w(*x, 0, s);
+                s.push(')');
+            }
+            Node::Pow(x, y) => {
+                w(*x, 5, s);
+                s.push('^');
+                w(*y, 5, s);
+            }
+            Node::F1(f, x) => {
+                s.push_str(f.name());
+                s.push('(');
+                w(*x, 0, s);
+                s.push(')');
+            }
+            Node::Atan2(y, x) => {
+                s.push_str("atan2(");
+                w(*y, 0, s);
+                s.push_str(", ");
+                w(*x, 0, s);
+                s.push(')');
+            }
+            Node::Le(p, q, x, y) => {
+                s.push_str("(if ");
+                w(*p, 0, s);
+                s.push_str(" <= ");
+                w(*q, 0, s);
+                s.push_str(" then ");
+                w(*x, 0, s);
+                s.push_str(" else ");
+                w(*y, 0, s);
+                s.push(')');
+            }
+            Node::Select(c, x, y) => {
+                s.push_str("(if ");
+                self.cond(c, s);
+                s.push_str(" then ");
+                w(*x, 0, s);
+                s.push_str(" else ");
+                w(*y, 0, s);
+                s.push(')');
+            }
+            Node::Table1(t, x, d) => {
+                let _ = write!(
+                    s,
+                    "{}{}(",
+                    names.tables[*t as usize],
+                    "'".repeat(*d as usize)
+                );
+                w(*x, 0, s);
+                s.push(')');
+            }
+            Node::Table2(t, x, y, dx, dy) => {
+                let _ = write!(s, "{}", names.tables[*t as usize]);
+                if *dx + *dy > 0 {
+                    let _ = write!(s, "_x{dx}y{dy}");
+                }
+                s.push('(');
+                w(*x, 0, s);
+                s.push_str(", ");
+                w(*y, 0, s);
+                s.push(')');
             }
         }
-        Node::Mul(x, y) => {
-            w(*x, 3, s);
-            s.push('*');
-            w(*y, 4, s);
-        }
-        Node::Div(x, y) => {
-            w(*x, 3, s);
-            s.push('/');
-            w(*y, 4, s);
-        }
-        Node::Pow(x, y) => {
-            w(*x, 5, s);
-            s.push('^');
-            w(*y, 5, s);
-        }
-        Node::F1(f, x) => {
-            s.push_str(f.name());
-            s.push('(');
-            w(*x, 0, s);
-            s.push(')');
-        }
-        Node::Atan2(y, x) => {
-            s.push_str("atan2(");
-            w(*y, 0, s);
-            s.push_str(", ");
-            w(*x, 0, s);
-            s.push(')');
-        }
-        Node::Le(p, q, x, y) => {
-            s.push_str("(if ");
-            w(*p, 0, s);
-            s.push_str(" <= ");
-            w(*q, 0, s);
-            s.push_str(" then ");
-            w(*x, 0, s);
-            s.push_str(" else ");
-            w(*y, 0, s);
-            s.push(')');
-        }
-        Node::Select(c, x, y) => {
-            s.push_str("(if ");
-            write_cond(a, c, names, s);
-            s.push_str(" then ");
-            w(*x, 0, s);
-            s.push_str(" else ");
-            w(*y, 0, s);
-            s.push(')');
-        }
-        Node::Table1(t, x, d) => {
-            let _ = write!(
-                s,
-                "{}{}(",
-                names.tables[*t as usize],
-                "'".repeat(*d as usize)
-            );
-            w(*x, 0, s);
-            s.push(')');
-        }
-        Node::Table2(t, x, y, dx, dy) => {
-            let _ = write!(s, "{}", names.tables[*t as usize]);
-            if *dx + *dy > 0 {
-                let _ = write!(s, "_x{dx}y{dy}");
-            }
-            s.push('(');
-            w(*x, 0, s);
-            s.push_str(", ");
-            w(*y, 0, s);
+        if paren {
             s.push(')');
         }
     }
-    if paren {
-        s.push(')');
-    }
-}
 
-pub(crate) fn write_cond(a: &Arena, c: &Cond, names: &Names, s: &mut String) {
-    match c {
-        Cond::Mode(i) => {
-            let _ = write!(s, "mode{i}");
+    /// The operand of a negation printed in full (not by a name).
+    fn negated(&self, id: Id) -> Option<Id> {
+        match self.a.get(id) {
+            Node::Neg(z) if !self.named.contains_key(&id) => Some(*z),
+            _ => None,
         }
-        Cond::Static(r, x, y) => {
-            write_node(a, *x, names, 0, s);
-            let _ = write!(s, " {} ", r.symbol());
-            write_node(a, *y, names, 0, s);
-        }
-        Cond::Enum(p, o) => {
-            let (name, opts) = &names.enums[*p as usize];
-            let _ = write!(s, "{name} == \"{}\"", opts[*o as usize]);
-        }
-        Cond::Not(x) => {
-            s.push_str("!(");
-            write_cond(a, x, names, s);
-            s.push(')');
-        }
-        Cond::And(x, y) | Cond::Or(x, y) => {
-            s.push('(');
-            write_cond(a, x, names, s);
-            s.push_str(if matches!(c, Cond::And(..)) {
-                " && "
-            } else {
-                " || "
-            });
-            write_cond(a, y, names, s);
-            s.push(')');
+    }
+
+    fn cond(&self, c: &Cond, s: &mut String) {
+        match c {
+            Cond::Mode(i) => {
+                let _ = write!(s, "mode{i}");
+            }
+            Cond::Static(r, x, y) => {
+                self.node(*x, 0, false, s);
+                let _ = write!(s, " {} ", r.symbol());
+                self.node(*y, 0, false, s);
+            }
+            Cond::Enum(p, o) => {
+                let (name, opts) = &self.names.enums[*p as usize];
+                let _ = write!(s, "{name} == \"{}\"", opts[*o as usize]);
+            }
+            Cond::Not(x) => {
+                s.push_str("!(");
+                self.cond(x, s);
+                s.push(')');
+            }
+            Cond::And(x, y) | Cond::Or(x, y) => {
+                s.push('(');
+                self.cond(x, s);
+                s.push_str(if matches!(c, Cond::And(..)) {
+                    " && "
+                } else {
+                    " || "
+                });
+                self.cond(y, s);
+                s.push(')');
+            }
         }
     }
 }

@@ -126,6 +126,7 @@ mod ir;
 mod lower;
 mod parse;
 mod simplify;
+mod text;
 
 #[cfg(test)]
 mod fuzz;

@@ -104,6 +104,9 @@ pub(crate) struct Model {
     pub discrete_starts: Vec<Id>,
     /// Event actions.
     pub events: Vec<EventAction>,
+    /// The declared intermediates and their nodes (for the printout, which
+    /// names them where the code inlines them).
+    pub intermediates: Vec<(String, Id)>,
 }
 
 /// Assignments `discrete[k] = value` of an event action.
@@ -258,6 +261,12 @@ impl<'a> Lowerer<'a> {
                         p.name.to_string(),
                         options.iter().map(|o| o.value()).collect(),
                     ));
+                    self.names.enum_defaults.push(
+                        options
+                            .iter()
+                            .position(|o| o.value() == default.value())
+                            .unwrap_or(0) as u32,
+                    );
                     self.declare(&p.name, Sym::Enum(idx));
                 }
                 ParamKind::Vector { .. } | ParamKind::Matrix { .. } => {
@@ -453,9 +462,11 @@ impl<'a> Lowerer<'a> {
             branches.push((var, ends[0], ends[1]));
         }
         // intermediates
+        let mut intermediates = Vec::new();
         for (name, e) in &def.intermediates {
             let (id, d) = self.expr(e);
             self.declare(name, Sym::Value(id, d));
+            intermediates.push((name.to_string(), id));
         }
         // equations
         let mut residuals = Vec::new();
@@ -547,6 +558,7 @@ impl<'a> Lowerer<'a> {
             uses_fluid: self.fluid_used,
             discrete_starts,
             events,
+            intermediates,
         })
     }
 

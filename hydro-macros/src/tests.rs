@@ -307,7 +307,7 @@ fn every_stage_of_the_fixture_is_pinned() {
     let derivs = crate::codegen::derivatives(&mut model);
     insta::assert_snapshot!(
         "stage_2_derivatives",
-        crate::codegen::derivatives_text(&model, &derivs)
+        crate::text::derivatives_text(&model, &derivs)
     );
     // generated Rust
     let model = crate::lower::Lowerer::new(&def)
