@@ -16,6 +16,15 @@ fn every_block_equations() {
                 }
             })
             .collect();
+        // readable next to the manual: no expression runs on for pages
+        for line in entry.info.equations_text.lines() {
+            assert!(
+                line.chars().count() <= 200,
+                "{}: a printout line of {} characters: {line}",
+                entry.name,
+                line.chars().count()
+            );
+        }
         insta::with_settings!({ snapshot_suffix => name, prepend_module_to_snapshot => false }, {
             insta::assert_snapshot!("equations", entry.info.equations_text);
         });
