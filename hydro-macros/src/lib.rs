@@ -12,7 +12,9 @@
 //! its total time derivative Σ ∂F/∂y·y' + ∂F/∂t with that derivative's
 //! Jacobian, which the network's index reduction uses; and the equations
 //! that are exactly `slot_a − slot_b`, which the network eliminates). Mistakes are collected and reported
-//! together with their spans; `fallback` emits a stub beside them.
+//! together with their spans; `fallback` emits a stub beside them (the
+//! component's ports, `Addable` and setters), so that a circuit using the
+//! component adds no errors of its own.
 //!
 //! # The DSL
 //! ```text
