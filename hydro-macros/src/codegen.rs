@@ -347,6 +347,174 @@ impl Gen<'_> {
         let v = self.operand(a, x);
         quote!({ #lets #v })
     }
+    /// The statements of `prepare` that build the tables (each only if
+    /// the options select it).
+    fn table_builds(&self) -> Vec<TokenStream> {
+        let m = self.m;
+        m.tables.iter().map(|t| {
+            let axes = &t.axes;
+            let vals = &t.values;
+            let method = choice_tokens(&t.method);
+            let extrap = choice_tokens(&t.extrapolation);
+            let vs = vals.to_string();
+            let build = if axes.len() == 1 {
+                let ax = &axes[0];
+                quote!(::hydro_core::table::Table::new1(&self.#ax, &self.#vals, #method, #extrap))
+            } else {
+                let (ax, ay) = (&axes[0], &axes[1]);
+                quote!(::hydro_core::table::Table::new2(&self.#ax, &self.#ay, &self.#vals, #method, #extrap))
+            };
+            let build = quote! {
+                match #build {
+                    Ok(t) => tables.push(t),
+                    Err(message) => errs.push(::hydro_core::component::ParamError { param: #vs.into(), message }),
+                }
+            };
+            // a table of a configuration the parameters do not select is not
+            // built (nor checked): its lookups are never the selected branch
+            match &t.guard {
+                Some(g) => {
+                    let g = self.cond(&m.arena, g);
+                    quote! {
+                        if #g { #build } else { tables.push(::hydro_core::table::Table::Unused); }
+                    }
+                }
+                None => build,
+            }
+        }).collect()
+    }
+
+    /// The time derivatives of the equations free of derivatives and
+    /// their Jacobian (for index reduction); nothing if there are none.
+    fn time_derivative_fns(&self, dt: &[(usize, Id)], dt_jac: &[Entry]) -> TokenStream {
+        let (g, a) = (self, &self.m.arena);
+        let dt_roots: Vec<Id> = dt.iter().map(|d| d.1).collect();
+        let dt_lets = g.lets(a, &dt_roots);
+        let dt_assign = dt.iter().map(|(i, d)| {
+            let v = g.operand(a, *d);
+            quote!(r[#i] = #v;)
+        });
+        let dt_jac_roots: Vec<Id> = dt_jac.iter().map(|j| j.3).collect();
+        let dt_jac_lets = g.lets(a, &dt_jac_roots);
+        let dt_jac_assign = |prime: bool| {
+            let sets: Vec<TokenStream> = dt_jac
+                .iter()
+                .filter(|j| j.2 == prime)
+                .enumerate()
+                .map(|(k, j)| {
+                    let v = g.operand(a, j.3);
+                    if prime {
+                        quote!(jyp[#k] = #v;)
+                    } else {
+                        quote!(jy[#k] = #v;)
+                    }
+                })
+                .collect();
+            sets
+        };
+        let (dt_jy_assign, dt_jyp_assign) = (dt_jac_assign(false), dt_jac_assign(true));
+        if dt.is_empty() {
+            quote!()
+        } else {
+            quote! {
+                fn time_derivative(&self, e: &::hydro_core::component::Eval, r: &mut [f64]) {
+                    #dt_lets
+                    #(#dt_assign)*
+                }
+
+                fn time_derivative_jacobian(&self, e: &::hydro_core::component::Eval, jy: &mut [f64], jyp: &mut [f64]) {
+                    let _ = (&e, &jy, &jyp);
+                    #dt_jac_lets
+                    #(#dt_jy_assign)*
+                    #(#dt_jyp_assign)*
+                }
+            }
+        }
+    }
+
+    /// The discrete variables' start values and the event actions;
+    /// nothing if there are none.
+    fn discrete_fns(&self) -> TokenStream {
+        let (g, m, def, a) = (self, self.m, self.def, &self.m.arena);
+        let d_lets = g.lets(a, &m.discrete_starts);
+        let d_assign = m.discrete_starts.iter().enumerate().map(|(k, id)| {
+            let v = g.operand(a, *id);
+            quote!(d[#k] = #v;)
+        });
+        let event_arms = m.events.iter().map(|ev| {
+            let (rel, then, otherwise) = (ev.relation as usize, &ev.then, &ev.otherwise);
+            let arm = |list: &crate::lower::Assignments| {
+                let roots: Vec<Id> = list.iter().map(|(_, id)| *id).collect();
+                let lets = g.lets(a, &roots);
+                let sets = list.iter().map(|(k, id)| {
+                    let (k, v) = (*k as usize, g.operand(a, *id));
+                    quote!(d[#k] = #v;)
+                });
+                quote!({ #lets #(#sets)* })
+            };
+            let (t, o) = (arm(then), arm(otherwise));
+            quote! {
+                if let Some(&(_, now)) = flipped.iter().find(|(k, _)| *k == #rel) {
+                    if now #t else #o
+                }
+            }
+        });
+        if def.discrete.is_empty() {
+            quote!()
+        } else {
+            quote! {
+                fn discrete_start(&self, d: &mut [f64]) {
+                    #d_lets
+                    #(#d_assign)*
+                }
+
+                fn on_event(&self, e: &::hydro_core::component::Eval, flipped: &[(usize, bool)], d: &mut [f64]) {
+                    let _ = (&e, &d);
+                    #(#event_arms)*
+                }
+            }
+        }
+    }
+}
+
+/// A unit's text, `1` when none is given.
+fn unit_of(u: &Option<syn::LitStr>) -> String {
+    u.as_ref().map(|l| l.value()).unwrap_or_else(|| "1".into())
+}
+
+/// The fields of a leaf component's port struct and their values for
+/// block `block`.
+fn port_items(
+    def: &ComponentDef,
+    output_var: impl Fn(&crate::ast::SignalDecl) -> usize,
+) -> (Vec<TokenStream>, Vec<TokenStream>) {
+    let mut port_fields = Vec::new();
+    let mut port_inits = Vec::new();
+    for (k, n) in def.nodes.iter().enumerate() {
+        let pn = &n.name;
+        let d = domain_tokens(&n.domain);
+        let doc = format!(
+            "Conserving port `{pn}` ({}). {}",
+            n.domain,
+            doc_text(&n.docs)
+        );
+        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Port<::hydro_core::component::domain::#d>,));
+        port_inits.push(quote!(#pn: ::hydro_core::component::Port::new(block, #k),));
+    }
+    for (k, s) in def.inputs.iter().enumerate() {
+        let pn = &s.name;
+        let doc = format!("Physical-signal input `{pn}`. {}", doc_text(&s.docs));
+        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Input,));
+        port_inits.push(quote!(#pn: ::hydro_core::component::Input { block, index: #k },));
+    }
+    for s in &def.outputs {
+        let pn = &s.name;
+        let var = output_var(s);
+        let doc = format!("Physical-signal output `{pn}`. {}", doc_text(&s.docs));
+        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Output,));
+        port_inits.push(quote!(#pn: ::hydro_core::component::Output { block, var: #var },));
+    }
+    (port_fields, port_inits)
 }
 
 /// The hydro-core domain marker named by a node's domain keyword.
@@ -1045,47 +1213,10 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         dims,
         enums,
     } = params(def, m)?;
-    let guards = Gen {
-        def,
-        m,
-        hoisted: &Default::default(),
-    };
-    let tables = m.tables.iter().map(|t| {
-        let axes = &t.axes;
-        let vals = &t.values;
-        let method = choice_tokens(&t.method);
-        let extrap = choice_tokens(&t.extrapolation);
-        let vs = vals.to_string();
-        let build = if axes.len() == 1 {
-            let ax = &axes[0];
-            quote!(::hydro_core::table::Table::new1(&self.#ax, &self.#vals, #method, #extrap))
-        } else {
-            let (ax, ay) = (&axes[0], &axes[1]);
-            quote!(::hydro_core::table::Table::new2(&self.#ax, &self.#ay, &self.#vals, #method, #extrap))
-        };
-        let build = quote! {
-            match #build {
-                Ok(t) => tables.push(t),
-                Err(message) => errs.push(::hydro_core::component::ParamError { param: #vs.into(), message }),
-            }
-        };
-        // a table of a configuration the parameters do not select is not
-        // built (nor checked): its lookups are never the selected branch
-        match &t.guard {
-            Some(g) => {
-                let g = guards.cond(&m.arena, g);
-                quote! {
-                    if #g { #build } else { tables.push(::hydro_core::table::Table::Unused); }
-                }
-            }
-            None => build,
-        }
-    });
+    let tables = plain.table_builds();
 
     // metadata
     let nodes = node_infos(def);
-    let unit_of =
-        |u: &Option<syn::LitStr>| u.as_ref().map(|l| l.value()).unwrap_or_else(|| "1".into());
     let inputs = def.inputs.iter().map(|s| {
         let (n, u, d) = (s.name.to_string(), unit_of(&s.unit), doc_text(&s.docs));
         quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: 0, doc: #d })
@@ -1177,48 +1308,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         entries
     };
     let (dt_jy_pat, dt_jyp_pat) = (dt_pattern(false), dt_pattern(true));
-    let dt_roots: Vec<Id> = dt.iter().map(|d| d.1).collect();
-    let dt_lets = g.lets(a, &dt_roots);
-    let dt_assign = dt.iter().map(|(i, d)| {
-        let v = g.operand(a, *d);
-        quote!(r[#i] = #v;)
-    });
-    let dt_jac_roots: Vec<Id> = dt_jac.iter().map(|j| j.3).collect();
-    let dt_jac_lets = g.lets(a, &dt_jac_roots);
-    let dt_jac_assign = |prime: bool| {
-        let sets: Vec<TokenStream> = dt_jac
-            .iter()
-            .filter(|j| j.2 == prime)
-            .enumerate()
-            .map(|(k, j)| {
-                let v = g.operand(a, j.3);
-                if prime {
-                    quote!(jyp[#k] = #v;)
-                } else {
-                    quote!(jy[#k] = #v;)
-                }
-            })
-            .collect();
-        sets
-    };
-    let (dt_jy_assign, dt_jyp_assign) = (dt_jac_assign(false), dt_jac_assign(true));
-    let dt_fns = if dt.is_empty() {
-        quote!()
-    } else {
-        quote! {
-            fn time_derivative(&self, e: &::hydro_core::component::Eval, r: &mut [f64]) {
-                #dt_lets
-                #(#dt_assign)*
-            }
-
-            fn time_derivative_jacobian(&self, e: &::hydro_core::component::Eval, jy: &mut [f64], jyp: &mut [f64]) {
-                let _ = (&e, &jy, &jyp);
-                #dt_jac_lets
-                #(#dt_jy_assign)*
-                #(#dt_jyp_assign)*
-            }
-        }
-    };
+    let dt_fns = g.time_derivative_fns(&dt, &dt_jac);
     // alias equations `a − b = 0` between two slots: the network eliminates them
     let alias_eqs: Vec<TokenStream> = m
         .residuals
@@ -1247,78 +1337,15 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         let (n, u, doc) = (d.name.to_string(), unit_of(&d.unit), doc_text(&d.docs));
         quote!(::hydro_core::component::VarInfo { name: #n, unit: #u, priority: ::hydro_core::component::Priority::High, doc: #doc })
     });
-    let d_lets = g.lets(a, &m.discrete_starts);
-    let d_assign = m.discrete_starts.iter().enumerate().map(|(k, id)| {
-        let v = g.operand(a, *id);
-        quote!(d[#k] = #v;)
-    });
-    let event_arms = m.events.iter().map(|ev| {
-        let (rel, then, otherwise) = (ev.relation as usize, &ev.then, &ev.otherwise);
-        let arm = |list: &crate::lower::Assignments| {
-            let roots: Vec<Id> = list.iter().map(|(_, id)| *id).collect();
-            let lets = g.lets(a, &roots);
-            let sets = list.iter().map(|(k, id)| {
-                let (k, v) = (*k as usize, g.operand(a, *id));
-                quote!(d[#k] = #v;)
-            });
-            quote!({ #lets #(#sets)* })
-        };
-        let (t, o) = (arm(then), arm(otherwise));
-        quote! {
-            if let Some(&(_, now)) = flipped.iter().find(|(k, _)| *k == #rel) {
-                if now #t else #o
-            }
-        }
-    });
-    let discrete_fns = if def.discrete.is_empty() {
-        quote!()
-    } else {
-        quote! {
-            fn discrete_start(&self, d: &mut [f64]) {
-                #d_lets
-                #(#d_assign)*
-            }
-
-            fn on_event(&self, e: &::hydro_core::component::Eval, flipped: &[(usize, bool)], d: &mut [f64]) {
-                let _ = (&e, &d);
-                #(#event_arms)*
-            }
-        }
-    };
+    let discrete_fns = g.discrete_fns();
     let s_lets = g.lets(a, &m.starts);
     let s_assign = m.starts.iter().enumerate().map(|(k, id)| {
         let v = g.operand(a, *id);
         quote!(y[#k] = #v;)
     });
 
-    // ports
     let ports_name = format_ident!("{}Ports", name);
-    let mut port_fields = Vec::new();
-    let mut port_inits = Vec::new();
-    for (k, n) in def.nodes.iter().enumerate() {
-        let pn = &n.name;
-        let d = domain_tokens(&n.domain);
-        let doc = format!(
-            "Conserving port `{pn}` ({}). {}",
-            n.domain,
-            doc_text(&n.docs)
-        );
-        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Port<::hydro_core::component::domain::#d>,));
-        port_inits.push(quote!(#pn: ::hydro_core::component::Port::new(block, #k),));
-    }
-    for (k, s) in def.inputs.iter().enumerate() {
-        let pn = &s.name;
-        let doc = format!("Physical-signal input `{pn}`. {}", doc_text(&s.docs));
-        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Input,));
-        port_inits.push(quote!(#pn: ::hydro_core::component::Input { block, index: #k },));
-    }
-    for s in &def.outputs {
-        let pn = &s.name;
-        let var = output_var(s);
-        let doc = format!("Physical-signal output `{pn}`. {}", doc_text(&s.docs));
-        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Output,));
-        port_inits.push(quote!(#pn: ::hydro_core::component::Output { block, var: #var },));
-    }
+    let (port_fields, port_inits) = port_items(def, output_var);
     let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
     let port_idents: Vec<&Ident> = def
         .nodes
