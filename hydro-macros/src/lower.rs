@@ -222,7 +222,66 @@ impl<'a> Lowerer<'a> {
 
     pub fn lower(mut self) -> Result<Model, syn::Error> {
         let def = self.def;
-        // parameters
+        let (scalar_params, enum_params) = self.parameters();
+        self.check_dimensions();
+        let var_base = self.slots_of_ports_and_variables();
+        let discrete_starts = self.discrete_starts();
+        let n_vars = self.slots.len() - var_base;
+        let starts = self.start_values(var_base);
+        let branches = self.branches(var_base);
+        let intermediates = self.intermediates();
+        // equations
+        let mut residuals = Vec::new();
+        for eq in &def.equations {
+            residuals.extend(self.equation(eq));
+        }
+        let events = self.event_actions();
+        if residuals.len() != n_vars && self.errors.is_empty() && def.components.is_empty() {
+            let vars: Vec<String> = self.slots[var_base..]
+                .iter()
+                .map(|s| format!("`{}`", s.name))
+                .collect();
+            self.err(
+                def.name.span(),
+                format!(
+                    "`{}` has {} equations for {} variables ({})",
+                    def.name,
+                    residuals.len(),
+                    n_vars,
+                    vars.join(", ")
+                ),
+            );
+        }
+        if let Some(e) = self.errors.into_iter().reduce(|mut a, b| {
+            a.combine(b);
+            a
+        }) {
+            return Err(e);
+        }
+        Ok(Model {
+            arena: self.arena,
+            names: self.names,
+            slots: self.slots,
+            residuals,
+            continuous: self.event_use.iter().map(|e| !e).collect(),
+            relations: self.relations,
+            starts,
+            tables: self.tables,
+            branches,
+            scalar_params,
+            enum_params,
+            param_units: self.param_units,
+            uses_fluid: self.fluid_used,
+            discrete_starts,
+            events,
+            intermediates,
+        })
+    }
+
+    /// Declares the parameters: scalar, enumerated and table parameters, in
+    /// their index orders (declaration indices).
+    fn parameters(&mut self) -> (Vec<usize>, Vec<usize>) {
+        let def = self.def;
         let mut scalar_params = Vec::new();
         let mut enum_params = Vec::new();
         for (k, p) in def.params.iter().enumerate() {
@@ -283,6 +342,12 @@ impl<'a> Lowerer<'a> {
                 ),
             }
         }
+        (scalar_params, enum_params)
+    }
+
+    /// Checks that both sides of every comparison of the `checks` agree in dimension.
+    fn check_dimensions(&mut self) {
+        let def = self.def;
         // checks compare parameters: both sides of each comparison must
         // agree in dimension (`resistance > area` is a mistake); lowered
         // into a scratch arena, since only the dimensions are wanted
@@ -291,7 +356,13 @@ impl<'a> Lowerer<'a> {
             self.check_dim(check);
         }
         self.arena = arena;
-        // slots: nodes, inputs, variables, outputs
+    }
+
+    /// Declares the slots: the nodes' across variables, the inputs, the
+    /// variables, then the outputs that are no variable; returns the first
+    /// variable's slot.
+    fn slots_of_ports_and_variables(&mut self) -> usize {
+        let def = self.def;
         for n in &def.nodes {
             match domain_vars(&n.domain.to_string()) {
                 Some((across, unit, _, _)) => {
@@ -357,6 +428,12 @@ impl<'a> Lowerer<'a> {
             self.declare(&s.name, Sym::Slot(slot));
         }
         self.names.slots = self.slots.iter().map(|s| s.name.clone()).collect();
+        var_base
+    }
+
+    /// Declares the discrete variables; their start values (parameter expressions).
+    fn discrete_starts(&mut self) -> Vec<Id> {
+        let def = self.def;
         let mut discrete_starts = Vec::new();
         for (k, d) in def.discrete.iter().enumerate() {
             let u = self.unit(&d.unit);
@@ -374,8 +451,12 @@ impl<'a> Lowerer<'a> {
             self.names.discrete.push(d.name.to_string());
             self.declare(&d.name, Sym::Discrete(k as u32, Some(u.dim)));
         }
-        let n_vars = self.slots.len() - var_base;
-        // start values: parameter expressions
+        discrete_starts
+    }
+
+    /// The variables' start values (parameter expressions), zero for the outputs.
+    fn start_values(&mut self, var_base: usize) -> Vec<Id> {
+        let def = self.def;
         let mut starts = Vec::new();
         for v in &def.variables {
             let (id, d) = self.expr(&v.start);
@@ -393,7 +474,13 @@ impl<'a> Lowerer<'a> {
         {
             starts.push(self.arena.num(0.0));
         }
-        // branches
+        starts
+    }
+
+    /// The branches: (variable index, from node, to node), checked against the
+    /// nodes' domains.
+    fn branches(&mut self, var_base: usize) -> Vec<(usize, Option<usize>, Option<usize>)> {
+        let def = self.def;
         let mut branches = Vec::new();
         for b in &def.branches {
             let var = match self.syms.get(&b.var.to_string()) {
@@ -461,18 +548,24 @@ impl<'a> Lowerer<'a> {
             }
             branches.push((var, ends[0], ends[1]));
         }
-        // intermediates
+        branches
+    }
+
+    /// Declares the intermediates, in order (each may use the ones before).
+    fn intermediates(&mut self) -> Vec<(String, Id)> {
+        let def = self.def;
         let mut intermediates = Vec::new();
         for (name, e) in &def.intermediates {
             let (id, d) = self.expr(e);
             self.declare(name, Sym::Value(id, d));
             intermediates.push((name.to_string(), id));
         }
-        // equations
-        let mut residuals = Vec::new();
-        for eq in &def.equations {
-            residuals.extend(self.equation(eq));
-        }
+        intermediates
+    }
+
+    /// The event actions of the `when` clauses.
+    fn event_actions(&mut self) -> Vec<EventAction> {
+        let def = self.def;
         let mut events = Vec::new();
         for ev in &def.events {
             if matches!(&ev.cond, Expr::Call(f, _) if f == "no_event") {
@@ -520,46 +613,7 @@ impl<'a> Lowerer<'a> {
                 otherwise,
             });
         }
-        if residuals.len() != n_vars && self.errors.is_empty() && def.components.is_empty() {
-            let vars: Vec<String> = self.slots[var_base..]
-                .iter()
-                .map(|s| format!("`{}`", s.name))
-                .collect();
-            self.err(
-                def.name.span(),
-                format!(
-                    "`{}` has {} equations for {} variables ({})",
-                    def.name,
-                    residuals.len(),
-                    n_vars,
-                    vars.join(", ")
-                ),
-            );
-        }
-        if let Some(e) = self.errors.into_iter().reduce(|mut a, b| {
-            a.combine(b);
-            a
-        }) {
-            return Err(e);
-        }
-        Ok(Model {
-            arena: self.arena,
-            names: self.names,
-            slots: self.slots,
-            residuals,
-            continuous: self.event_use.iter().map(|e| !e).collect(),
-            relations: self.relations,
-            starts,
-            tables: self.tables,
-            branches,
-            scalar_params,
-            enum_params,
-            param_units: self.param_units,
-            uses_fluid: self.fluid_used,
-            discrete_starts,
-            events,
-            intermediates,
-        })
+        events
     }
 
     fn unknown_node(&self, node: &Ident) -> String {
