@@ -29,6 +29,8 @@ pub enum Domain {
     Translational,
     /// Across w \[rad/s\], through t \[N*m\].
     Rotational,
+    /// Across v \[V\], through i \[A\].
+    Electrical,
 }
 
 impl Domain {
@@ -38,6 +40,7 @@ impl Domain {
             Domain::Hydraulic => ("p", "Pa", "q", "m^3/s"),
             Domain::Translational => ("v", "m/s", "f", "N"),
             Domain::Rotational => ("w", "rad/s", "t", "N*m"),
+            Domain::Electrical => ("v", "V", "i", "A"),
         }
     }
 
@@ -47,6 +50,7 @@ impl Domain {
             Domain::Hydraulic => "hydraulic",
             Domain::Translational => "translational",
             Domain::Rotational => "rotational",
+            Domain::Electrical => "electrical",
         }
     }
 }
@@ -77,7 +81,9 @@ pub mod domain {
         /// Mechanical translational domain marker.
         Translational,
         /// Mechanical rotational domain marker.
-        Rotational
+        Rotational,
+        /// Electrical domain marker.
+        Electrical
     );
 }
 

@@ -522,6 +522,7 @@ pub(crate) fn domain_tokens(domain: &Ident) -> TokenStream {
     match domain.to_string().as_str() {
         "translational" => quote!(Translational),
         "rotational" => quote!(Rotational),
+        "electrical" => quote!(Electrical),
         _ => quote!(Hydraulic),
     }
 }

@@ -22,7 +22,7 @@
 //!     /// Doc of the component (manual name first).
 //!     pub Name {
 //!         nodes { /// doc
-//!                 A: hydraulic, R: translational, S: rotational }
+//!                 A: hydraulic, R: translational, S: rotational, E: electrical }
 //!         inputs { U: "m" }                      // physical-signal inputs (unit)
 //!         outputs { P: "Pa" }                    // physical-signal outputs (variables)
 //!         parameters {

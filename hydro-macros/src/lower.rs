@@ -163,6 +163,7 @@ pub(crate) fn domain_vars(
         "hydraulic" => Some(("p", "Pa", "q", "m^3/s")),
         "translational" => Some(("v", "m/s", "f", "N")),
         "rotational" => Some(("w", "rad/s", "t", "N*m")),
+        "electrical" => Some(("v", "V", "i", "A")),
         _ => None,
     }
 }
@@ -375,7 +376,7 @@ impl<'a> Lowerer<'a> {
                     self.err(
                         n.domain.span(),
                         format!(
-                            "unknown domain `{}`; expected one of: hydraulic, translational, rotational",
+                            "unknown domain `{}`; expected one of: hydraulic, translational, rotational, electrical",
                             n.domain
                         ),
                     );
