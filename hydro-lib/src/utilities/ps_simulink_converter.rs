@@ -29,7 +29,7 @@ impl PsSimulinkConverter {
 }
 
 converter_block!(
-    PsSimulinkConverter,
-    "PsSimulinkConverter",
-    "PS-Simulink Converter: SI to a value in `unit`."
+    type: PsSimulinkConverter,
+    name: "PsSimulinkConverter",
+    doc: "PS-Simulink Converter: SI to a value in `unit`."
 );

@@ -30,7 +30,7 @@ impl SimulinkPsConverter {
 }
 
 converter_block!(
-    SimulinkPsConverter,
-    "SimulinkPsConverter",
-    "Simulink-PS Converter: value in `unit` to SI."
+    type: SimulinkPsConverter,
+    name: "SimulinkPsConverter",
+    doc: "Simulink-PS Converter: value in `unit` to SI."
 );

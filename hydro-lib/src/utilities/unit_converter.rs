@@ -62,7 +62,7 @@ pub type ConverterPorts = hydro_core::signal::PassPorts;
 
 /// Implements the converter blocks around a `UnitConverter` field `conv`.
 macro_rules! converter_block {
-    ($ty:ident, $name:literal, $doc:literal) => {
+    (type: $ty:ident, name: $name:literal, doc: $doc:literal) => {
         impl hydro_core::component::Block for $ty {
             fn info(&self) -> &'static hydro_core::component::ComponentInfo {
                 static INFO: hydro_core::component::ComponentInfo =

@@ -4,12 +4,13 @@
 //! file instantiates it with its manual name, units and defaults (as
 //! Modelica's partial classes do). Sign conventions, per the manual: R → C
 //! is the positive direction of two-port elements; a one-port inertia's
-//! positive direction is from its port to the reference.
+//! positive direction is from its port to the reference. Every argument
+//! is named at the call (`breakaway: 25.0, coulomb: 20.0`), in the order
+//! the template lists them.
 
 /// `effort = k·x`, `dx/dt = across_R − across_C`, `x(0) = x0`; effort R → C.
 macro_rules! spring {
-    ($doc:literal, $ty:ident, $domain:ident, $across:ident, $through:ident,
-     $effort:literal, $disp:literal, $k:literal, $kunit:literal) => {
+    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, position_unit: $disp:literal, stiffness: $k:literal, stiffness_unit: $kunit:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
             pub $ty {
@@ -44,8 +45,7 @@ macro_rules! spring {
 
 /// `effort = d·(across_R − across_C)`; effort R → C.
 macro_rules! damper {
-    ($doc:literal, $ty:ident, $domain:ident, $across:ident, $through:ident,
-     $effort:literal, $d:literal, $dunit:literal) => {
+    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, damping: $d:literal, damping_unit: $dunit:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
             pub $ty {
@@ -76,8 +76,7 @@ macro_rules! damper {
 /// Double-sided stop in the continuous penetration form (errata): effort
 /// K·(δ − g) + D·(across_R − across_C) beyond a bound, 0 between, δ a state.
 macro_rules! hard_stop {
-    ($doc:literal, $ty:ident, $domain:ident, $across:ident, $through:ident, $effort:literal, $disp:literal,
-     $bound:literal, $k:literal, $kunit:literal, $d:literal, $dunit:literal) => {
+    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, position_unit: $disp:literal, bound: $bound:literal, stiffness: $k:literal, stiffness_unit: $kunit:literal, damping: $d:literal, damping_unit: $dunit:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
             pub $ty {
@@ -135,8 +134,7 @@ macro_rules! hard_stop {
 
 /// `effort = m·d(across)/dt` at one port; the hidden initial velocity is honoured.
 macro_rules! inertia {
-    ($doc:literal, $ty:ident, $port:ident, $domain:ident, $across:ident, $through:ident, $effort:literal,
-     $speed:literal, $param:ident, $m:literal, $munit:literal) => {
+    (doc: $doc:literal, name: $ty:ident, port: $port:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, speed_unit: $speed:literal, parameter: $param:ident, value: $m:literal, value_unit: $munit:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
             pub $ty {
@@ -169,7 +167,7 @@ macro_rules! inertia {
 
 /// `across_R − across_C = S`; the effort through the source adapts (R → C).
 macro_rules! velocity_source {
-    ($doc:literal, $ty:ident, $domain:ident, $across:ident, $through:ident, $effort:literal, $speed:literal) => {
+    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, speed_unit: $speed:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
             pub $ty {
@@ -198,7 +196,7 @@ macro_rules! velocity_source {
 
 /// Effort `S` acting from C to R, whatever the motion.
 macro_rules! effort_source {
-    ($doc:literal, $ty:ident, $domain:ident, $through:ident, $effort:literal) => {
+    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, through: $through:ident, effort_unit: $effort:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
             pub $ty {
@@ -227,8 +225,7 @@ macro_rules! effort_source {
 
 /// Relative velocity and position R − C as signals; draws no effort.
 macro_rules! motion_sensor {
-    ($doc:literal, $ty:ident, $domain:ident, $across:ident, $through:ident, $effort:literal,
-     $speed_out:ident, $pos_out:ident, $speed:literal, $disp:literal) => {
+    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, speed_output: $speed_out:ident, position_output: $pos_out:ident, speed_unit: $speed:literal, position_unit: $disp:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
             pub $ty {
@@ -267,7 +264,7 @@ macro_rules! motion_sensor {
 
 /// The effort through the sensor (R → C) as a signal; no relative motion.
 macro_rules! effort_sensor {
-    ($doc:literal, $ty:ident, $domain:ident, $across:ident, $through:ident, $effort:literal, $out:ident) => {
+    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, output: $out:ident) => {
         hydro_macros::component! {
             #[doc = $doc]
             pub $ty {
@@ -300,8 +297,7 @@ macro_rules! effort_sensor {
 /// exponentially decaying breakaway excess plus viscous above; the switch
 /// |v| = v_th is an event.
 macro_rules! friction {
-    ($doc:literal, $ty:ident, $domain:ident, $across:ident, $through:ident, $effort:literal, $speed:literal,
-     $brk:literal, $coul:literal, $visc:literal, $viscunit:literal, $cv:literal, $cvunit:literal, $vth:literal) => {
+    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, speed_unit: $speed:literal, breakaway: $brk:literal, coulomb: $coul:literal, viscous: $visc:literal, viscous_unit: $viscunit:literal, cv: $cv:literal, cv_unit: $cvunit:literal, v_th: $vth:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
             pub $ty {

@@ -10,8 +10,8 @@
 use super::machine::machine;
 
 machine! {
-    "Fixed-Displacement Pump: positive-displacement pump of constant displacement.",
-    FixedDisplacementPump, T, P, leak -, torque (displacement * p / eta_mech),
+    doc "Fixed-Displacement Pump: positive-displacement pump of constant displacement.",
+    name FixedDisplacementPump, inlet T, outlet P, leak -, torque (displacement * p / eta_mech),
     eta_v 0.92, eta_total 0.8,
     inputs {}
     parameters {

@@ -10,8 +10,8 @@
 use super::machine::machine;
 
 machine! {
-    "Hydraulic Motor: positive-displacement motor of constant displacement.",
-    HydraulicMotor, A, B, leak +, torque (-displacement * p * eta_mech),
+    doc "Hydraulic Motor: positive-displacement motor of constant displacement.",
+    name HydraulicMotor, inlet A, outlet B, leak +, torque (-displacement * p * eta_mech),
     eta_v 0.92, eta_total 0.8,
     inputs {}
     parameters {

@@ -21,7 +21,7 @@
 /// leakage is sized with).
 macro_rules! machine {
     (
-        $doc:literal, $ty:ident, $inlet:ident, $outlet:ident, leak $leak:tt, torque $torque:tt,
+        doc $doc:literal, name $ty:ident, inlet $inlet:ident, outlet $outlet:ident, leak $leak:tt, torque $torque:tt,
         eta_v $eta_v:literal, eta_total $eta_t:literal,
         inputs { $($inputs:tt)* }
         parameters { $($params:tt)* }
@@ -93,10 +93,10 @@ pub(crate) use machine;
 /// D_max/x_max·sat(x, −x_max, x_max) or a table D(x); `pressure` is the
 /// manual's pressure differential of the machine.
 macro_rules! variable_machine {
-    ($doc:literal, $ty:ident, $inlet:ident, $outlet:ident, leak $leak:tt, torque $torque:tt, pressure $p:tt) => {
+    (doc $doc:literal, name $ty:ident, inlet $inlet:ident, outlet $outlet:ident, leak $leak:tt, torque $torque:tt, pressure $p:tt) => {
         $crate::simhydraulics::pumps_and_motors::machine::machine! {
-            $doc,
-            $ty, $inlet, $outlet, leak $leak, torque $torque,
+            doc $doc,
+            name $ty, inlet $inlet, outlet $outlet, leak $leak, torque $torque,
             eta_v 0.85, eta_total 0.75,
             inputs {
                 /// Control member position x.

@@ -10,6 +10,6 @@
 use super::machine::variable_machine;
 
 variable_machine! {
-    "Variable-Displacement Motor: motor whose displacement is set by the control member C.",
-    VariableDisplacementMotor, A, B, leak +, torque (-displacement * p * eta_mech), pressure (A.p - B.p)
+    doc "Variable-Displacement Motor: motor whose displacement is set by the control member C.",
+    name VariableDisplacementMotor, inlet A, outlet B, leak +, torque (-displacement * p * eta_mech), pressure (A.p - B.p)
 }

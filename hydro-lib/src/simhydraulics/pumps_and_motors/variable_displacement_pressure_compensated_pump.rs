@@ -13,8 +13,8 @@
 use super::machine::machine;
 
 machine! {
-    "Variable-Displacement Pressure-Compensated Pump: displacement reduced as the outlet pressure rises.",
-    VariableDisplacementPressureCompensatedPump, T, P, leak -, torque (displacement * p / eta_mech),
+    doc "Variable-Displacement Pressure-Compensated Pump: displacement reduced as the outlet pressure rises.",
+    name VariableDisplacementPressureCompensatedPump, inlet T, outlet P, leak -, torque (displacement * p / eta_mech),
     eta_v 0.85, eta_total 0.75,
     inputs {}
     parameters {

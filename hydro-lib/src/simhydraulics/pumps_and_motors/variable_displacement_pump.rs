@@ -13,6 +13,6 @@
 use super::machine::variable_machine;
 
 variable_machine! {
-    "Variable-Displacement Pump: pump whose displacement is set by the control member C.",
-    VariableDisplacementPump, T, P, leak -, torque (displacement * p / eta_mech), pressure (P.p - T.p)
+    doc "Variable-Displacement Pump: pump whose displacement is set by the control member C.",
+    name VariableDisplacementPump, inlet T, outlet P, leak -, torque (displacement * p / eta_mech), pressure (P.p - T.p)
 }

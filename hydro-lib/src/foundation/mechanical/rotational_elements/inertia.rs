@@ -10,15 +10,15 @@
 use crate::foundation::mechanical::templates::inertia;
 
 inertia!(
-    "Inertia: ideal rotational inertia.",
-    Inertia,
-    I,
-    rotational,
-    w,
-    t,
-    "N*m",
-    "rad/s",
-    inertia,
-    0.001,
-    "kg*m^2"
+    doc: "Inertia: ideal rotational inertia.",
+    name: Inertia,
+    port: I,
+    domain: rotational,
+    across: w,
+    through: t,
+    effort_unit: "N*m",
+    speed_unit: "rad/s",
+    parameter: inertia,
+    value: 0.001,
+    value_unit: "kg*m^2"
 );

@@ -8,12 +8,12 @@
 use crate::foundation::mechanical::templates::damper;
 
 damper!(
-    "Rotational Damper: ideal viscous rotational damper.",
-    RotationalDamper,
-    rotational,
-    w,
-    t,
-    "N*m",
-    0.001,
-    "N*m/(rad/s)"
+    doc: "Rotational Damper: ideal viscous rotational damper.",
+    name: RotationalDamper,
+    domain: rotational,
+    across: w,
+    through: t,
+    effort_unit: "N*m",
+    damping: 0.001,
+    damping_unit: "N*m/(rad/s)"
 );

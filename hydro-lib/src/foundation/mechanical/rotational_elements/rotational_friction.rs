@@ -11,18 +11,18 @@
 use crate::foundation::mechanical::templates::friction;
 
 friction!(
-    "Rotational Friction: Coulomb, breakaway (Stribeck) and viscous friction in rotation.",
-    RotationalFriction,
-    rotational,
-    w,
-    t,
-    "N*m",
-    "rad/s",
-    25.0,
-    20.0,
-    0.001,
-    "N*m/(rad/s)",
-    10.0,
-    "s/rad",
-    1e-4
+    doc: "Rotational Friction: Coulomb, breakaway (Stribeck) and viscous friction in rotation.",
+    name: RotationalFriction,
+    domain: rotational,
+    across: w,
+    through: t,
+    effort_unit: "N*m",
+    speed_unit: "rad/s",
+    breakaway: 25.0,
+    coulomb: 20.0,
+    viscous: 0.001,
+    viscous_unit: "N*m/(rad/s)",
+    cv: 10.0,
+    cv_unit: "s/rad",
+    v_th: 1e-4
 );

@@ -13,16 +13,16 @@
 use crate::foundation::mechanical::templates::hard_stop;
 
 hard_stop!(
-    "Rotational Hard Stop: double-sided angular stop with stiffness and damping.",
-    RotationalHardStop,
-    rotational,
-    w,
-    t,
-    "N*m",
-    "rad",
-    0.1,
-    1e6,
-    "N*m/rad",
-    0.01,
-    "N*m*s/rad"
+    doc: "Rotational Hard Stop: double-sided angular stop with stiffness and damping.",
+    name: RotationalHardStop,
+    domain: rotational,
+    across: w,
+    through: t,
+    effort_unit: "N*m",
+    position_unit: "rad",
+    bound: 0.1,
+    stiffness: 1e6,
+    stiffness_unit: "N*m/rad",
+    damping: 0.01,
+    damping_unit: "N*m*s/rad"
 );

@@ -8,13 +8,13 @@
 use crate::foundation::mechanical::templates::spring;
 
 spring!(
-    "Rotational Spring: ideal torsional spring.",
-    RotationalSpring,
-    rotational,
-    w,
-    t,
-    "N*m",
-    "rad",
-    10.0,
-    "N*m/rad"
+    doc: "Rotational Spring: ideal torsional spring.",
+    name: RotationalSpring,
+    domain: rotational,
+    across: w,
+    through: t,
+    effort_unit: "N*m",
+    position_unit: "rad",
+    stiffness: 10.0,
+    stiffness_unit: "N*m/rad"
 );

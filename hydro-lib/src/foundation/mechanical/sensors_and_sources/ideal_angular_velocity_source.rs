@@ -8,11 +8,11 @@
 use crate::foundation::mechanical::templates::velocity_source;
 
 velocity_source!(
-    "Ideal Angular Velocity Source: relative angular velocity set by the signal S.",
-    IdealAngularVelocitySource,
-    rotational,
-    w,
-    t,
-    "N*m",
-    "rad/s"
+    doc: "Ideal Angular Velocity Source: relative angular velocity set by the signal S.",
+    name: IdealAngularVelocitySource,
+    domain: rotational,
+    across: w,
+    through: t,
+    effort_unit: "N*m",
+    speed_unit: "rad/s"
 );

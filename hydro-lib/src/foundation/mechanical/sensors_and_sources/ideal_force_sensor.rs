@@ -8,11 +8,11 @@
 use crate::foundation::mechanical::templates::effort_sensor;
 
 effort_sensor!(
-    "Ideal Force Sensor: force through it as a signal.",
-    IdealForceSensor,
-    translational,
-    v,
-    f,
-    "N",
-    F
+    doc: "Ideal Force Sensor: force through it as a signal.",
+    name: IdealForceSensor,
+    domain: translational,
+    across: v,
+    through: f,
+    effort_unit: "N",
+    output: F
 );

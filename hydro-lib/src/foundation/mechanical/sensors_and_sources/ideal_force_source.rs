@@ -8,9 +8,9 @@
 use crate::foundation::mechanical::templates::effort_source;
 
 effort_source!(
-    "Ideal Force Source: force set by the signal S.",
-    IdealForceSource,
-    translational,
-    f,
-    "N"
+    doc: "Ideal Force Source: force set by the signal S.",
+    name: IdealForceSource,
+    domain: translational,
+    through: f,
+    effort_unit: "N"
 );

@@ -8,14 +8,14 @@
 use crate::foundation::mechanical::templates::motion_sensor;
 
 motion_sensor!(
-    "Ideal Rotational Motion Sensor: relative angular velocity and angle as signals.",
-    IdealRotationalMotionSensor,
-    rotational,
-    w,
-    t,
-    "N*m",
-    W,
-    A,
-    "rad/s",
-    "rad"
+    doc: "Ideal Rotational Motion Sensor: relative angular velocity and angle as signals.",
+    name: IdealRotationalMotionSensor,
+    domain: rotational,
+    across: w,
+    through: t,
+    effort_unit: "N*m",
+    speed_output: W,
+    position_output: A,
+    speed_unit: "rad/s",
+    position_unit: "rad"
 );

@@ -8,11 +8,11 @@
 use crate::foundation::mechanical::templates::effort_sensor;
 
 effort_sensor!(
-    "Ideal Torque Sensor: torque through it as a signal.",
-    IdealTorqueSensor,
-    rotational,
-    w,
-    t,
-    "N*m",
-    T
+    doc: "Ideal Torque Sensor: torque through it as a signal.",
+    name: IdealTorqueSensor,
+    domain: rotational,
+    across: w,
+    through: t,
+    effort_unit: "N*m",
+    output: T
 );

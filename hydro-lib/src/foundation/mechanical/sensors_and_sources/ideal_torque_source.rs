@@ -8,9 +8,9 @@
 use crate::foundation::mechanical::templates::effort_source;
 
 effort_source!(
-    "Ideal Torque Source: torque set by the signal S.",
-    IdealTorqueSource,
-    rotational,
-    t,
-    "N*m"
+    doc: "Ideal Torque Source: torque set by the signal S.",
+    name: IdealTorqueSource,
+    domain: rotational,
+    through: t,
+    effort_unit: "N*m"
 );

@@ -8,14 +8,14 @@
 use crate::foundation::mechanical::templates::motion_sensor;
 
 motion_sensor!(
-    "Ideal Translational Motion Sensor: relative velocity and position as signals.",
-    IdealTranslationalMotionSensor,
-    translational,
-    v,
-    f,
-    "N",
-    V,
-    P,
-    "m/s",
-    "m"
+    doc: "Ideal Translational Motion Sensor: relative velocity and position as signals.",
+    name: IdealTranslationalMotionSensor,
+    domain: translational,
+    across: v,
+    through: f,
+    effort_unit: "N",
+    speed_output: V,
+    position_output: P,
+    speed_unit: "m/s",
+    position_unit: "m"
 );

@@ -8,11 +8,11 @@
 use crate::foundation::mechanical::templates::velocity_source;
 
 velocity_source!(
-    "Ideal Translational Velocity Source: relative velocity set by the signal S.",
-    IdealTranslationalVelocitySource,
-    translational,
-    v,
-    f,
-    "N",
-    "m/s"
+    doc: "Ideal Translational Velocity Source: relative velocity set by the signal S.",
+    name: IdealTranslationalVelocitySource,
+    domain: translational,
+    across: v,
+    through: f,
+    effort_unit: "N",
+    speed_unit: "m/s"
 );

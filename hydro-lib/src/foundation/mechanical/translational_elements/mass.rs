@@ -11,15 +11,15 @@
 use crate::foundation::mechanical::templates::inertia;
 
 inertia!(
-    "Mass: ideal translational mass.",
-    Mass,
-    M,
-    translational,
-    v,
-    f,
-    "N",
-    "m/s",
-    mass,
-    1.0,
-    "kg"
+    doc: "Mass: ideal translational mass.",
+    name: Mass,
+    port: M,
+    domain: translational,
+    across: v,
+    through: f,
+    effort_unit: "N",
+    speed_unit: "m/s",
+    parameter: mass,
+    value: 1.0,
+    value_unit: "kg"
 );

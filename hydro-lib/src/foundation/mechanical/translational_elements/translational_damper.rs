@@ -8,12 +8,12 @@
 use crate::foundation::mechanical::templates::damper;
 
 damper!(
-    "Translational Damper: ideal viscous damper.",
-    TranslationalDamper,
-    translational,
-    v,
-    f,
-    "N",
-    100.0,
-    "N/(m/s)"
+    doc: "Translational Damper: ideal viscous damper.",
+    name: TranslationalDamper,
+    domain: translational,
+    across: v,
+    through: f,
+    effort_unit: "N",
+    damping: 100.0,
+    damping_unit: "N/(m/s)"
 );

@@ -12,18 +12,18 @@
 use crate::foundation::mechanical::templates::friction;
 
 friction!(
-    "Translational Friction: Coulomb, breakaway (Stribeck) and viscous friction.",
-    TranslationalFriction,
-    translational,
-    v,
-    f,
-    "N",
-    "m/s",
-    25.0,
-    20.0,
-    100.0,
-    "N/(m/s)",
-    10.0,
-    "s/m",
-    1e-4
+    doc: "Translational Friction: Coulomb, breakaway (Stribeck) and viscous friction.",
+    name: TranslationalFriction,
+    domain: translational,
+    across: v,
+    through: f,
+    effort_unit: "N",
+    speed_unit: "m/s",
+    breakaway: 25.0,
+    coulomb: 20.0,
+    viscous: 100.0,
+    viscous_unit: "N/(m/s)",
+    cv: 10.0,
+    cv_unit: "s/m",
+    v_th: 1e-4
 );

@@ -17,16 +17,16 @@
 use crate::foundation::mechanical::templates::hard_stop;
 
 hard_stop!(
-    "Translational Hard Stop: double-sided stop with stiffness and damping.",
-    TranslationalHardStop,
-    translational,
-    v,
-    f,
-    "N",
-    "m",
-    0.005,
-    10e6,
-    "N/m",
-    150.0,
-    "N*s/m"
+    doc: "Translational Hard Stop: double-sided stop with stiffness and damping.",
+    name: TranslationalHardStop,
+    domain: translational,
+    across: v,
+    through: f,
+    effort_unit: "N",
+    position_unit: "m",
+    bound: 0.005,
+    stiffness: 10e6,
+    stiffness_unit: "N/m",
+    damping: 150.0,
+    damping_unit: "N*s/m"
 );

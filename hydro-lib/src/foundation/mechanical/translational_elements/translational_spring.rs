@@ -9,13 +9,13 @@
 use crate::foundation::mechanical::templates::spring;
 
 spring!(
-    "Translational Spring: ideal linear spring.",
-    TranslationalSpring,
-    translational,
-    v,
-    f,
-    "N",
-    "m",
-    1000.0,
-    "N/m"
+    doc: "Translational Spring: ideal linear spring.",
+    name: TranslationalSpring,
+    domain: translational,
+    across: v,
+    through: f,
+    effort_unit: "N",
+    position_unit: "m",
+    stiffness: 1000.0,
+    stiffness_unit: "N/m"
 );

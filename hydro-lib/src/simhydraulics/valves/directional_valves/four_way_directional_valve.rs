@@ -14,8 +14,8 @@ use super::spool_valve::spool_valve;
 use crate::foundation::hydraulic::elements::VariableOrifice;
 
 spool_valve! {
-    "4-Way Directional Valve: directional valve built of variable orifices.",
-    FourWayDirectionalValve,
+    doc "4-Way Directional Valve: directional valve built of variable orifices.",
+    name FourWayDirectionalValve,
     nodes {
         "Pressure supply." P,
         "Return to tank." T,
@@ -23,9 +23,9 @@ spool_valve! {
         "Actuator port B." B,
     }
     orifices {
-        "Orifice P-A initial opening." orifice_pa: P -> A, "Opens in positive direction", x0_pa;
-        "Orifice P-B initial opening." orifice_pb: P -> B, "Opens in negative direction", x0_pb;
-        "Orifice A-T initial opening." orifice_at: A -> T, "Opens in negative direction", x0_at;
-        "Orifice B-T initial opening." orifice_bt: B -> T, "Opens in positive direction", x0_bt;
+        "Orifice P-A initial opening." orifice_pa: P -> A, orientation "Opens in positive direction", opening x0_pa;
+        "Orifice P-B initial opening." orifice_pb: P -> B, orientation "Opens in negative direction", opening x0_pb;
+        "Orifice A-T initial opening." orifice_at: A -> T, orientation "Opens in negative direction", opening x0_at;
+        "Orifice B-T initial opening." orifice_bt: B -> T, orientation "Opens in positive direction", opening x0_bt;
     }
 }

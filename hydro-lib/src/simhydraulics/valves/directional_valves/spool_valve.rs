@@ -9,10 +9,10 @@
 /// orifice) and the wiring are written here once.
 macro_rules! spool_valve {
     (
-        $doc:literal, $ty:ident,
+        doc $doc:literal, name $ty:ident,
         nodes { $($node_doc:literal $node:ident),* $(,)? }
         orifices {
-            $($x0_doc:literal $orifice:ident: $from:ident -> $to:ident, $orientation:literal, $x0:ident;)*
+            $($x0_doc:literal $orifice:ident: $from:ident -> $to:ident, orientation $orientation:literal, opening $x0:ident;)*
         }
     ) => {
         hydro_macros::component! {

@@ -14,11 +14,11 @@ use super::spool_valve::spool_valve;
 use crate::foundation::hydraulic::elements::VariableOrifice;
 
 spool_valve! {
-    "3-Way Directional Valve: directional valve built of variable orifices.",
-    ThreeWayDirectionalValve,
+    doc "3-Way Directional Valve: directional valve built of variable orifices.",
+    name ThreeWayDirectionalValve,
     nodes { "Pressure supply." P, "Return to tank." T, "Actuator port A." A }
     orifices {
-        "Orifice P-A initial opening." orifice_pa: P -> A, "Opens in positive direction", x0_pa;
-        "Orifice A-T initial opening." orifice_at: A -> T, "Opens in negative direction", x0_at;
+        "Orifice P-A initial opening." orifice_pa: P -> A, orientation "Opens in positive direction", opening x0_pa;
+        "Orifice A-T initial opening." orifice_at: A -> T, orientation "Opens in negative direction", opening x0_at;
     }
 }

@@ -14,10 +14,10 @@ use super::spool_valve::spool_valve;
 use crate::foundation::hydraulic::elements::VariableOrifice;
 
 spool_valve! {
-    "2-Way Directional Valve: directional valve built of variable orifices.",
-    TwoWayDirectionalValve,
+    doc "2-Way Directional Valve: directional valve built of variable orifices.",
+    name TwoWayDirectionalValve,
     nodes { "Inlet." A, "Outlet." B }
     orifices {
-        "Initial opening." orifice: A -> B, "Opens in positive direction", x0;
+        "Initial opening." orifice: A -> B, orientation "Opens in positive direction", opening x0;
     }
 }
