@@ -387,47 +387,62 @@ impl Gen<'_> {
     /// The time derivatives of the equations free of derivatives and
     /// their Jacobian (for index reduction); nothing if there are none.
     fn time_derivative_fns(&self, dt: &[(usize, Id)], dt_jac: &[Entry]) -> TokenStream {
-        let (g, a) = (self, &self.m.arena);
-        let dt_roots: Vec<Id> = dt.iter().map(|d| d.1).collect();
-        let dt_lets = g.lets(a, &dt_roots);
-        let dt_assign = dt.iter().map(|(i, d)| {
-            let v = g.operand(a, *d);
+        if dt.is_empty() {
+            return quote!();
+        }
+        self.evaluation_fns(
+            (
+                format_ident!("time_derivative"),
+                format_ident!("time_derivative_jacobian"),
+            ),
+            dt,
+            dt_jac,
+        )
+    }
+
+    /// Two functions of the `Block` contract: the first writes the values
+    /// of `rows` (equation, expression) into `r`, the second the non-zeros
+    /// `jac` of their derivatives over y and y' into `jy` and `jyp`.
+    fn evaluation_fns(
+        &self,
+        (values, derivatives): (Ident, Ident),
+        rows: &[(usize, Id)],
+        jac: &[Entry],
+    ) -> TokenStream {
+        let a = &self.m.arena;
+        let roots: Vec<Id> = rows.iter().map(|r| r.1).collect();
+        let lets = self.lets(a, &roots);
+        let assign = rows.iter().map(|(i, r)| {
+            let v = self.operand(a, *r);
             quote!(r[#i] = #v;)
         });
-        let dt_jac_roots: Vec<Id> = dt_jac.iter().map(|j| j.3).collect();
-        let dt_jac_lets = g.lets(a, &dt_jac_roots);
-        let dt_jac_assign = |prime: bool| {
-            let sets: Vec<TokenStream> = dt_jac
+        let jac_roots: Vec<Id> = jac.iter().map(|j| j.3).collect();
+        let jac_lets = self.lets(a, &jac_roots);
+        let jac_assign = |prime: bool| {
+            let out = if prime { quote!(jyp) } else { quote!(jy) };
+            let sets: Vec<TokenStream> = jac
                 .iter()
                 .filter(|j| j.2 == prime)
                 .enumerate()
                 .map(|(k, j)| {
-                    let v = g.operand(a, j.3);
-                    if prime {
-                        quote!(jyp[#k] = #v;)
-                    } else {
-                        quote!(jy[#k] = #v;)
-                    }
+                    let v = self.operand(a, j.3);
+                    quote!(#out[#k] = #v;)
                 })
                 .collect();
             sets
         };
-        let (dt_jy_assign, dt_jyp_assign) = (dt_jac_assign(false), dt_jac_assign(true));
-        if dt.is_empty() {
-            quote!()
-        } else {
-            quote! {
-                fn time_derivative(&self, e: &::hydro_core::component::Eval, r: &mut [f64]) {
-                    #dt_lets
-                    #(#dt_assign)*
-                }
+        let (jy_assign, jyp_assign) = (jac_assign(false), jac_assign(true));
+        quote! {
+            fn #values(&self, e: &::hydro_core::component::Eval, r: &mut [f64]) {
+                #lets
+                #(#assign)*
+            }
 
-                fn time_derivative_jacobian(&self, e: &::hydro_core::component::Eval, jy: &mut [f64], jyp: &mut [f64]) {
-                    let _ = (&e, &jy, &jyp);
-                    #dt_jac_lets
-                    #(#dt_jy_assign)*
-                    #(#dt_jyp_assign)*
-                }
+            fn #derivatives(&self, e: &::hydro_core::component::Eval, jy: &mut [f64], jyp: &mut [f64]) {
+                let _ = (&e, &jy, &jyp);
+                #jac_lets
+                #(#jy_assign)*
+                #(#jyp_assign)*
             }
         }
     }
@@ -1280,21 +1295,12 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
     let uses_fluid = m.uses_fluid;
 
     // evaluation bodies
-    let res_lets = g.lets(a, &m.residuals);
-    let res_assign = m.residuals.iter().enumerate().map(|(i, r)| {
-        let v = g.operand(a, *r);
-        quote!(r[#i] = #v;)
-    });
-    let jac_roots: Vec<Id> = jac.iter().map(|j| j.3).collect();
-    let jac_lets = g.lets(a, &jac_roots);
-    let jy_assign = jy.iter().enumerate().map(|(k, j)| {
-        let v = g.operand(a, j.3);
-        quote!(jy[#k] = #v;)
-    });
-    let jyp_assign = jyp.iter().enumerate().map(|(k, j)| {
-        let v = g.operand(a, j.3);
-        quote!(jyp[#k] = #v;)
-    });
+    let rows: Vec<(usize, Id)> = m.residuals.iter().copied().enumerate().collect();
+    let evaluation_fns = g.evaluation_fns(
+        (format_ident!("residual"), format_ident!("jacobian")),
+        &rows,
+        &jac,
+    );
     // time derivatives (index reduction)
     let dt_eqs = dt.iter().map(|(i, _)| *i as u32);
     let dt_pattern = |prime: bool| {
@@ -1460,17 +1466,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
                 #(#s_assign)*
             }
 
-            fn residual(&self, e: &::hydro_core::component::Eval, r: &mut [f64]) {
-                #res_lets
-                #(#res_assign)*
-            }
-
-            fn jacobian(&self, e: &::hydro_core::component::Eval, jy: &mut [f64], jyp: &mut [f64]) {
-                let _ = (&e, &jy, &jyp);
-                #jac_lets
-                #(#jy_assign)*
-                #(#jyp_assign)*
-            }
+            #evaluation_fns
 
             fn zero_crossings(&self, e: &::hydro_core::component::Eval, g: &mut [f64]) {
                 #unused_e

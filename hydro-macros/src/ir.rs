@@ -290,6 +290,25 @@ pub(crate) fn children(n: &Node) -> Vec<Id> {
     }
 }
 
+/// The node with its operands replaced by `f` of them (a selection's
+/// branches, not its condition; a leaf as it is).
+pub(crate) fn with_operands(n: &Node, mut f: impl FnMut(Id) -> Id) -> Node {
+    match n.clone() {
+        Node::Neg(x) => Node::Neg(f(x)),
+        Node::Add(x, y) => Node::Add(f(x), f(y)),
+        Node::Mul(x, y) => Node::Mul(f(x), f(y)),
+        Node::Div(x, y) => Node::Div(f(x), f(y)),
+        Node::Pow(x, y) => Node::Pow(f(x), f(y)),
+        Node::F1(g, x) => Node::F1(g, f(x)),
+        Node::Atan2(y, x) => Node::Atan2(f(y), f(x)),
+        Node::Le(p, q, x, y) => Node::Le(f(p), f(q), f(x), f(y)),
+        Node::Select(c, x, y) => Node::Select(c, f(x), f(y)),
+        Node::Table1(t, x, d) => Node::Table1(t, f(x), d),
+        Node::Table2(t, x, y, dx, dy) => Node::Table2(t, f(x), f(y), dx, dy),
+        leaf => leaf,
+    }
+}
+
 pub(crate) fn cond_operands(c: &Cond) -> Vec<Id> {
     match c {
         Cond::Static(_, a, b) => vec![*a, *b],
@@ -487,26 +506,17 @@ impl Writer<'_> {
                 w(*x, 0, s);
                 s.push(')');
             }
-            Node::Le(p, q, x, y) => {
-                s.push_str("(if ");
-                w(*p, 0, s);
-                s.push_str(" <= ");
-                w(*q, 0, s);
-                s.push_str(" then ");
-                w(*x, 0, s);
-                s.push_str(" else ");
-                w(*y, 0, s);
-                s.push(')');
-            }
-            Node::Select(c, x, y) => {
-                s.push_str("(if ");
-                self.cond(c, s);
-                s.push_str(" then ");
-                w(*x, 0, s);
-                s.push_str(" else ");
-                w(*y, 0, s);
-                s.push(')');
-            }
+            Node::Le(p, q, x, y) => self.choice(
+                |s| {
+                    w(*p, 0, s);
+                    s.push_str(" <= ");
+                    w(*q, 0, s);
+                },
+                *x,
+                *y,
+                s,
+            ),
+            Node::Select(c, x, y) => self.choice(|s| self.cond(c, s), *x, *y, s),
             Node::Table1(t, x, d) => {
                 let _ = write!(
                     s,
@@ -532,6 +542,17 @@ impl Writer<'_> {
         if paren {
             s.push(')');
         }
+    }
+
+    /// `(if <cond> then x else y)`.
+    fn choice(&self, cond: impl FnOnce(&mut String), x: Id, y: Id, s: &mut String) {
+        s.push_str("(if ");
+        cond(s);
+        s.push_str(" then ");
+        self.node(x, 0, false, s);
+        s.push_str(" else ");
+        self.node(y, 0, false, s);
+        s.push(')');
     }
 
     /// The operand of a negation printed in full (not by a name).

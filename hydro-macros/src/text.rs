@@ -22,7 +22,7 @@ use std::collections::{BTreeSet, HashMap, HashSet};
 use std::fmt::Write;
 
 use crate::codegen::{Derivatives, Entry};
-use crate::ir::{Arena, Cond, Id, Node, Rel, children, cond_operands, print_named};
+use crate::ir::{Arena, Cond, Id, Node, Rel, children, print_named, with_operands};
 use crate::lower::Model;
 
 /// The longest expression a printed line should hold, in characters.
@@ -206,11 +206,11 @@ fn configuration_text(model: &Model, d: &Derivatives, choice: &[u32]) -> String 
     let first = print_configuration(&a, model, named.clone(), &relations, &residuals, &dt);
     let mut fresh = Fresh::new(namer.taken_names());
     let mut renamed = named.clone();
-    for id in first.order {
-        if !given.contains(&id) && Fresh::is_fresh(&named[&id]) {
-            let kind = named[&id].chars().next().unwrap_or('w');
-            renamed.insert(id, fresh.name(kind));
-        }
+    // every named node that is no given one has a fresh name, its kind
+    // (`c` or `w`) its first letter
+    for id in first.order.into_iter().filter(|id| !given.contains(id)) {
+        let kind = named[&id].chars().next().unwrap_or('w');
+        renamed.insert(id, fresh.name(kind));
     }
     print_configuration(&a, model, renamed, &relations, &residuals, &dt).s
 }
@@ -279,58 +279,6 @@ impl Specialise<'_> {
             return *r;
         }
         let r = match a.get(id).clone() {
-            Node::Num(_)
-            | Node::Param(_)
-            | Node::Fluid(_)
-            | Node::Time
-            | Node::Y(_)
-            | Node::Yp(_)
-            | Node::Discrete(_) => id,
-            Node::Neg(x) => {
-                let x = self.node(a, x);
-                a.neg(x)
-            }
-            Node::Add(x, y) => {
-                let (x, y) = (self.node(a, x), self.node(a, y));
-                a.sum(x, y)
-            }
-            Node::Mul(x, y) => {
-                let (x, y) = (self.node(a, x), self.node(a, y));
-                a.mul(x, y)
-            }
-            Node::Div(x, y) => {
-                let (x, y) = (self.node(a, x), self.node(a, y));
-                a.div(x, y)
-            }
-            Node::Pow(x, y) => {
-                let (x, y) = (self.node(a, x), self.node(a, y));
-                a.pow(x, y)
-            }
-            Node::F1(f, x) => {
-                let x = self.node(a, x);
-                a.f1(f, x)
-            }
-            Node::Atan2(y, x) => {
-                let (y, x) = (self.node(a, y), self.node(a, x));
-                a.add(Node::Atan2(y, x))
-            }
-            Node::Le(p, q, x, y) => {
-                let (p, q, x, y) = (
-                    self.node(a, p),
-                    self.node(a, q),
-                    self.node(a, x),
-                    self.node(a, y),
-                );
-                a.add(Node::Le(p, q, x, y))
-            }
-            Node::Table1(t, x, d) => {
-                let x = self.node(a, x);
-                a.add(Node::Table1(t, x, d))
-            }
-            Node::Table2(t, x, y, dx, dy) => {
-                let (x, y) = (self.node(a, x), self.node(a, y));
-                a.add(Node::Table2(t, x, y, dx, dy))
-            }
             Node::Select(cond, x, y) => match self.cond(a, &cond) {
                 Decided::Known(true) => self.node(a, x),
                 Decided::Known(false) => self.node(a, y),
@@ -339,6 +287,11 @@ impl Specialise<'_> {
                     a.add(Node::Select(cond, x, y))
                 }
             },
+            _ if is_leaf(a, id) => id,
+            n => {
+                let n = with_operands(&n, |x| self.node(a, x));
+                a.add(n)
+            }
         };
         self.memo.insert(id, r);
         r
@@ -391,12 +344,12 @@ impl<'a> Namer<'a> {
         let mut stack = roots.to_vec();
         while let Some(id) = stack.pop() {
             if seen.insert(id) {
-                stack.extend(operands(a, id));
+                stack.extend(children(a.get(id)));
             }
         }
         let mut uses: HashMap<Id, usize> = HashMap::new();
         for &id in &seen {
-            let mut distinct = operands(a, id);
+            let mut distinct = children(a.get(id));
             distinct.sort();
             distinct.dedup();
             for c in distinct {
@@ -430,7 +383,11 @@ impl<'a> Namer<'a> {
         // the fixed nodes that a node depending on more than parameters reads
         let mut maximal: HashSet<Id> = HashSet::new();
         for p in self.order.iter().filter(|p| !fixed.contains(p)) {
-            maximal.extend(operands(a, *p).into_iter().filter(|c| fixed.contains(c)));
+            maximal.extend(
+                children(a.get(*p))
+                    .into_iter()
+                    .filter(|c| fixed.contains(c)),
+            );
         }
         let mut counter = Fresh::new(taken);
         // lengths as printed with the names chosen so far (an estimate
@@ -456,7 +413,7 @@ impl<'a> Namer<'a> {
             }
             if l > LINE {
                 // name the longest operands until the line fits
-                let mut ops: Vec<Id> = operands(a, id)
+                let mut ops: Vec<Id> = children(a.get(id))
                     .into_iter()
                     .filter(|c| !is_leaf(a, *c) && !named.contains_key(c))
                     .collect();
@@ -520,7 +477,7 @@ fn options_read(model: &Model, d: &Derivatives) -> HashSet<u32> {
             if let Node::Select(c, ..) = a.get(id) {
                 conds(c, &mut out);
             }
-            stack.extend(operands(a, id));
+            stack.extend(children(a.get(id)));
         }
     }
     out
@@ -551,22 +508,6 @@ impl<'a> Fresh<'a> {
             }
         }
     }
-
-    /// Whether `name` is one of ours.
-    fn is_fresh(name: &str) -> bool {
-        let mut c = name.chars();
-        matches!(c.next(), Some('c' | 'w')) && c.as_str().parse::<usize>().is_ok()
-    }
-}
-
-/// The operands of a node, condition operands included.
-fn operands(a: &Arena, id: Id) -> Vec<Id> {
-    let n = a.get(id);
-    let mut v = children(n);
-    if let Node::Select(c, ..) = n {
-        v.extend(cond_operands(c));
-    }
-    v
 }
 
 fn is_leaf(a: &Arena, id: Id) -> bool {
@@ -584,7 +525,7 @@ fn parameter_only(a: &Arena, order: &[Id]) -> HashSet<Id> {
             Node::Select(c, ..) if contains_mode(c) => false,
             _ => true,
         };
-        if own && operands(a, id).iter().all(|c| fixed.contains(c)) {
+        if own && children(a.get(id)).iter().all(|c| fixed.contains(c)) {
             fixed.insert(id);
         }
     }
@@ -626,7 +567,7 @@ impl Out<'_> {
         if !self.walked.insert(id) {
             return;
         }
-        for c in operands(self.a, id) {
+        for c in children(self.a.get(id)) {
             if self.named.contains_key(&c) {
                 self.define(c, indent);
             } else {
