@@ -40,6 +40,10 @@ struct Entry {
     rows: Vec<Option<usize>>,
     relation_offset: usize,
     discrete_offset: usize,
+    /// Where the block's slots and rows start in [`Network::gather_at`]
+    /// and [`Network::row_at`].
+    slot_start: usize,
+    row_start: usize,
     /// The block's slot, relation and discrete-value counts (from `info`).
     slots: usize,
     relations: usize,
@@ -54,6 +58,12 @@ struct Entry {
 pub struct Network {
     blocks: Vec<(String, Box<dyn Block>)>,
     slots: Vec<Vec<Slot>>,
+    /// Every block's slots flattened for the hot loops: the unknown behind
+    /// each, [`NONE`] for the across variable of a grounded node set.
+    gather_at: Vec<u32>,
+    /// Every block equation's network row flattened likewise ([`NONE`]:
+    /// solved by alias elimination).
+    row_at: Vec<u32>,
     entries: Vec<Entry>,
     /// The (block, equation) of each block row.
     row_owner: Vec<(usize, usize)>,
@@ -176,6 +186,7 @@ impl Network {
         let names: Vec<String> = elim.kept.iter().map(|&u| names[u].clone()).collect();
         let mut entries = Vec::new();
         let mut row_owner = Vec::new();
+        let (mut gather_at, mut row_at) = (Vec::new(), Vec::new());
         let mut rel = 0;
         let mut disc = Vec::new();
         for (bi, (_, b)) in blocks.iter().enumerate() {
@@ -186,11 +197,19 @@ impl Network {
                         row_owner.len() - 1
                     })
                 })
-                .collect();
+                .collect::<Vec<_>>();
+            let (slot_start, row_start) = (gather_at.len(), row_at.len());
+            gather_at.extend(slots[bi].iter().map(|s| match s {
+                Slot::Zero => NONE,
+                Slot::Unknown(u) => *u as u32,
+            }));
+            row_at.extend(rows.iter().map(|r| r.map_or(NONE, |r| r as u32)));
             entries.push(Entry {
                 block: bi,
                 info: b.info(),
                 rows,
+                slot_start,
+                row_start,
                 relation_offset: rel,
                 discrete_offset: disc.len(),
                 slots: b.info().slots(),
@@ -230,6 +249,8 @@ impl Network {
         let mut net = Network {
             blocks,
             slots,
+            gather_at,
+            row_at,
             entries,
             row_owner,
             balances,
@@ -405,14 +426,13 @@ impl Network {
 
     #[inline]
     fn gather(&mut self, bi: usize, y: &[f64], yp: &[f64]) {
-        for ((s, v), vp) in self.slots[bi]
-            .iter()
-            .zip(&mut self.scratch_y)
-            .zip(&mut self.scratch_yp)
-        {
-            (*v, *vp) = match s {
-                Slot::Zero => (0.0, 0.0),
-                Slot::Unknown(u) => (y[*u], yp[*u]),
+        let e = &self.entries[bi];
+        let at = &self.gather_at[e.slot_start..e.slot_start + e.slots];
+        for ((&u, v), vp) in at.iter().zip(&mut self.scratch_y).zip(&mut self.scratch_yp) {
+            (*v, *vp) = if u == NONE {
+                (0.0, 0.0)
+            } else {
+                (y[u as usize], yp[u as usize])
             };
         }
     }
@@ -971,6 +991,10 @@ impl Nonzero {
     }
 }
 
+/// No unknown (a grounded slot) or no row (an equation solved by alias
+/// elimination) in [`Network::gather_at`] and [`Network::row_at`].
+const NONE: u32 = u32::MAX;
+
 /// How often a continuous switch may flip within one correction before it
 /// is frozen there (A → B → A: Newton cycling between a kink's two sides).
 const MAX_FLIPS: u8 = 2;
@@ -1031,13 +1055,15 @@ impl DaeSystem for Network {
             let bi = self.entries[k].block;
             self.gather(bi, y, velocities(&yhat, yp));
             self.follow(k, t);
-            let nv = self.entries[k].info.variables.len();
+            let e = &self.entries[k];
+            let nv = e.info.variables.len();
+            let rows = e.row_start..e.row_start + nv;
             self.blocks[bi]
                 .1
                 .residual(&self.eval_of(k, t), &mut rb[..nv]);
-            for (row, v) in self.entries[k].rows.iter().zip(&rb) {
-                if let Some(row) = row {
-                    r[*row] = *v;
+            for (&row, v) in self.row_at[rows].iter().zip(&rb) {
+                if row != NONE {
+                    r[row as usize] = *v;
                 }
             }
         }
