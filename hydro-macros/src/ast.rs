@@ -8,6 +8,15 @@ pub(crate) struct ComponentDef {
     pub docs: Vec<String>,
     pub vis: Visibility,
     pub name: Ident,
+    /// The partial components it extends (`Name extends Base, Other`),
+    /// as written.
+    pub extends: Vec<syn::Path>,
+    /// New defaults for inherited parameters: `extends Base(x0: 1.0 "mm")`.
+    pub modifiers: Vec<ParamDecl>,
+    /// The members of the partials it extends, already merged into the
+    /// sections below: each partial's name with its parameters' names
+    /// (for `..Base` in a part's arguments).
+    pub bases: Vec<(Ident, Vec<Ident>)>,
     pub nodes: Vec<NodeDecl>,
     pub inputs: Vec<SignalDecl>,
     pub outputs: Vec<SignalDecl>,
@@ -42,6 +51,9 @@ pub(crate) struct SubDecl {
     pub name: Ident,
     pub ty: syn::Path,
     pub args: Vec<(Ident, Expr)>,
+    /// `..Base`: every parameter of the partial `Base` that the composite
+    /// extends, passed down under its own name (after `args`, which win).
+    pub spread: Vec<Ident>,
     /// The index range of an array of parts.
     pub array: Option<IndexRange>,
 }

@@ -124,6 +124,7 @@ mod codegen;
 mod composite;
 mod diff;
 mod fallback;
+mod inherit;
 mod ir;
 mod lower;
 mod parse;
@@ -141,6 +142,20 @@ use proc_macro::TokenStream;
 #[proc_macro]
 pub fn component(input: TokenStream) -> TokenStream {
     expand(input.into()).into()
+}
+
+/// Declares a partial component, whose members the components that
+/// `extends` it inherit; see the crate documentation.
+#[proc_macro]
+pub fn partial(input: TokenStream) -> TokenStream {
+    let input: proc_macro2::TokenStream = input.into();
+    parse::declaration(input.clone())
+        .and_then(|def| match inherit::unresolved(&def) {
+            Some(base) => Ok(inherit::ask(base, "partial", input.clone())),
+            None => inherit::partial(&def, input),
+        })
+        .unwrap_or_else(syn::Error::into_compile_error)
+        .into()
 }
 
 fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
@@ -161,7 +176,13 @@ fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
 fn try_expand(
     input: proc_macro2::TokenStream,
 ) -> Result<proc_macro2::TokenStream, (syn::Error, Option<Box<ast::ComponentDef>>)> {
-    let def = parse::declaration(input).map_err(|e| (e, None))?;
+    let mut def = parse::declaration(input.clone()).map_err(|e| (e, None))?;
+    if let Some(base) = inherit::unresolved(&def) {
+        return Ok(inherit::ask(base, "component", input));
+    }
+    if let Err(e) = parse::resolve_inherited(&mut def) {
+        return Err((e, Some(Box::new(def))));
+    }
     lower::Lowerer::new(&def)
         .lower()
         .and_then(|model| {

@@ -8,7 +8,7 @@
 
 use syn::parse::{Parse, ParseStream};
 use syn::spanned::Spanned;
-use syn::{Attribute, Ident, LitStr, Token, braced, bracketed};
+use syn::{Attribute, Ident, LitStr, Token, Visibility, braced, bracketed};
 
 use crate::ast::*;
 
@@ -542,8 +542,16 @@ impl Parse for SubDecl {
         let ty = input.parse()?;
         let content;
         braced!(content in input);
-        let mut args = Vec::new();
+        let (mut args, mut spread) = (Vec::new(), Vec::new());
         while !content.is_empty() {
+            if content.peek(Token![..]) {
+                content.parse::<Token![..]>()?;
+                spread.push(content.parse()?);
+                if !content.is_empty() {
+                    content.parse::<Token![,]>()?;
+                }
+                continue;
+            }
             let arg: Ident = content.parse()?;
             content.parse::<Token![:]>()?;
             let e: syn::Expr = content.parse()?;
@@ -556,6 +564,7 @@ impl Parse for SubDecl {
             name,
             ty,
             args,
+            spread,
             array,
         })
     }
@@ -632,15 +641,13 @@ fn connection(s: &syn::Stmt) -> syn::Result<Connection> {
 
 impl Parse for ComponentDef {
     fn parse(input: ParseStream) -> syn::Result<Self> {
-        let docs = docs(&input.call(Attribute::parse_outer)?)?;
-        let vis = input.parse()?;
-        let name: Ident = input.parse()?;
-        let body;
-        braced!(body in input);
         let mut def = ComponentDef {
-            docs,
-            vis,
-            name,
+            docs: Vec::new(),
+            vis: Visibility::Inherited,
+            name: Ident::new("_", proc_macro2::Span::call_site()),
+            extends: Vec::new(),
+            modifiers: Vec::new(),
+            bases: Vec::new(),
             nodes: Vec::new(),
             inputs: Vec::new(),
             outputs: Vec::new(),
@@ -657,6 +664,93 @@ impl Parse for ComponentDef {
             events: Vec::new(),
         };
         let mut errors: Vec<syn::Error> = Vec::new();
+        // the members of the partials it extends, handed in by their
+        // macros ahead of the declaration: `@base [Partial { sections }]`
+        while input.peek(Token![@]) {
+            input.parse::<Token![@]>()?;
+            let kw: Ident = input.parse()?;
+            if kw != "base" {
+                return Err(syn::Error::new(kw.span(), "expected `@base [..]`"));
+            }
+            let group;
+            bracketed!(group in input);
+            let label: Ident = group.parse()?;
+            let body;
+            braced!(body in group);
+            let first = def.params.len();
+            sections(&mut def, &body, &mut errors)?;
+            let names = def.params[first..].iter().map(|p| p.name.clone()).collect();
+            def.bases.push((label, names));
+        }
+        def.docs = docs(&input.call(Attribute::parse_outer)?)?;
+        def.vis = input.parse()?;
+        def.name = input.parse()?;
+        if input.peek(Ident) && input.fork().parse::<Ident>()? == "extends" {
+            input.parse::<Ident>()?;
+            loop {
+                def.extends.push(input.call(syn::Path::parse_mod_style)?);
+                if input.peek(syn::token::Paren) {
+                    let content;
+                    syn::parenthesized!(content in input);
+                    let modifiers = content.parse_terminated(ParamDecl::parse, Token![,])?;
+                    def.modifiers.extend(modifiers);
+                }
+                if !input.peek(Token![,]) {
+                    break;
+                }
+                input.parse::<Token![,]>()?;
+            }
+        }
+        let body;
+        braced!(body in input);
+        sections(&mut def, &body, &mut errors)?;
+        match errors.into_iter().reduce(|mut a, b| {
+            a.combine(b);
+            a
+        }) {
+            Some(e) => Err(e),
+            None => Ok(def),
+        }
+    }
+}
+
+/// A modifier of an inherited parameter, `extends Base(opening_max: 5e-3
+/// "m")` (Modelica's `extends Base(p = v)`): a new default (and, if given,
+/// a new doc) for a parameter of the same kind that a base declares.
+fn modify(def: &mut ComponentDef, m: ParamDecl, errors: &mut Vec<syn::Error>) {
+    let inherited = def.bases.iter().any(|(_, names)| names.contains(&m.name));
+    match def.params.iter_mut().find(|p| p.name == m.name) {
+        Some(p)
+            if inherited && std::mem::discriminant(&p.kind) == std::mem::discriminant(&m.kind) =>
+        {
+            p.kind = m.kind;
+            if !m.docs.is_empty() {
+                p.docs = m.docs;
+            }
+        }
+        Some(_) if inherited => errors.push(syn::Error::new(
+            m.name.span(),
+            format!(
+                "`{}` is inherited as another kind of parameter (a number stays a number, \
+                 an option an option, a table a table of the same shape)",
+                m.name
+            ),
+        )),
+        _ => errors.push(syn::Error::new(
+            m.name.span(),
+            format!("`{}` is no parameter of the partials extended here", m.name),
+        )),
+    }
+}
+
+/// The sections of one body (the declaration's own, or a partial's) into
+/// `def`, after what is there; each section at most once per body.
+fn sections(
+    def: &mut ComponentDef,
+    body: ParseStream,
+    errors: &mut Vec<syn::Error>,
+) -> syn::Result<()> {
+    {
         let mut seen: Vec<String> = Vec::new();
         while !body.is_empty() {
             let kw: Ident = body.parse()?;
@@ -669,15 +763,15 @@ impl Parse for ComponentDef {
             }
             seen.push(k.clone());
             match k.as_str() {
-                "nodes" => def.nodes = section(&body)?,
-                "inputs" => def.inputs = section(&body)?,
-                "outputs" => def.outputs = section(&body)?,
-                "parameters" => def.params = section(&body)?,
-                "variables" => def.variables = section(&body)?,
-                "fluid" => def.fluid = section(&body)?,
-                "branches" => def.branches = section_semi(&body)?,
+                "nodes" => def.nodes.extend(section(body)?),
+                "inputs" => def.inputs.extend(section(body)?),
+                "outputs" => def.outputs.extend(section(body)?),
+                "parameters" => def.params.extend(section(body)?),
+                "variables" => def.variables.extend(section(body)?),
+                "fluid" => def.fluid.extend(section(body)?),
+                "branches" => def.branches.extend(section_semi(body)?),
                 "checks" => {
-                    for s in stmts(&body)? {
+                    for s in stmts(body)? {
                         match &s {
                             syn::Stmt::Expr(e, _) => match convert(e) {
                                 Ok(c) => def.checks.push((c, quote::quote!(#e).to_string())),
@@ -690,7 +784,7 @@ impl Parse for ComponentDef {
                     }
                 }
                 "intermediates" => {
-                    for s in stmts(&body)? {
+                    for s in stmts(body)? {
                         match &s {
                             syn::Stmt::Expr(syn::Expr::Assign(a), _) => {
                                 match (&*a.left, convert(&a.right)) {
@@ -714,11 +808,11 @@ impl Parse for ComponentDef {
                     }
                 }
                 "equations" => {
-                    let s = stmts(&body)?;
-                    def.equations = equations(&s, &mut errors);
+                    let s = stmts(body)?;
+                    def.equations.extend(equations(&s, errors));
                 }
-                "components" => def.components = section(&body)?,
-                "discrete" => def.discrete = section(&body)?,
+                "components" => def.components.extend(section(body)?),
+                "discrete" => def.discrete.extend(section(body)?),
                 "events" => {
                     let content;
                     braced!(content in body);
@@ -727,7 +821,7 @@ impl Parse for ComponentDef {
                     }
                 }
                 "connections" => {
-                    for s in stmts(&body)? {
+                    for s in stmts(body)? {
                         match connection(&s) {
                             Ok(c) => def.connections.push(c),
                             Err(e) => errors.push(e),
@@ -742,13 +836,50 @@ impl Parse for ComponentDef {
                 }
             }
         }
-        match errors.into_iter().reduce(|mut a, b| {
-            a.combine(b);
-            a
-        }) {
-            Some(e) => Err(e),
-            None => Ok(def),
+    }
+    Ok(())
+}
+
+/// Once every base is merged: applies the modifiers of inherited
+/// parameters, and resolves every part's `..Base` into arguments (each
+/// parameter of the partial `Base` that the declaration extends, passed
+/// under its own name, unless the part's arguments name it already).
+pub(crate) fn resolve_inherited(def: &mut ComponentDef) -> syn::Result<()> {
+    let mut errors: Vec<syn::Error> = Vec::new();
+    for m in std::mem::take(&mut def.modifiers) {
+        modify(def, m, &mut errors);
+    }
+    for part in &mut def.components {
+        for base in std::mem::take(&mut part.spread) {
+            let members: Vec<&Ident> = def
+                .bases
+                .iter()
+                .filter(|(label, _)| *label == base)
+                .flat_map(|(_, names)| names)
+                .collect();
+            if members.is_empty() {
+                errors.push(syn::Error::new(
+                    base.span(),
+                    format!(
+                        "`..{base}`: `{}` extends no partial `{base}` with parameters",
+                        def.name
+                    ),
+                ));
+            }
+            for name in members {
+                if !part.args.iter().any(|(a, _)| a == name) {
+                    let arg = Ident::new(&name.to_string(), base.span());
+                    part.args.push((arg.clone(), Expr::Name(arg)));
+                }
+            }
         }
+    }
+    match errors.into_iter().reduce(|mut a, b| {
+        a.combine(b);
+        a
+    }) {
+        Some(e) => Err(e),
+        None => Ok(()),
     }
 }
 

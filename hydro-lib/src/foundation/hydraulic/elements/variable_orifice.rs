@@ -24,21 +24,14 @@
 //! so an area table of any length goes with the 4x4 default flow table.
 //! See also: Fixed Orifice.
 
-use hydro_macros::component;
+use hydro_macros::{component, partial};
 
-component! {
-    /// Variable Orifice: orifice whose area is controlled by the signal S.
-    pub VariableOrifice {
-        nodes {
-            /// Orifice inlet.
-            A: hydraulic,
-            /// Orifice outlet.
-            B: hydraulic,
-        }
-        inputs {
-            /// Control member displacement x.
-            S: "m",
-        }
+partial! {
+    /// The Variable Orifice's parameterization, which the directional
+    /// valves share (errata: they are composites of variable orifices):
+    /// the area laws and tables, the flow coefficients, and the manual's
+    /// constraints on them.
+    pub(crate) OrificeParameterization {
         parameters {
             /// Model parameterization.
             parameterization: "By maximum area and opening" in [
@@ -46,13 +39,13 @@ component! {
                 "By area vs. opening table",
                 "By pressure-flow characteristic",
             ],
-            /// Orifice maximum area.
+            /// Maximum passage area.
             area_max: 5e-5 "m^2",
-            /// Orifice maximum opening.
+            /// Maximum opening.
             opening_max: 5e-4 "m",
-            /// Tabulated orifice openings.
+            /// Tabulated openings.
             openings: [-2e-3, 0.0, 5e-3, 15e-3] "m",
-            /// Tabulated orifice area.
+            /// Tabulated passage area.
             areas: [1e-12, 4e-12, 1e-5, 1.02e-5] "m^2",
             /// Tabulated pressure differentials.
             pressures: [-5e6, -2e6, 2e6, 5e6] "Pa",
@@ -67,12 +60,8 @@ component! {
             method: "Linear" in ["Linear", "Cubic", "Spline"],
             /// Extrapolation method.
             extrapolation: "From last 2 points" in ["From last 2 points", "From last point"],
-            /// Orifice orientation.
-            orientation: "Opens in positive direction" in ["Opens in positive direction", "Opens in negative direction"],
             /// Flow discharge coefficient.
             cd: 0.7,
-            /// Initial opening x₀.
-            x0: 0.0 "m",
             /// Critical Reynolds number.
             re_cr: 12.0,
             /// Leakage area.
@@ -95,6 +84,28 @@ component! {
             increasing(pressures) || parameterization != "By pressure-flow characteristic";
             rows(flows) == len(openings) || parameterization != "By pressure-flow characteristic";
             cols(flows) == len(pressures) || parameterization != "By pressure-flow characteristic";
+        }
+    }
+}
+
+component! {
+    /// Variable Orifice: orifice whose area is controlled by the signal S.
+    pub VariableOrifice extends OrificeParameterization {
+        nodes {
+            /// Orifice inlet.
+            A: hydraulic,
+            /// Orifice outlet.
+            B: hydraulic,
+        }
+        inputs {
+            /// Control member displacement x.
+            S: "m",
+        }
+        parameters {
+            /// Orifice orientation.
+            orientation: "Opens in positive direction" in ["Opens in positive direction", "Opens in negative direction"],
+            /// Initial opening x₀.
+            x0: 0.0 "m",
         }
         variables {
             /// Flow rate from A to B.
