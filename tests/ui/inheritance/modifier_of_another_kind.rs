@@ -1,0 +1,12 @@
+use hydro_macros::{component, partial};
+
+include!("law.in");
+
+component! {
+    // a number cannot become an option
+    pub R extends Law(r: "high" in ["high", "low"]) {
+        equations { A.p - B.p == q; }
+    }
+}
+
+fn main() {}
