@@ -14,48 +14,22 @@
 use hydro_macros::component;
 
 use super::LocalResistance;
+use super::local_resistance::LossCoefficientTable;
+use super::sudden_area_change::AreaChange;
 
 component! {
     /// Gradual Area Change: conical enlargement (A → B) or contraction (B → A).
-    pub GradualAreaChange {
-        nodes {
-            /// Small-diameter end.
-            A: hydraulic,
-            /// Large-diameter end.
-            B: hydraulic,
-        }
+    pub GradualAreaChange extends AreaChange, LossCoefficientTable {
         parameters {
-            /// Small diameter.
-            d_small: 0.01 "m",
-            /// Large diameter.
-            d_large: 0.02 "m",
             /// Cone angle α.
             angle: 30.0 "deg",
-            /// Model parameterization.
-            parameterization: "By semi-empirical formulas" in ["By semi-empirical formulas", "By loss coefficient vs. Re table"],
-            /// Correction coefficient K_cor.
-            k_cor: 1.0,
-            /// Reynolds number vector.
-            re_table: [-4000.0, -3000.0, -2000.0, -1000.0, -500.0, -200.0, -100.0, -50.0, -40.0, -30.0, -20.0, -15.0, -10.0,
-                10.0, 20.0, 30.0, 40.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0, 4000.0, 5000.0, 10000.0],
-            /// Loss coefficient vector.
-            k_table: [0.25, 0.3, 0.65, 0.9, 0.65, 0.75, 0.9, 1.15, 1.35, 1.65, 2.3, 2.8, 3.1,
-                5.0, 2.7, 1.8, 1.46, 1.3, 0.9, 0.65, 0.42, 0.3, 0.2, 0.4, 0.42, 0.25],
-            /// Interpolation method.
-            method: "Cubic" in ["Linear", "Cubic", "Spline"],
-            /// Extrapolation method.
-            extrapolation: "From last point" in ["From last 2 points", "From last point"],
         }
         checks {
-            d_small > 0.0;
-            d_large > d_small;
             angle > 0.0 && angle <= PI;
-            k_cor > 0.0;
         }
         components {
             resistance: LocalResistance {
                 area: PI * d_small^2 / 4.0,
-                parameterization: parameterization,
                 k_direct: if angle < PI / 4.0 {
                     2.6 * sin(angle / 2.0) * k_cor * (1.0 - (d_small / d_large)^2)^2
                 } else {
@@ -66,10 +40,7 @@ component! {
                 } else {
                     sqrt(sin(angle / 2.0)) * k_cor * 0.5 * (1.0 - (d_small / d_large)^2)^0.75
                 },
-                re_table: re_table,
-                k_table: k_table,
-                method: method,
-                extrapolation: extrapolation,
+                ..LossCoefficientTable,
             },
         }
         connections {

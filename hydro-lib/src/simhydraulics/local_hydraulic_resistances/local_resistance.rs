@@ -13,26 +13,16 @@
 //! node fed only through such resistances is singular at zero flow.
 //! Elbow, Pipe Bend, the area changes and the T-junction are built from it.
 
-use hydro_macros::component;
+use hydro_macros::{component, partial};
 
-component! {
-    /// Local Resistance: pressure loss of a local resistance with a loss coefficient.
-    pub LocalResistance {
-        nodes {
-            /// Resistance inlet.
-            A: hydraulic,
-            /// Resistance outlet.
-            B: hydraulic,
-        }
+partial! {
+    /// The loss coefficient's parameterization that the Local Resistance
+    /// and the area changes share: formulas, or the K(Re) table (the
+    /// manual's default) with its interpolation and extrapolation.
+    pub(crate) LossCoefficientTable {
         parameters {
-            /// Resistance area.
-            area: 1e-4 "m^2",
             /// Model parameterization.
             parameterization: "By semi-empirical formulas" in ["By semi-empirical formulas", "By loss coefficient vs. Re table"],
-            /// Pressure loss coefficient for direct flow.
-            k_direct: 2.0,
-            /// Pressure loss coefficient for reverse flow.
-            k_reverse: 2.0,
             /// Reynolds number vector.
             re_table: [-4000.0, -3000.0, -2000.0, -1000.0, -500.0, -200.0, -100.0, -50.0, -40.0, -30.0, -20.0, -15.0, -10.0,
                 10.0, 20.0, 30.0, 40.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0, 4000.0, 5000.0, 10000.0],
@@ -45,11 +35,33 @@ component! {
             extrapolation: "From last point" in ["From last 2 points", "From last point"],
         }
         checks {
+            increasing(re_table);
+            len(re_table) == len(k_table);
+        }
+    }
+}
+
+component! {
+    /// Local Resistance: pressure loss of a local resistance with a loss coefficient.
+    pub LocalResistance extends LossCoefficientTable {
+        nodes {
+            /// Resistance inlet.
+            A: hydraulic,
+            /// Resistance outlet.
+            B: hydraulic,
+        }
+        parameters {
+            /// Resistance area.
+            area: 1e-4 "m^2",
+            /// Pressure loss coefficient for direct flow.
+            k_direct: 2.0,
+            /// Pressure loss coefficient for reverse flow.
+            k_reverse: 2.0,
+        }
+        checks {
             area > 0.0;
             k_direct > 0.0;
             k_reverse > 0.0;
-            increasing(re_table);
-            len(re_table) == len(k_table);
         }
         fluid { rho, nu }
         variables {

@@ -9,13 +9,16 @@
 //! D_H and Re are the small pipe's), with K_SE for direct and K_SC for
 //! reverse flow, or the K(Re) table (errata). The part is `name.resistance`.
 
-use hydro_macros::component;
+use hydro_macros::{component, partial};
 
 use super::LocalResistance;
+use super::local_resistance::LossCoefficientTable;
 
-component! {
-    /// Sudden Area Change: sudden enlargement (A → B) or contraction (B → A).
-    pub SuddenAreaChange {
+partial! {
+    /// What the Sudden and the Gradual Area Change share: the two ends
+    /// and diameters, and the correction coefficient of the semi-empirical
+    /// formulas.
+    pub(crate) AreaChange {
         nodes {
             /// Small-diameter end.
             A: hydraulic,
@@ -27,36 +30,26 @@ component! {
             d_small: 0.01 "m",
             /// Large diameter.
             d_large: 0.02 "m",
-            /// Model parameterization.
-            parameterization: "By semi-empirical formulas" in ["By semi-empirical formulas", "By loss coefficient vs. Re table"],
             /// Correction coefficient K_cor.
             k_cor: 1.0,
-            /// Reynolds number vector.
-            re_table: [-4000.0, -3000.0, -2000.0, -1000.0, -500.0, -200.0, -100.0, -50.0, -40.0, -30.0, -20.0, -15.0, -10.0,
-                10.0, 20.0, 30.0, 40.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0, 4000.0, 5000.0, 10000.0],
-            /// Loss coefficient vector.
-            k_table: [0.25, 0.3, 0.65, 0.9, 0.65, 0.75, 0.9, 1.15, 1.35, 1.65, 2.3, 2.8, 3.1,
-                5.0, 2.7, 1.8, 1.46, 1.3, 0.9, 0.65, 0.42, 0.3, 0.2, 0.4, 0.42, 0.25],
-            /// Interpolation method.
-            method: "Cubic" in ["Linear", "Cubic", "Spline"],
-            /// Extrapolation method.
-            extrapolation: "From last point" in ["From last 2 points", "From last point"],
         }
         checks {
             d_small > 0.0;
             d_large > d_small;
             k_cor > 0.0;
         }
+    }
+}
+
+component! {
+    /// Sudden Area Change: sudden enlargement (A → B) or contraction (B → A).
+    pub SuddenAreaChange extends AreaChange, LossCoefficientTable {
         components {
             resistance: LocalResistance {
                 area: PI * d_small^2 / 4.0,
-                parameterization: parameterization,
                 k_direct: k_cor * (1.0 - (d_small / d_large)^2)^2,
                 k_reverse: k_cor * 0.5 * (1.0 - (d_small / d_large)^2)^0.75,
-                re_table: re_table,
-                k_table: k_table,
-                method: method,
-                extrapolation: extrapolation,
+                ..LossCoefficientTable,
             },
         }
         connections {
