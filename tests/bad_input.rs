@@ -280,7 +280,7 @@ fn the_command_ends_quietly_on_a_closed_pipe_and_helps_on_stdout() {
     let text = String::from_utf8_lossy(&one.stdout);
     assert!(one.status.success());
     assert!(
-        text.contains("Orifice inlet.")
+        text.contains("| `A` | hydraulic | Inlet. |")
             && text.contains("| `area` | 1e-4 m^2 | m^2 |")
             && text.contains("r0 = q - "),
         "{text}"

@@ -13,15 +13,11 @@
 
 use hydro_macros::component;
 
+use super::partials::FlowPath;
+
 component! {
     /// Annular Orifice: laminar flow through an annular gap of variable length.
-    pub AnnularOrifice {
-        nodes {
-            /// Orifice inlet.
-            A: hydraulic,
-            /// Orifice outlet.
-            B: hydraulic,
-        }
+    pub AnnularOrifice extends FlowPath {
         inputs {
             /// Insert displacement x.
             S: "m",
@@ -48,11 +44,6 @@ component! {
             length0 > 0.0;
         }
         fluid { rho, nu }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
-        }
-        branches { q: A.q -> B.q; }
         intermediates {
             or = if orientation == "Positive signal increases overlap" { 1.0 } else { -1.0 };
             overlap = length0 + S * or;

@@ -15,33 +15,18 @@
 
 use hydro_macros::component;
 
+use super::partials::{FlowPath, OrificeCoefficients};
+
 component! {
     /// Fixed Orifice: hydraulic orifice with constant cross-sectional area.
-    pub FixedOrifice {
-        nodes {
-            /// Orifice inlet.
-            A: hydraulic,
-            /// Orifice outlet.
-            B: hydraulic,
-        }
+    pub FixedOrifice extends FlowPath, OrificeCoefficients {
         parameters {
             /// Orifice area.
             area: 1e-4 "m^2",
-            /// Flow discharge coefficient.
-            cd: 0.7,
-            /// Critical Reynolds number.
-            re_cr: 12.0,
         }
         checks {
             area > 0.0;
-            cd > 0.0;
-            re_cr > 0.0;
         }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
-        }
-        branches { q: A.q -> B.q; }
         equations {
             q == orifice_flow(area, A.p - B.p, cd, re_cr);
         }

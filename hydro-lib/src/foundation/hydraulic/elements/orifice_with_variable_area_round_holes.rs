@@ -16,15 +16,11 @@
 
 use hydro_macros::component;
 
+use super::partials::{FlowPath, VariableOrificeCoefficients};
+
 component! {
     /// Orifice with Variable Area Round Holes: orifice of round holes in a sleeve.
-    pub OrificeWithVariableAreaRoundHoles {
-        nodes {
-            /// Orifice inlet.
-            A: hydraulic,
-            /// Orifice outlet.
-            B: hydraulic,
-        }
+    pub OrificeWithVariableAreaRoundHoles extends FlowPath, VariableOrificeCoefficients(cd: 0.6, re_cr: 10.0, area_leak: 1e-15 "m^2") {
         inputs {
             /// Spool displacement x.
             S: "m",
@@ -34,29 +30,15 @@ component! {
             d0: 5e-3 "m",
             /// Number of round holes z.
             holes: int 6,
-            /// Flow discharge coefficient.
-            cd: 0.6,
             /// Initial opening x₀.
             x0: 0.0 "m",
             /// Orifice orientation.
             orientation: "Opens in positive direction" in ["Opens in positive direction", "Opens in negative direction"],
-            /// Critical Reynolds number.
-            re_cr: 10.0,
-            /// Leakage area.
-            area_leak: 1e-15 "m^2",
         }
         checks {
             d0 > 0.0;
             holes >= 1;
-            cd > 0.0;
-            re_cr > 0.0;
-            area_leak > 0.0;
         }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
-        }
-        branches { q: A.q -> B.q; }
         intermediates {
             or = if orientation == "Opens in positive direction" { 1.0 } else { -1.0 };
             h = x0 + S * or;

@@ -11,15 +11,11 @@
 
 use hydro_macros::component;
 
+use super::partials::{FlowPath, VariableOrificeCoefficients};
+
 component! {
     /// Orifice with Variable Area Slot: rectangular slot opened by a spool.
-    pub OrificeWithVariableAreaSlot {
-        nodes {
-            /// Orifice inlet.
-            A: hydraulic,
-            /// Orifice outlet.
-            B: hydraulic,
-        }
+    pub OrificeWithVariableAreaSlot extends FlowPath, VariableOrificeCoefficients {
         inputs {
             /// Spool displacement x.
             S: "m",
@@ -27,28 +23,14 @@ component! {
         parameters {
             /// Orifice width b.
             width: 1e-2 "m",
-            /// Flow discharge coefficient.
-            cd: 0.7,
             /// Initial opening x₀.
             x0: 0.0 "m",
             /// Orifice orientation.
             orientation: "Opens in positive direction" in ["Opens in positive direction", "Opens in negative direction"],
-            /// Critical Reynolds number.
-            re_cr: 12.0,
-            /// Leakage area.
-            area_leak: 1e-12 "m^2",
         }
         checks {
             width > 0.0;
-            cd > 0.0;
-            re_cr > 0.0;
-            area_leak > 0.0;
         }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
-        }
-        branches { q: A.q -> B.q; }
         intermediates {
             or = if orientation == "Opens in positive direction" { 1.0 } else { -1.0 };
             h = x0 + S * or;

@@ -26,11 +26,12 @@
 
 use hydro_macros::{component, partial};
 
+use super::partials::{FlowPath, VariableOrificeCoefficients};
+
 partial! {
     /// The Variable Orifice's parameterization, which the directional
     /// valves share (errata: they are composites of variable orifices):
-    /// the area laws and tables, the flow coefficients, and the manual's
-    /// constraints on them.
+    /// the area laws and tables and the manual's constraints on them.
     pub(crate) OrificeParameterization {
         parameters {
             /// Model parameterization.
@@ -60,19 +61,10 @@ partial! {
             method: "Linear" in ["Linear", "Cubic", "Spline"],
             /// Extrapolation method.
             extrapolation: "From last 2 points" in ["From last 2 points", "From last point"],
-            /// Flow discharge coefficient.
-            cd: 0.7,
-            /// Critical Reynolds number.
-            re_cr: 12.0,
-            /// Leakage area.
-            area_leak: 1e-12 "m^2",
         }
         checks {
             area_max > 0.0;
             opening_max > 0.0;
-            cd > 0.0;
-            re_cr > 0.0;
-            area_leak > 0.0;
             // the tables the parameterization uses: at least three points
             // each, areas positive (the manual's constraints); the unused
             // ones are not checked
@@ -90,13 +82,7 @@ partial! {
 
 component! {
     /// Variable Orifice: orifice whose area is controlled by the signal S.
-    pub VariableOrifice extends OrificeParameterization {
-        nodes {
-            /// Orifice inlet.
-            A: hydraulic,
-            /// Orifice outlet.
-            B: hydraulic,
-        }
+    pub VariableOrifice extends FlowPath, OrificeParameterization, VariableOrificeCoefficients {
         inputs {
             /// Control member displacement x.
             S: "m",
@@ -107,11 +93,6 @@ component! {
             /// Initial opening x₀.
             x0: 0.0 "m",
         }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
-        }
-        branches { q: A.q -> B.q; }
         intermediates {
             p = A.p - B.p;
             or = if orientation == "Opens in positive direction" { 1.0 } else { -1.0 };

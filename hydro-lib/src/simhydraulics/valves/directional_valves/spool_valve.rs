@@ -19,10 +19,13 @@ macro_rules! spool_valve {
     ) => {
         hydro_macros::component! {
             #[doc = $doc]
-            pub $ty extends crate::foundation::hydraulic::elements::OrificeParameterization(
-                /// Valve maximum opening.
-                opening_max: 5e-3 "m",
-            ) {
+            pub $ty extends
+                crate::foundation::hydraulic::elements::OrificeParameterization(
+                    /// Valve maximum opening.
+                    opening_max: 5e-3 "m",
+                ),
+                crate::foundation::hydraulic::elements::partials::VariableOrificeCoefficients
+            {
                 nodes {
                     $(#[doc = $node_doc] $node: hydraulic,)*
                 }
@@ -36,6 +39,7 @@ macro_rules! spool_valve {
                 components {
                     $($orifice: VariableOrifice {
                         ..OrificeParameterization,
+                        ..VariableOrificeCoefficients,
                         orientation: $orientation,
                         x0: $x0,
                     },)*

@@ -15,15 +15,11 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::elements::partials::{FlowPath, VariableOrificeCoefficients};
+
 component! {
     /// Ball Valve: orifice closed by a ball on a round seat.
-    pub BallValve {
-        nodes {
-            /// Valve inlet.
-            A: hydraulic,
-            /// Valve outlet.
-            B: hydraulic,
-        }
+    pub BallValve extends FlowPath, VariableOrificeCoefficients(cd: 0.65, re_cr: 10.0) {
         inputs {
             /// Ball displacement x.
             S: "m",
@@ -35,26 +31,12 @@ component! {
             d_orifice: 0.005 "m",
             /// Initial opening x₀.
             x0: 0.0 "m",
-            /// Flow discharge coefficient.
-            cd: 0.65,
-            /// Critical Reynolds number.
-            re_cr: 10.0,
-            /// Leakage area.
-            area_leak: 1e-12 "m^2",
         }
         checks {
             d_orifice > 0.0;
             d_ball > d_orifice;
             x0 >= 0.0;
-            cd > 0.0;
-            re_cr > 0.0;
-            area_leak > 0.0;
         }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
-        }
-        branches { q: A.q -> B.q; }
         intermediates {
             h = x0 + S;
             r_b = d_ball / 2.0;

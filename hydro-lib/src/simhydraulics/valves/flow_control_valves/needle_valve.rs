@@ -14,15 +14,11 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::elements::partials::{FlowPath, VariableOrificeCoefficients};
+
 component! {
     /// Needle Valve: orifice closed by a conical needle.
-    pub NeedleValve {
-        nodes {
-            /// Valve inlet.
-            A: hydraulic,
-            /// Valve outlet.
-            B: hydraulic,
-        }
+    pub NeedleValve extends FlowPath, VariableOrificeCoefficients(cd: 0.65, re_cr: 10.0) {
         inputs {
             /// Needle displacement x.
             S: "m",
@@ -34,26 +30,12 @@ component! {
             cone_angle: 90.0 "deg",
             /// Initial opening x₀.
             x0: 0.0 "m",
-            /// Flow discharge coefficient.
-            cd: 0.65,
-            /// Critical Reynolds number.
-            re_cr: 10.0,
-            /// Leakage area.
-            area_leak: 1e-12 "m^2",
         }
         checks {
             d_orifice > 0.0;
             cone_angle > 0.0 && cone_angle < PI;
             x0 >= 0.0;
-            cd > 0.0;
-            re_cr > 0.0;
-            area_leak > 0.0;
         }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
-        }
-        branches { q: A.q -> B.q; }
         intermediates {
             h = x0 + S;
             beta = cone_angle / 2.0;

@@ -14,15 +14,11 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::elements::partials::{FlowPath, VariableOrificeCoefficients};
+
 component! {
     /// Poppet Valve: orifice closed by a poppet on a conical seat.
-    pub PoppetValve {
-        nodes {
-            /// Valve inlet.
-            A: hydraulic,
-            /// Valve outlet.
-            B: hydraulic,
-        }
+    pub PoppetValve extends FlowPath, VariableOrificeCoefficients(cd: 0.65, re_cr: 10.0) {
         inputs {
             /// Stem displacement x.
             S: "m",
@@ -34,26 +30,12 @@ component! {
             cone_angle: 120.0 "deg",
             /// Initial opening x₀.
             x0: 0.0 "m",
-            /// Flow discharge coefficient.
-            cd: 0.65,
-            /// Critical Reynolds number.
-            re_cr: 10.0,
-            /// Leakage area.
-            area_leak: 1e-12 "m^2",
         }
         checks {
             d_stem > 0.0;
             cone_angle > 0.0 && cone_angle < PI;
             x0 >= 0.0;
-            cd > 0.0;
-            re_cr > 0.0;
-            area_leak > 0.0;
         }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
-        }
-        branches { q: A.q -> B.q; }
         intermediates {
             h = x0 + S;
             beta = cone_angle / 2.0;
