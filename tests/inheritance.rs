@@ -152,3 +152,31 @@ fn inherited_checks_apply() {
     let e = c.build().err().unwrap().to_string();
     assert!(e.contains("r > 0"), "{e}");
 }
+
+partial! {
+    /// A dimensionless factor.
+    Factor {
+        parameters {
+            /// Factor.
+            k: 1.0,
+        }
+    }
+}
+
+component! {
+    /// A resistance k·r: the bases' parameters in the order `extends` names them.
+    pub Scaled extends TwoPort, Factor, Law {
+        equations { p == k * r * q; }
+    }
+}
+
+#[test]
+fn parameters_follow_the_order_of_the_extends_list() {
+    let names: Vec<&str> = Scaled::PARAM_DIMS.iter().map(|(n, _)| *n).collect();
+    assert_eq!(names, ["k", "r"]);
+    let q = flow(|c| {
+        let b = c.add("r", Scaled::default().k(4.0));
+        (b.A, b.B, "r.q".into())
+    });
+    assert!((q - 1e5 / 4e10).abs() < 1e-12 * 1e-5, "{q}");
+}

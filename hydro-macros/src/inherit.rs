@@ -63,7 +63,9 @@ pub(crate) fn partial(def: &ComponentDef, input: TokenStream) -> syn::Result<Tok
         ));
     }
     let name = &def.name;
-    let bodies = bodies(input);
+    let mut handed = handed(input);
+    crate::parse::sort_by_extends(&mut handed, &def.extends);
+    let bodies = handed.into_iter().map(|(_, body)| body);
     let docs = &def.docs;
     let vis = &def.vis;
     let export = (!matches!(def.vis, syn::Visibility::Inherited)).then(|| {
@@ -88,25 +90,34 @@ pub(crate) fn partial(def: &ComponentDef, input: TokenStream) -> syn::Result<Tok
     })
 }
 
-/// The braced bodies of a partial's invocation: those handed in by its
-/// own bases (`@base [Label { .. }]`), then its own (the last group).
-fn bodies(input: TokenStream) -> Vec<Group> {
+/// The braced bodies of a partial's invocation with their labels: those
+/// handed in by its own bases (`@base [Label { .. }]`), then its own (the
+/// last group, labelled with its name).
+fn handed(input: TokenStream) -> Vec<(Ident, Group)> {
     let mut out = Vec::new();
     let mut own = None;
     let mut after_base = false;
     for tree in input {
         match &tree {
             TokenTree::Group(g) if after_base && g.delimiter() == Delimiter::Bracket => {
-                out.extend(g.stream().into_iter().filter_map(|t| match t {
-                    TokenTree::Group(b) if b.delimiter() == Delimiter::Brace => Some(b),
-                    _ => None,
-                }))
+                let mut label = None;
+                for t in g.stream() {
+                    match t {
+                        TokenTree::Ident(i) if label.is_none() => label = Some(i),
+                        TokenTree::Group(b) if b.delimiter() == Delimiter::Brace => {
+                            out.extend(label.clone().map(|l| (l, b)))
+                        }
+                        _ => {}
+                    }
+                }
             }
             TokenTree::Group(g) if g.delimiter() == Delimiter::Brace => own = Some(g.clone()),
             _ => {}
         }
         after_base = matches!(&tree, TokenTree::Ident(i) if i == "base");
     }
-    out.extend(own);
+    // the own body sorts last: its label is no base's
+    let own_label = Ident::new("__own", Span::call_site());
+    out.extend(own.map(|g| (own_label, g)));
     out
 }

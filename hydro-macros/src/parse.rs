@@ -666,6 +666,7 @@ impl Parse for ComponentDef {
         let mut errors: Vec<syn::Error> = Vec::new();
         // the members of the partials it extends, handed in by their
         // macros ahead of the declaration: `@base [Partial { sections }]`
+        let mut handed: Vec<(Ident, proc_macro2::TokenStream)> = Vec::new();
         while input.peek(Token![@]) {
             input.parse::<Token![@]>()?;
             let kw: Ident = input.parse()?;
@@ -677,10 +678,7 @@ impl Parse for ComponentDef {
             let label: Ident = group.parse()?;
             let body;
             braced!(body in group);
-            let first = def.params.len();
-            sections(&mut def, &body, &mut errors)?;
-            let names = def.params[first..].iter().map(|p| p.name.clone()).collect();
-            def.bases.push((label, names));
+            handed.push((label, body.parse()?));
         }
         def.docs = docs(&input.call(Attribute::parse_outer)?)?;
         def.vis = input.parse()?;
@@ -701,6 +699,18 @@ impl Parse for ComponentDef {
                 input.parse::<Token![,]>()?;
             }
         }
+        // the bases' members in the order of the `extends` list (their
+        // macros answer one at a time, each in front of the last)
+        sort_by_extends(&mut handed, &def.extends);
+        for (label, tokens) in handed {
+            let first = def.params.len();
+            syn::parse::Parser::parse2(
+                |body: ParseStream| sections(&mut def, body, &mut errors),
+                tokens,
+            )?;
+            let names = def.params[first..].iter().map(|p| p.name.clone()).collect();
+            def.bases.push((label, names));
+        }
         let body;
         braced!(body in input);
         sections(&mut def, &body, &mut errors)?;
@@ -712,6 +722,18 @@ impl Parse for ComponentDef {
             None => Ok(def),
         }
     }
+}
+
+/// Orders the members handed in by the bases (`(label, tokens)`) as the
+/// `extends` list names the bases (a stable sort: a base's own bases stay
+/// ahead of it).
+pub(crate) fn sort_by_extends<T>(handed: &mut [(Ident, T)], extends: &[syn::Path]) {
+    handed.sort_by_key(|(label, _)| {
+        extends
+            .iter()
+            .position(|p| p.segments.last().is_some_and(|s| s.ident == *label))
+            .unwrap_or(usize::MAX)
+    });
 }
 
 /// A modifier of an inherited parameter, `extends Base(opening_max: 5e-3
