@@ -3,12 +3,12 @@
 //!
 //! This facade re-exports the crates: [`units`] (unit registry), [`core`]
 //! (runtime: circuits, solver, results), [`lib`] (the blocks) and the
-//! `component!` and `partial!` macros. `use hydro::prelude::*;` brings what
+//! `component!`, `partial!` and `function!` macros. `use hydro::prelude::*;` brings what
 //! a circuit needs.
 
 pub use hydro_core as core;
 pub use hydro_lib as lib;
-pub use hydro_macros::{component, partial};
+pub use hydro_macros::{component, function, partial};
 pub use hydro_units as units;
 
 pub mod model;

@@ -17,6 +17,9 @@ pub(crate) struct ComponentDef {
     /// sections below: each partial's name with its parameters' names
     /// (for `..Base` in a part's arguments).
     pub bases: Vec<(Ident, Vec<Ident>)>,
+    /// The DSL functions it calls, handed in by their macros
+    /// (`@function [..]`), inlined where they are called.
+    pub functions: Vec<FunctionDef>,
     pub nodes: Vec<NodeDecl>,
     pub inputs: Vec<SignalDecl>,
     pub outputs: Vec<SignalDecl>,
@@ -36,6 +39,24 @@ pub(crate) struct ComponentDef {
     pub components: Vec<SubDecl>,
     /// Connections of a composite.
     pub connections: Vec<Connection>,
+}
+
+/// A function of the DSL (`function! { fn name(args) -> "unit" { .. } }`):
+/// an expression of its arguments, with local names, inlined where it is
+/// called, so it is differentiated as every expression is and its
+/// conditions become the caller's relations.
+pub(crate) struct FunctionDef {
+    pub name: Ident,
+    /// Name, unit (`None`: the dimension the call gives) and default
+    /// (an expression of the arguments before it) of each argument.
+    pub args: Vec<(Ident, Option<LitStr>, Option<Expr>)>,
+    /// The unit of the result (`None`: the dimension the body has).
+    pub ret: Option<LitStr>,
+    /// The loop fluid's properties the body reads.
+    pub fluid: Vec<Ident>,
+    /// Local names, each an expression of the arguments and the names before it.
+    pub locals: Vec<(Ident, Expr)>,
+    pub body: Expr,
 }
 
 /// `when cond { d = expr; } else { d = expr; }`

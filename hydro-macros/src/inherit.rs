@@ -21,7 +21,7 @@
 use proc_macro2::{Delimiter, Group, Ident, Span, TokenStream, TokenTree};
 use quote::quote;
 
-use crate::ast::ComponentDef;
+use crate::ast::{ComponentDef, Equation, Expr, FunctionDef};
 
 /// The first base of `def` whose members have not been handed in yet.
 pub(crate) fn unresolved(def: &ComponentDef) -> Option<&syn::Path> {
@@ -34,9 +34,83 @@ pub(crate) fn unresolved(def: &ComponentDef) -> Option<&syn::Path> {
 /// The expansion that asks `base` for its members: `base! { @extend
 /// asker [ input ] }`, where `asker` (`component` or `partial`) is the
 /// macro the answer re-invokes.
-pub(crate) fn ask(base: &syn::Path, asker: &str, input: TokenStream) -> TokenStream {
+pub(crate) fn ask(base: &impl quote::ToTokens, asker: &str, input: TokenStream) -> TokenStream {
     let asker = Ident::new(asker, Span::call_site());
     quote!(#base! { @extend #asker [ #input ] })
+}
+
+/// `function!`: parses the function (after the functions it calls, handed
+/// in as `@function [..]`), asks for the next function it calls that is
+/// not there yet, or emits its macro.
+pub(crate) fn expand_function(input: TokenStream) -> syn::Result<TokenStream> {
+    let trees: Vec<TokenTree> = input.clone().into_iter().collect();
+    let (mut handed, mut functions) = (TokenStream::new(), Vec::new());
+    let mut i = 0;
+    while let [
+        TokenTree::Punct(at),
+        TokenTree::Ident(kw),
+        TokenTree::Group(g),
+        ..,
+    ] = &trees[i..]
+    {
+        if at.as_char() != '@' || kw != "function" || g.delimiter() != Delimiter::Bracket {
+            break;
+        }
+        handed.extend(trees[i..i + 3].iter().cloned());
+        functions.push(syn::parse2::<FunctionDef>(g.stream())?);
+        i += 3;
+    }
+    let own: TokenStream = trees[i..].iter().cloned().collect();
+    let (docs, vis, f) = syn::parse::Parser::parse2(
+        |input: syn::parse::ParseStream| {
+            let attrs = input.call(syn::Attribute::parse_outer)?;
+            let docs = crate::parse::docs(&attrs)?;
+            let vis: syn::Visibility = input.fork().parse()?;
+            let f: FunctionDef = input.parse()?;
+            Ok((docs, vis, f))
+        },
+        own.clone(),
+    )?;
+    // the units are checked once, here, not at every call
+    for unit in f
+        .args
+        .iter()
+        .filter_map(|(_, u, _)| u.as_ref())
+        .chain(&f.ret)
+    {
+        if let Err(e) = hydro_units::default_registry().parse(&unit.value()) {
+            return Err(syn::Error::new(unit.span(), e.to_string()));
+        }
+    }
+    let mut calls = Vec::new();
+    for e in f
+        .args
+        .iter()
+        .filter_map(|(_, _, d)| d.as_ref())
+        .chain(f.locals.iter().map(|(_, e)| e))
+        .chain([&f.body])
+    {
+        calls_in(e, &mut calls);
+    }
+    if let Some(own_call) = calls.iter().find(|c| ***c == f.name) {
+        return Err(syn::Error::new(
+            own_call.span(),
+            format!(
+                "`{}` calls itself: a DSL function is inlined, so it may not recurse",
+                f.name
+            ),
+        ));
+    }
+    let missing = calls.into_iter().find(|c| {
+        let name = c.to_string();
+        crate::ir::Func::from_name(&name).is_none()
+            && !BUILTINS.contains(&name.as_str())
+            && !functions.iter().any(|g: &FunctionDef| g.name == **c)
+    });
+    match missing {
+        Some(g) => Ok(ask(g, "function", input)),
+        None => function(&f, &docs, &vis, handed, own),
+    }
 }
 
 /// `partial!`: the macro that hands the partial's members (its inherited
@@ -120,4 +194,132 @@ fn handed(input: TokenStream) -> Vec<(Ident, Group)> {
     let own_label = Ident::new("__own", Span::call_site());
     out.extend(own.map(|g| (own_label, g)));
     out
+}
+
+/// The functions the language itself knows (the rest are DSL functions,
+/// whose macros hand them in).
+const BUILTINS: &[&str] = &[
+    "der",
+    "pow",
+    "min",
+    "max",
+    "atan2",
+    "interp1",
+    "interp2",
+    "no_event",
+    "len",
+    "rows",
+    "cols",
+    "increasing",
+    "positive",
+    crate::parse::QUANTITY,
+];
+
+/// The first function that `def` calls (in its own expressions or in the
+/// bodies of the functions handed in) that is neither built in nor handed
+/// in yet.
+pub(crate) fn unresolved_function(def: &ComponentDef) -> Option<&Ident> {
+    let mut calls = Vec::new();
+    for e in expressions(def) {
+        calls_in(e, &mut calls);
+    }
+    calls.into_iter().find(|f| {
+        let name = f.to_string();
+        crate::ir::Func::from_name(&name).is_none()
+            && !BUILTINS.contains(&name.as_str())
+            && !def.functions.iter().any(|g| g.name == **f)
+    })
+}
+
+/// Every expression of a declaration that the compiler lowers, with those
+/// of the functions handed in (a composite's values for its parts are Rust
+/// expressions of its parameters, which may call Rust functions).
+fn expressions(def: &ComponentDef) -> Vec<&Expr> {
+    fn equations<'a>(eqs: &'a [Equation], out: &mut Vec<&'a Expr>) {
+        for eq in eqs {
+            match eq {
+                Equation::Eq { lhs, rhs, .. } => out.extend([lhs, rhs]),
+                Equation::If {
+                    arms, otherwise, ..
+                } => {
+                    for (c, body) in arms {
+                        out.push(c);
+                        equations(body, out);
+                    }
+                    equations(otherwise, out);
+                }
+            }
+        }
+    }
+    let mut out: Vec<&Expr> = Vec::new();
+    equations(&def.equations, &mut out);
+    out.extend(def.intermediates.iter().map(|(_, e)| e));
+    out.extend(def.checks.iter().map(|(e, _)| e));
+    out.extend(def.variables.iter().chain(&def.discrete).map(|v| &v.start));
+    for ev in &def.events {
+        out.push(&ev.cond);
+        out.extend(ev.then.iter().chain(&ev.otherwise).map(|(_, e)| e));
+    }
+    for f in &def.functions {
+        out.extend(f.args.iter().filter_map(|(_, _, d)| d.as_ref()));
+        out.extend(f.locals.iter().map(|(_, e)| e));
+        out.push(&f.body);
+    }
+    out
+}
+
+/// The names of the functions `e` calls, into `out`.
+fn calls_in<'a>(e: &'a Expr, out: &mut Vec<&'a Ident>) {
+    match e {
+        Expr::Call(f, args) => {
+            out.push(f);
+            args.iter().for_each(|a| calls_in(a, out));
+        }
+        Expr::Neg(x, _) | Expr::Not(x, _) | Expr::Paren(x) => calls_in(x, out),
+        Expr::Binary(_, a, b, _) => {
+            calls_in(a, out);
+            calls_in(b, out);
+        }
+        Expr::If(c, a, b, _) => [c, a, b].into_iter().for_each(|x| calls_in(x, out)),
+        Expr::Num(..) | Expr::Quantity(..) | Expr::Str(_) | Expr::Name(_) | Expr::Port(..) => {}
+    }
+}
+
+/// `function!`: the macro that hands the function (and those it calls)
+/// to the declarations that call it.
+pub(crate) fn function(
+    f: &FunctionDef,
+    docs: &[String],
+    vis: &syn::Visibility,
+    handed: TokenStream,
+    own: TokenStream,
+) -> syn::Result<TokenStream> {
+    if let syn::Visibility::Public(p) = vis {
+        return Err(syn::Error::new(
+            p.span,
+            "a function is visible within its crate at most: write `pub(crate)`",
+        ));
+    }
+    let name = &f.name;
+    let export = (!matches!(vis, syn::Visibility::Inherited)).then(|| {
+        quote! {
+            #[allow(unused_imports)]
+            #vis use #name;
+        }
+    });
+    Ok(quote! {
+        #(#[doc = #docs])*
+        #[doc = ""]
+        #[doc = "A DSL function: `component!` inlines it where its equations call it."]
+        macro_rules! #name {
+            (@extend $asker:ident [$($declaration:tt)*]) => {
+                ::hydro_macros::$asker! {
+                    #handed
+                    @function [#own]
+                    $($declaration)*
+                }
+            };
+        }
+        #export
+    })
 }

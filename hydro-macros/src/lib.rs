@@ -79,13 +79,74 @@
 //! extrapolation), interp2 (xs, ys, zs, x, y, method, extrapolation; a
 //! table looked up only in branches of `if`s on enumerated parameters is
 //! built and checked only when they select it, so the tables of an unused
-//! parameterization may have any size), mixture_bulk_modulus (p, n: the loop fluid's bulk modulus with entrained
-//! gas, Constant Volume Chamber page), orifice_flow (area, p, cd, re_cr[, dh]:
-//! the sharp-edged orifice law every orifice and valve shares, laminar and
-//! turbulent with its event), ramp (x, x_lo, x_hi, y_lo, y_hi: a level
-//! rising linearly between two thresholds, continuous, so with no events;
-//! the valves' opening law); `time`, `PI` and `P_ATM`
-//! (101325 Pa, with its unit). The differentiation rule of each is documented in `diff`.
+//! parameterization may have any size), and the DSL functions in scope
+//! (below); `time`, `PI` and `P_ATM` (101325 Pa, with its unit). The
+//! differentiation rule of each built-in is documented in `diff`.
+//!
+//! # Functions
+//! ```text
+//! function! {
+//!     /// The sharp-edged orifice law (doc of the function).
+//!     pub(crate) fn orifice_flow(area: "m^2", p: "Pa", cd: "1", re_cr: "1",
+//!                                dh: "m" = sqrt(4.0 * area / PI)) -> "m^3/s" {
+//!         fluid { rho, nu }                       // the loop fluid's properties it reads
+//!         p_cr = (re_cr * nu / (cd * dh))^2 * (rho / 2.0);   // local names, in order
+//!         if abs(p) >= p_cr { cd * area * sqrt(2.0 / rho * abs(p)) * sign(p) }
+//!         else { 2.0 * (cd^2 / re_cr) * area * dh / (nu * rho) * p }     // the result
+//!     }
+//! }
+//! // in a component, with the function's macro in scope (`use ...::orifice_flow;`):
+//! //     equations { q == orifice_flow(area, A.p - B.p, cd, re_cr); }
+//! ```
+//! A DSL function is an expression of its arguments, inlined where it is
+//! called: it is differentiated as every expression is, and its `if`s are
+//! the caller's relations (events, or continuous switches under
+//! `no_event`), each call its own. An argument with a unit is checked at
+//! the call (a bare number fits any); one without takes the dimension the
+//! call gives (`ramp(x, x_lo, x_hi, y_lo, y_hi)` serves areas and
+//! pressures alike); a default (`= expr`) is an expression of the
+//! arguments before it; the result is checked against the declared unit.
+//! The body sees its arguments, its locals, the fluid properties it names
+//! and the constants, nothing of the caller's. It may call other
+//! functions, not itself. `function!` expands to a macro of the function's
+//! name (visible in the crate at most), through which `component!` gets
+//! the definition: a call of a name that is no built-in asks that macro,
+//! so a misspelt function is the error "cannot find macro" at the call.
+//! The library's shared hydraulic laws are such functions
+//! (`hydro_lib::foundation::hydraulic::laws`: `orifice_flow`,
+//! `mixture_bulk_modulus`, `ramp`).
+//!
+//! # Inheritance
+//! ```text
+//! partial! {
+//!     /// Two ports with a flow from A to B (doc of the partial).
+//!     pub(crate) FlowPath {
+//!         nodes { A: hydraulic, B: hydraulic }
+//!         variables { q: 0.0 "m^3/s" }
+//!         branches { q: A.q -> B.q; }
+//!     }
+//! }
+//! partial! { pub(crate) OrificeCoefficients { parameters { cd: 0.7, re_cr: 12.0 } checks { cd > 0.0; } } }
+//! component! {
+//!     /// A component inherits every member of the partials it extends, in order;
+//!     /// `(cd: 0.65)` gives an inherited parameter a new default (and doc).
+//!     pub NeedleValve extends FlowPath, OrificeCoefficients(cd: 0.65) { ... }
+//! }
+//! // a composite passes a partial's parameters to a part by name:
+//! //     components { orifice: VariableOrifice { ..OrificeCoefficients, x0: x0_pa } }
+//! ```
+//! A partial (Simscape's base component, Modelica's `partial model`)
+//! declares members: ports, parameters, checks, fluid properties,
+//! variables, branches, intermediates, equations, discrete variables and
+//! events; not parts. `Name extends A, B` merges them ahead of its own, in
+//! that order (the parameters too, in the docs and setters); a partial may
+//! extend partials. A name declared twice is an error at the second; a
+//! modifier names a parameter some base declares and keeps its kind.
+//! `..Base` in a part's arguments passes every parameter of `Base` (with
+//! what `Base` inherited) under its own name, after the arguments written,
+//! which win. Like functions, partials are macros visible in their crate
+//! at most.
+//!
 //! An option parameter (`spec: "By volume" in [...]`) is stored as a Rust
 //! enum generated beside the component and named after it and the
 //! parameter (`NameSpec`), one variant per option in UpperCamelCase
@@ -158,6 +219,15 @@ pub fn partial(input: TokenStream) -> TokenStream {
         .into()
 }
 
+/// Declares a function of the DSL, which components inline where they
+/// call it; see the crate documentation.
+#[proc_macro]
+pub fn function(input: TokenStream) -> TokenStream {
+    inherit::expand_function(input.into())
+        .unwrap_or_else(syn::Error::into_compile_error)
+        .into()
+}
+
 fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
     match try_expand(input) {
         Ok(tokens) => tokens,
@@ -179,6 +249,9 @@ fn try_expand(
     let mut def = parse::declaration(input.clone()).map_err(|e| (e, None))?;
     if let Some(base) = inherit::unresolved(&def) {
         return Ok(inherit::ask(base, "component", input));
+    }
+    if let Some(f) = inherit::unresolved_function(&def) {
+        return Ok(inherit::ask(f, "component", input));
     }
     if let Err(e) = parse::resolve_inherited(&mut def) {
         return Err((e, Some(Box::new(def))));

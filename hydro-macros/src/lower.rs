@@ -147,7 +147,12 @@ pub(crate) struct Lowerer<'a> {
     no_event: bool,
     /// The enumerated-parameter conditions of the branches being lowered.
     guards: Vec<Cond>,
+    /// How deep DSL functions are being inlined.
+    inlining: usize,
 }
+
+/// How deep DSL function calls may nest (a function calling a function ...).
+const MAX_INLINING: usize = 16;
 
 fn dim_of(d: &Dim) -> String {
     match d {
@@ -190,6 +195,7 @@ impl<'a> Lowerer<'a> {
             fluid_used: false,
             param_units: Vec::new(),
             guards: Vec::new(),
+            inlining: 0,
             no_event: false,
         }
     }
@@ -864,126 +870,6 @@ impl<'a> Lowerer<'a> {
         Cond::Mode(i as u32)
     }
 
-    /// The sharp-edged orifice law shared by every orifice and valve (errata §0):
-    /// laminar below the critical pressure p_cr = ρ/2·(Re_cr·ν/(C_D·D_H))²,
-    /// q = 2·C_D²/Re_cr·A·D_H/(ν·ρ)·p; turbulent above, q = C_D·A·√(2/ρ·|p|)·sign(p).
-    /// The switch |p| ≥ p_cr is a zero-crossing event; q is continuous across it.
-    fn orifice(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
-        if args.len() != 4 && args.len() != 5 {
-            self.err(
-                f.span(),
-                format!(
-                    "`orifice_flow` takes 4 or 5 arguments (area, p, cd, re_cr[, dh]), found {}",
-                    args.len()
-                ),
-            );
-            return (self.arena.num(0.0), POISON);
-        }
-        let wants = [
-            ("m^2", "the area"),
-            ("Pa", "the pressure drop"),
-            ("1", "the discharge coefficient"),
-            ("1", "the critical Reynolds number"),
-            ("m", "the hydraulic diameter"),
-        ];
-        let mut ids = Vec::new();
-        for (arg, (unit, what)) in args.iter().zip(wants) {
-            let (id, d) = self.expr(arg);
-            self.same_dim(arg.span(), d, Some(si(unit)), &format!("{what} and {unit}"));
-            ids.push(id);
-        }
-        self.fluid_used = true;
-        let a = &mut self.arena;
-        let (area, p, cd, re) = (ids[0], ids[1], ids[2], ids[3]);
-        let rho = a.intern(Node::Fluid(0));
-        let nu = a.intern(Node::Fluid(1));
-        let (two, four) = (a.num(2.0), a.num(4.0));
-        let dh = match ids.get(4) {
-            Some(d) => *d,
-            None => {
-                let pi = a.num(std::f64::consts::PI);
-                let four_a = a.mul(four, area);
-                let q = a.div(four_a, pi);
-                a.f1(Func::Sqrt, q)
-            }
-        };
-        let re_nu = a.mul(re, nu);
-        let cd_dh = a.mul(cd, dh);
-        let ratio = a.div(re_nu, cd_dh);
-        let ratio2 = a.pow(ratio, two);
-        let half_rho = a.div(rho, two);
-        let p_cr = a.mul(half_rho, ratio2);
-        let abs_p = a.f1(Func::Abs, p);
-        let g = a.sub(abs_p, p_cr);
-        // laminar
-        let cd2 = a.pow(cd, two);
-        let cdl = a.div(cd2, re);
-        let k = a.mul(two, cdl);
-        let k = a.mul(k, area);
-        let nu_rho = a.mul(nu, rho);
-        let k = a.mul(k, dh);
-        let k = a.div(k, nu_rho);
-        let laminar = a.mul(k, p);
-        // turbulent
-        let two_rho = a.div(two, rho);
-        let arg = a.mul(two_rho, abs_p);
-        let root = a.f1(Func::Sqrt, arg);
-        let sign = a.f1(Func::Sign, p);
-        let t = a.mul(cd, area);
-        let t = a.mul(t, root);
-        let turbulent = a.mul(t, sign);
-        let c = self.relation(g, Rel::Ge, true);
-        (
-            self.arena.add(Node::Select(c, turbulent, laminar)),
-            Some(si("m^3/s")),
-        )
-    }
-
-    /// `ramp(x, x_lo, x_hi, y_lo, y_hi)`: y_lo up to x_lo, y_hi from x_hi,
-    /// linear in between. The opening law of every pressure-operated valve
-    /// (area against pressure). Continuous at both thresholds by
-    /// construction, so both are continuous switches, as `no_event` makes
-    /// them: no zero crossing is located, the solver sets their modes from
-    /// the state (ARCHITECTURE.md, "Continuous switches without events").
-    fn ramp(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
-        if !self.arity(f, args, 5) {
-            return (self.arena.num(0.0), POISON);
-        }
-        let lowered: Vec<(Id, Dim)> = args.iter().map(|a| self.expr(a)).collect();
-        let dx = self.same_dim(
-            args[1].span(),
-            lowered[0].1,
-            lowered[1].1,
-            "the ramp's input and its thresholds",
-        );
-        self.same_dim(
-            args[2].span(),
-            dx,
-            lowered[2].1,
-            "the ramp's input and its thresholds",
-        );
-        let dy = self.same_dim(
-            args[4].span(),
-            lowered[3].1,
-            lowered[4].1,
-            "the ramp's two levels",
-        );
-        let [x, lo, hi, y_lo, y_hi] = [0, 1, 2, 3, 4].map(|k| lowered[k].0);
-        let a = &mut self.arena;
-        let g_lo = a.sub(x, lo);
-        let g_hi = a.sub(x, hi);
-        let rise = a.sub(y_hi, y_lo);
-        let run = a.sub(hi, lo);
-        let slope = a.div(rise, run);
-        let dxl = a.sub(x, lo);
-        let t = a.mul(slope, dxl);
-        let mid = a.sum(y_lo, t);
-        let below = self.relation(g_lo, Rel::Le, false);
-        let above = self.relation(g_hi, Rel::Ge, false);
-        let upper = self.arena.add(Node::Select(above, y_hi, mid));
-        (self.arena.add(Node::Select(below, y_lo, upper)), dy)
-    }
-
     fn enum_cond(&mut self, rel: Rel, a: &Expr, b: &Expr, span: Span) -> Option<Cond> {
         let (name, lit) = match (a, b) {
             (Expr::Name(n), Expr::Str(s)) | (Expr::Str(s), Expr::Name(n)) => (n, s),
@@ -1192,6 +1078,108 @@ impl<'a> Lowerer<'a> {
         (self.arena.intern(Node::Y(idx as u32)), Some(si(unit)))
     }
 
+    /// A call of the DSL function `g`: the arguments are lowered here
+    /// and checked against the units `g` declares, then its locals and
+    /// body in a scope of their own (the arguments, the locals before, the
+    /// fluid properties it names, the constants): it reads nothing of the
+    /// caller's. Its conditions become the caller's relations, events or
+    /// continuous switches as written.
+    fn inline(&mut self, g: &'a FunctionDef, f: &Ident, args: &[Expr]) -> (Id, Dim) {
+        let required = g.args.iter().take_while(|(_, _, d)| d.is_none()).count();
+        if args.len() < required || args.len() > g.args.len() {
+            let list: Vec<String> = g
+                .args
+                .iter()
+                .map(|(n, _, d)| {
+                    if d.is_some() {
+                        format!("[{n}]")
+                    } else {
+                        n.to_string()
+                    }
+                })
+                .collect();
+            let count = if required == g.args.len() {
+                required.to_string()
+            } else {
+                format!("{required} or {}", g.args.len())
+            };
+            self.err(
+                f.span(),
+                format!(
+                    "`{f}` takes {count} arguments ({}), found {}",
+                    list.join(", "),
+                    args.len()
+                ),
+            );
+            return (self.arena.num(0.0), POISON);
+        }
+        if self.inlining >= MAX_INLINING {
+            self.err(
+                f.span(),
+                format!("`{f}`: functions nested more than {MAX_INLINING} deep"),
+            );
+            return (self.arena.num(0.0), POISON);
+        }
+        let lowered: Vec<(Id, Dim)> = args.iter().map(|a| self.expr(a)).collect();
+        let outer = std::mem::take(&mut self.syms);
+        self.inlining += 1;
+        for prop in &g.fluid {
+            match crate::ir::FLUID_NAMES.iter().position(|n| prop == n) {
+                Some(k) => {
+                    // the nodes in the order the function names them
+                    self.arena.intern(Node::Fluid(k as u8));
+                    self.syms.insert(prop.to_string(), Sym::Fluid(k as u8));
+                }
+                None => {
+                    self.err(
+                        prop.span(),
+                        format!(
+                            "`{prop}` is no fluid property; expected one of: rho, nu, beta, alpha"
+                        ),
+                    );
+                    // the one mistake is this one: its uses are not reported again
+                    let zero = self.arena.num(0.0);
+                    self.syms.insert(prop.to_string(), Sym::Value(zero, POISON));
+                }
+            }
+        }
+        for (k, (name, unit, default)) in g.args.iter().enumerate() {
+            let want = unit.as_ref().map(|u| self.unit(&Some(u.clone())).dim);
+            let ((id, d), span) = match lowered.get(k) {
+                Some(v) => (*v, args[k].span()),
+                None => {
+                    let e = default.as_ref().expect("the count was checked");
+                    (self.expr(e), e.span())
+                }
+            };
+            let d = match (want, unit) {
+                (Some(w), Some(u)) => {
+                    let what = format!("the argument `{name}` of `{f}` and {}", u.value());
+                    self.same_dim(span, d, Some(w), &what);
+                    Some(w)
+                }
+                _ => d,
+            };
+            self.syms.insert(name.to_string(), Sym::Value(id, d));
+        }
+        for (name, e) in &g.locals {
+            let (id, d) = self.expr(e);
+            self.syms.insert(name.to_string(), Sym::Value(id, d));
+        }
+        let (id, d) = self.expr(&g.body);
+        self.inlining -= 1;
+        self.syms = outer;
+        match &g.ret {
+            Some(u) => {
+                let want = self.unit(&Some(u.clone())).dim;
+                let what = format!("the result of `{f}` and {}", u.value());
+                self.same_dim(g.body.span(), d, Some(want), &what);
+                (id, Some(want))
+            }
+            None => (id, d),
+        }
+    }
+
     fn arity(&mut self, f: &Ident, args: &[Expr], n: usize) -> bool {
         if args.len() != n {
             self.err(
@@ -1208,6 +1196,10 @@ impl<'a> Lowerer<'a> {
     }
 
     fn call(&mut self, f: &Ident, args: &[Expr]) -> (Id, Dim) {
+        let def = self.def;
+        if let Some(g) = def.functions.iter().find(|g| g.name == *f) {
+            return self.inline(g, f, args);
+        }
         let name = f.to_string();
         let zero = (self.arena.num(0.0), POISON);
         if let Some(func) = Func::from_name(&name) {
@@ -1305,61 +1297,16 @@ impl<'a> Lowerer<'a> {
                 (self.arena.add(Node::Atan2(y, x)), Some(Dimension::NONE))
             }
             "interp1" | "interp2" => self.table(f, args),
-            "orifice_flow" => self.orifice(f, args),
-            "ramp" => self.ramp(f, args),
-            "mixture_bulk_modulus" => {
-                if !self.arity(f, args, 2) {
-                    return zero;
-                }
-                let (p, dp) = self.expr(&args[0]);
-                let (n, dn) = self.expr(&args[1]);
-                self.same_dim(
-                    args[0].span(),
-                    dp,
-                    Some(si("Pa")),
-                    "the pressure argument and Pa",
-                );
-                self.dimensionless(args[1].span(), dn, "the specific heat ratio");
-                (self.mixture(p, n), Some(si("Pa")))
-            }
             _ => {
                 self.err(
                     f.span(),
                     format!(
-                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2, mixture_bulk_modulus, orifice_flow, ramp"
+                        "unknown function `{name}`; expected one of: der, sqrt, abs, sign, exp, log, log10, pow, min, max, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, interp1, interp2, no_event, or a DSL function in scope"
                     ),
                 );
                 zero
             }
         }
-    }
-
-    /// E = β·(1 + α·r)/(1 + α·r·β/(n·(p_a + p))), r = (p_a/(p_a + p))^(1/n), with the loop's β and α;
-    /// E = β when α = 0.
-    fn mixture(&mut self, p: Id, n: Id) -> Id {
-        self.fluid_used = true;
-        let a = &mut self.arena;
-        let beta = a.intern(Node::Fluid(2));
-        let alpha = a.intern(Node::Fluid(3));
-        let pa = a.num(101_325.0);
-        let one = a.num(1.0);
-        let pabs = a.sum(pa, p);
-        let ratio = a.div(pa, pabs);
-        let inv_n = a.div(one, n);
-        let r = a.pow(ratio, inv_n);
-        let ar = a.mul(alpha, r);
-        let num_s = a.sum(one, ar);
-        let num = a.mul(beta, num_s);
-        let arb = a.mul(ar, beta);
-        let npabs = a.mul(n, pabs);
-        let q = a.div(arb, npabs);
-        let den = a.sum(one, q);
-        let mixture = a.div(num, den);
-        // without gas the law is E = β at every pressure, below −p_a too,
-        // where r (a power of a negative ratio) is not a number
-        let zero = a.num(0.0);
-        let gas_free = Cond::Static(Rel::Eq, alpha, zero);
-        a.add(Node::Select(gas_free, beta, mixture))
     }
 
     /// `interp1(xs, ys, x, method, extrapolation)`, `interp2(xs, ys, zs, x, y, method, extrapolation)`.

@@ -6,13 +6,14 @@
 //! Parsing never stops at the first mistake inside a section: unsupported
 //! expressions are collected as errors with their spans.
 
+use quote::ToTokens;
 use syn::parse::{Parse, ParseStream};
 use syn::spanned::Spanned;
 use syn::{Attribute, Ident, LitStr, Token, Visibility, braced, bracketed};
 
 use crate::ast::*;
 
-fn docs(attrs: &[Attribute]) -> syn::Result<Vec<String>> {
+pub(crate) fn docs(attrs: &[Attribute]) -> syn::Result<Vec<String>> {
     let mut out = Vec::new();
     for a in attrs {
         if a.path().is_ident("doc") {
@@ -274,7 +275,7 @@ fn stmts(input: ParseStream) -> syn::Result<Vec<syn::Stmt>> {
 }
 
 /// The name the quantity forms are rewritten to before syn parses them.
-const QUANTITY: &str = "__hydro_quantity";
+pub(crate) const QUANTITY: &str = "__hydro_quantity";
 
 /// Rewrites the literal-with-unit forms that are not Rust, `1.0 "s"` and
 /// `{1.0, "s"}`, into a call `__hydro_quantity(1.0, "s")`, which
@@ -648,6 +649,7 @@ impl Parse for ComponentDef {
             extends: Vec::new(),
             modifiers: Vec::new(),
             bases: Vec::new(),
+            functions: Vec::new(),
             nodes: Vec::new(),
             inputs: Vec::new(),
             outputs: Vec::new(),
@@ -666,15 +668,20 @@ impl Parse for ComponentDef {
         let mut errors: Vec<syn::Error> = Vec::new();
         // the members of the partials it extends, handed in by their
         // macros ahead of the declaration: `@base [Partial { sections }]`
+        // and the functions it calls: `@function [fn name(..) { .. }]`
         let mut handed: Vec<(Ident, proc_macro2::TokenStream)> = Vec::new();
         while input.peek(Token![@]) {
             input.parse::<Token![@]>()?;
             let kw: Ident = input.parse()?;
+            let group;
+            bracketed!(group in input);
+            if kw == "function" {
+                def.functions.push(group.parse()?);
+                continue;
+            }
             if kw != "base" {
                 return Err(syn::Error::new(kw.span(), "expected `@base [..]`"));
             }
-            let group;
-            bracketed!(group in input);
             let label: Ident = group.parse()?;
             let body;
             braced!(body in group);
@@ -721,6 +728,102 @@ impl Parse for ComponentDef {
             Some(e) => Err(e),
             None => Ok(def),
         }
+    }
+}
+
+impl Parse for FunctionDef {
+    /// `fn name(x: "m", y: "Pa" = default, z) -> "unit" { fluid { rho }
+    /// local = expr; ...; result }`, after its docs and visibility.
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        input.call(Attribute::parse_outer)?;
+        input.parse::<Visibility>()?;
+        input.parse::<Token![fn]>()?;
+        let name: Ident = input.parse()?;
+        let content;
+        syn::parenthesized!(content in input);
+        let mut args = Vec::new();
+        while !content.is_empty() {
+            let arg: Ident = content.parse()?;
+            let unit = if content.peek(Token![:]) {
+                content.parse::<Token![:]>()?;
+                Some(content.parse::<LitStr>()?)
+            } else {
+                None
+            };
+            let default = if content.peek(Token![=]) {
+                content.parse::<Token![=]>()?;
+                let e: syn::Expr = syn::parse2(quantities(content.step(|c| {
+                    let mut rest = *c;
+                    let mut out = proc_macro2::TokenStream::new();
+                    while let Some((tt, next)) = rest.token_tree() {
+                        if matches!(&tt, proc_macro2::TokenTree::Punct(p) if p.as_char() == ',') {
+                            break;
+                        }
+                        out.extend([tt]);
+                        rest = next;
+                    }
+                    Ok((out, rest))
+                })?))?;
+                Some(convert(&e)?)
+            } else {
+                None
+            };
+            args.push((arg, unit, default));
+            if !content.is_empty() {
+                content.parse::<Token![,]>()?;
+            }
+        }
+        let ret = if input.peek(Token![->]) {
+            input.parse::<Token![->]>()?;
+            Some(input.parse::<LitStr>()?)
+        } else {
+            None
+        };
+        let body_group;
+        braced!(body_group in input);
+        let mut fluid = Vec::new();
+        if body_group.peek(Ident) && body_group.fork().parse::<Ident>()? == "fluid" {
+            body_group.parse::<Ident>()?;
+            fluid = section(&body_group)?;
+        }
+        let rest: proc_macro2::TokenStream = body_group.parse()?;
+        let block = proc_macro2::Group::new(proc_macro2::Delimiter::Brace, rest);
+        let stmts = syn::parse::Parser::parse2(stmts, block.into_token_stream())?;
+        let (last, lets) = match stmts.split_last() {
+            Some((syn::Stmt::Expr(e, None), lets)) => (convert(e)?, lets),
+            _ => {
+                return Err(syn::Error::new(
+                    name.span(),
+                    "a function's body ends with its result, an expression without `;`",
+                ));
+            }
+        };
+        let mut locals = Vec::new();
+        for s in lets {
+            match s {
+                syn::Stmt::Expr(syn::Expr::Assign(a), Some(_)) => match &*a.left {
+                    syn::Expr::Path(p) if p.path.get_ident().is_some() => locals.push((
+                        p.path.get_ident().cloned().expect("checked"),
+                        convert(&a.right)?,
+                    )),
+                    l => return Err(syn::Error::new_spanned(l, "expected a name")),
+                },
+                other => {
+                    return Err(syn::Error::new_spanned(
+                        other,
+                        "expected `name = expression;`",
+                    ));
+                }
+            }
+        }
+        Ok(FunctionDef {
+            name,
+            args,
+            ret,
+            fluid,
+            locals,
+            body: last,
+        })
     }
 }
 

@@ -14,6 +14,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::orifice_flow;
+
 component! {
     /// Reservoir: pressurized tank with a pump line and a return line.
     pub Reservoir {

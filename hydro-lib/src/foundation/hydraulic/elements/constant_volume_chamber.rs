@@ -19,6 +19,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::mixture_bulk_modulus;
+
 component! {
     /// Constant Volume Chamber: hydraulic capacity of constant volume.
     pub ConstantVolumeChamber {

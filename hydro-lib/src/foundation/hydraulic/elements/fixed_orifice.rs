@@ -15,6 +15,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::orifice_flow;
+
 use super::partials::{FlowPath, OrificeCoefficients};
 
 component! {

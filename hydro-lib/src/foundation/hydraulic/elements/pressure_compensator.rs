@@ -13,6 +13,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
+
 component! {
     /// Pressure Compensator: a normally open orifice closed by a control pressure differential.
     pub PressureCompensator {

@@ -26,6 +26,8 @@
 
 use hydro_macros::{component, partial};
 
+use crate::foundation::hydraulic::laws::orifice_flow;
+
 use super::partials::{FlowPath, VariableOrificeCoefficients};
 
 partial! {

@@ -13,6 +13,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::mixture_bulk_modulus;
+
 component! {
     /// Variable Volume Chamber: hydraulic capacity of variable volume.
     pub VariableVolumeChamber {

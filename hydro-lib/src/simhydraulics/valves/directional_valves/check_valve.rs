@@ -13,6 +13,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
+
 component! {
     /// Check Valve: flow in one direction, blocked in the other.
     pub CheckValve {

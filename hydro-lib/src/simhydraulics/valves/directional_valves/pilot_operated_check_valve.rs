@@ -10,6 +10,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
+
 component! {
     /// Pilot-Operated Check Valve: a check valve that a pilot pressure opens for reverse flow.
     pub PilotOperatedCheckValve {

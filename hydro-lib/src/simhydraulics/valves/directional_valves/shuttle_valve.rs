@@ -12,6 +12,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
+
 component! {
     /// Shuttle Valve: connects B to whichever of A and A1 has the higher pressure.
     pub ShuttleValve {

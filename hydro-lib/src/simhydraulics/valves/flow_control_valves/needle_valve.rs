@@ -14,6 +14,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::orifice_flow;
+
 use crate::foundation::hydraulic::elements::partials::{FlowPath, VariableOrificeCoefficients};
 
 component! {

@@ -11,6 +11,8 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
+
 component! {
     /// Pressure Relief Valve: opens to limit the pressure differential.
     pub PressureReliefValve {
