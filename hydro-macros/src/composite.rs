@@ -186,10 +186,7 @@ impl Arrays {
         let mut ranges = Vec::new();
         for part in &def.components {
             let Some(r) = &part.array else { continue };
-            let (lo, hi) = (
-                format_ident!("lo_{}", part.name),
-                format_ident!("hi_{}", part.name),
-            );
+            let (lo, hi) = (local("lo", &part.name), local("hi", &part.name));
             if let Some((l, h)) = bounds(def, &[], r, errors) {
                 ranges.push(quote!(let #lo: i64 = #l; let #hi: i64 = #h;));
             }
@@ -208,11 +205,11 @@ impl Arrays {
         let (Some(part), port) = (end.part.as_ref(), &end.port) else {
             return quote!();
         };
-        let var = format_ident!("part_{}", part);
+        let var = local("part", &part);
         match &end.index {
             None => quote!(#var.#port),
             Some(ix) => {
-                let lo = format_ident!("lo_{}", part);
+                let lo = local("lo", &part);
                 match int_tokens(def, vars, ix) {
                     Ok(i) => quote!(#var[(#i - #lo) as usize].#port),
                     Err(e) => {
@@ -231,7 +228,7 @@ impl Arrays {
         let (Some(part), Some(ix)) = (end.part.as_ref(), end.index.as_ref()) else {
             return quote!();
         };
-        let (lo, hi) = (format_ident!("lo_{}", part), format_ident!("hi_{}", part));
+        let (lo, hi) = (local("lo", &part), local("hi", &part));
         let label = part.to_string();
         match int_tokens(def, vars, ix) {
             Ok(i) => quote! {
@@ -523,7 +520,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
     let mut dim_checks = Vec::new();
     for part in &def.components {
         let (pn, ty) = (&part.name, &part.ty);
-        let var = format_ident!("part_{}", pn);
+        let var = local("part", &pn);
         let mut setters = Vec::new();
         for (arg, e) in &part.args {
             if let Some(d) = arg_dim(def, m, e) {
@@ -551,7 +548,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                 let #var = circuit.add(&format!("{}.{}", name, #label), #ty::default() #(#setters)*);
             },
             Some(r) => {
-                let (lo, hi) = (format_ident!("lo_{}", pn), format_ident!("hi_{}", pn));
+                let (lo, hi) = (local("lo", &pn), local("hi", &pn));
                 let i = &r.var;
                 quote! {
                     let #var: ::std::vec::Vec<_> = (#lo..=#hi)
@@ -728,4 +725,13 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
             }
         }
     })
+}
+
+/// The generated local variable `prefix_name` of a part: placed at the
+/// part's name, resolved where the composite is declared (a part a partial
+/// declares has the partial's hygiene, its wiring in the composite the
+/// composite's; both must name one variable).
+fn local(prefix: &str, name: &syn::Ident) -> syn::Ident {
+    let span = proc_macro2::Span::call_site().located_at(name.span());
+    format_ident!("{prefix}_{name}", span = span)
 }

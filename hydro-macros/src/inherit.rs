@@ -116,13 +116,6 @@ pub(crate) fn expand_function(input: TokenStream) -> syn::Result<TokenStream> {
 /// `partial!`: the macro that hands the partial's members (its inherited
 /// ones first) to the declarations that extend it.
 pub(crate) fn partial(def: &ComponentDef, input: TokenStream) -> syn::Result<TokenStream> {
-    if !def.components.is_empty() || !def.connections.is_empty() {
-        return Err(syn::Error::new(
-            def.name.span(),
-            "a partial component declares members (ports, parameters, checks, variables, \
-             branches, intermediates, equations, events), not parts or connections",
-        ));
-    }
     if let Some(m) = def.modifiers.first() {
         return Err(syn::Error::new(
             m.name.span(),

@@ -138,7 +138,8 @@
 //! A partial (Simscape's base component, Modelica's `partial model`)
 //! declares members: ports, parameters, checks, fluid properties,
 //! variables, branches, intermediates, equations, discrete variables and
-//! events; not parts. `Name extends A, B` merges them ahead of its own, in
+//! events, or parts and connections (what extends it is then a composite,
+//! which adds its own parts and wiring). `Name extends A, B` merges them ahead of its own, in
 //! that order (the parameters too, in the docs and setters); a partial may
 //! extend partials. A name declared twice is an error at the second; a
 //! modifier names a parameter some base declares and keeps its kind.

@@ -15,53 +15,33 @@
 
 use hydro_macros::component;
 
+use super::cylinder_frame::CylinderFrame;
 use crate::foundation::hydraulic::elements::{
     TranslationalHydroMechanicalConverter, VariableVolumeChamber,
 };
-use crate::foundation::mechanical::sensors_and_sources::IdealTranslationalMotionSensor;
-use crate::foundation::mechanical::translational_elements::TranslationalHardStop;
-use crate::foundation::physical_signals::functions::PsGain;
 
 component! {
     /// Double-Acting Hydraulic Cylinder: two chambers acting on one piston.
-    pub DoubleActingHydraulicCylinder {
+    pub DoubleActingHydraulicCylinder extends CylinderFrame {
         nodes {
             /// Chamber A port.
             A: hydraulic,
             /// Chamber B port.
             B: hydraulic,
-            /// Rod port.
-            R: translational,
-            /// Case port.
-            C: translational,
         }
         parameters {
             /// Chamber A piston area.
             area_a: 0.001 "m^2",
             /// Chamber B piston area.
             area_b: 5e-5 "m^2",
-            /// Piston stroke.
-            stroke: 0.1 "m",
-            /// Piston initial position.
-            x0: 0.0 "m",
             /// Dead volume A.
             dead_volume_a: 1e-4 "m^3",
             /// Dead volume B.
             dead_volume_b: 1e-4 "m^3",
-            /// Specific heat ratio.
-            n: 1.4,
-            /// Contact stiffness.
-            k: 1e6 "N/m",
-            /// Contact damping.
-            d: 150.0 "N*s/m",
-            /// Cylinder orientation.
-            orientation: "Acts in positive direction" in ["Acts in positive direction", "Acts in negative direction"],
         }
         checks {
             area_a > 0.0;
             area_b > 0.0;
-            stroke > 0.0;
-            x0 >= 0.0 && x0 <= stroke;
             dead_volume_a > 0.0;
             dead_volume_b > 0.0;
         }
@@ -83,16 +63,6 @@ component! {
                 dead_volume: dead_volume_b + area_b * (stroke - x0),
                 n: n,
             },
-            stop: TranslationalHardStop {
-                upper: if orientation == "Acts in positive direction" { stroke - x0 } else { x0 },
-                lower: if orientation == "Acts in positive direction" { -x0 } else { x0 - stroke },
-                k_upper: k,
-                k_lower: k,
-                d_upper: d,
-                d_lower: d,
-            },
-            sensor: IdealTranslationalMotionSensor { x0: 0.0 },
-            gain: PsGain { gain: if orientation == "Acts in positive direction" { 1.0 } else { -1.0 } },
         }
         connections {
             connect(A, conv_a.A);
@@ -101,13 +71,8 @@ component! {
             connect(B, chamber_b.A);
             connect(R, conv_a.R);
             connect(R, conv_b.R);
-            connect(R, stop.R);
-            connect(R, sensor.R);
             connect(C, conv_a.C);
             connect(C, conv_b.C);
-            connect(C, stop.C);
-            connect(C, sensor.C);
-            connect(sensor.P, gain.I);
             connect(gain.O, chamber_a.P);
             connect(gain.O, chamber_b.P);
         }

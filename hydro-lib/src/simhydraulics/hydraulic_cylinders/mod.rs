@@ -1,5 +1,6 @@
 //! Hydraulic Cylinders.
 
+mod cylinder_frame;
 mod cylinder_friction;
 mod double_acting_hydraulic_cylinder;
 mod single_acting_hydraulic_cylinder;

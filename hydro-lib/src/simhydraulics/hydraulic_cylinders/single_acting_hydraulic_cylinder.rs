@@ -17,23 +17,17 @@
 
 use hydro_macros::component;
 
+use super::cylinder_frame::CylinderFrame;
 use crate::foundation::hydraulic::elements::{
     TranslationalHydroMechanicalConverter, VariableVolumeChamber,
 };
-use crate::foundation::mechanical::sensors_and_sources::IdealTranslationalMotionSensor;
-use crate::foundation::mechanical::translational_elements::TranslationalHardStop;
-use crate::foundation::physical_signals::functions::PsGain;
 
 component! {
     /// Single-Acting Hydraulic Cylinder: converter, chamber, hard stop and position sensor.
-    pub SingleActingHydraulicCylinder {
+    pub SingleActingHydraulicCylinder extends CylinderFrame {
         nodes {
             /// Cylinder chamber port.
             A: hydraulic,
-            /// Rod port.
-            R: translational,
-            /// Case port.
-            C: translational,
         }
         outputs {
             /// Rod displacement from the initial position.
@@ -42,25 +36,11 @@ component! {
         parameters {
             /// Piston area.
             area: 0.001 "m^2",
-            /// Piston stroke.
-            stroke: 0.1 "m",
-            /// Piston initial position (from the cap).
-            x0: 0.0 "m",
             /// Dead volume.
             dead_volume: 1e-4 "m^3",
-            /// Specific heat ratio.
-            n: 1.4,
-            /// Contact stiffness.
-            k: 1e6 "N/m",
-            /// Contact damping.
-            d: 150.0 "N*s/m",
-            /// Cylinder orientation.
-            orientation: "Acts in positive direction" in ["Acts in positive direction", "Acts in negative direction"],
         }
         checks {
             area > 0.0;
-            stroke > 0.0;
-            x0 >= 0.0 && x0 <= stroke;
             dead_volume > 0.0;
         }
         components {
@@ -71,27 +51,12 @@ component! {
                 dead_volume: dead_volume + area * x0,
                 n: n,
             },
-            stop: TranslationalHardStop {
-                upper: if orientation == "Acts in positive direction" { stroke - x0 } else { x0 },
-                lower: if orientation == "Acts in positive direction" { -x0 } else { x0 - stroke },
-                k_upper: k,
-                k_lower: k,
-                d_upper: d,
-                d_lower: d,
-            },
-            sensor: IdealTranslationalMotionSensor { x0: 0.0 },
-            gain: PsGain { gain: if orientation == "Acts in positive direction" { 1.0 } else { -1.0 } },
         }
         connections {
             connect(A, converter.A);
             connect(A, chamber.A);
             connect(R, converter.R);
-            connect(R, stop.R);
-            connect(R, sensor.R);
             connect(C, converter.C);
-            connect(C, stop.C);
-            connect(C, sensor.C);
-            connect(sensor.P, gain.I);
             connect(gain.O, chamber.P);
             connect(P, sensor.P);
         }
