@@ -205,11 +205,11 @@ impl Arrays {
         let (Some(part), port) = (end.part.as_ref(), &end.port) else {
             return quote!();
         };
-        let var = local("part", &part);
+        let var = local("part", part);
         match &end.index {
             None => quote!(#var.#port),
             Some(ix) => {
-                let lo = local("lo", &part);
+                let lo = local("lo", part);
                 match int_tokens(def, vars, ix) {
                     Ok(i) => quote!(#var[(#i - #lo) as usize].#port),
                     Err(e) => {
@@ -228,7 +228,7 @@ impl Arrays {
         let (Some(part), Some(ix)) = (end.part.as_ref(), end.index.as_ref()) else {
             return quote!();
         };
-        let (lo, hi) = (local("lo", &part), local("hi", &part));
+        let (lo, hi) = (local("lo", part), local("hi", part));
         let label = part.to_string();
         match int_tokens(def, vars, ix) {
             Ok(i) => quote! {
@@ -520,7 +520,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
     let mut dim_checks = Vec::new();
     for part in &def.components {
         let (pn, ty) = (&part.name, &part.ty);
-        let var = local("part", &pn);
+        let var = local("part", pn);
         let mut setters = Vec::new();
         for (arg, e) in &part.args {
             if let Some(d) = arg_dim(def, m, e) {
@@ -548,7 +548,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                 let #var = circuit.add(&format!("{}.{}", name, #label), #ty::default() #(#setters)*);
             },
             Some(r) => {
-                let (lo, hi) = (local("lo", &pn), local("hi", &pn));
+                let (lo, hi) = (local("lo", pn), local("hi", pn));
                 let i = &r.var;
                 quote! {
                     let #var: ::std::vec::Vec<_> = (#lo..=#hi)
