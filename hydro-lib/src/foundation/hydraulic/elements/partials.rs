@@ -55,3 +55,34 @@ partial! {
         }
     }
 }
+
+partial! {
+    /// The maximum passage area of a valve that a pressure opens (the
+    /// check, relief and compensating valves), above its leakage area.
+    pub(crate) MaximumPassage {
+        parameters {
+            /// Maximum passage area.
+            area_max: 1e-4 "m^2",
+        }
+        checks {
+            area_max > area_leak;
+        }
+    }
+}
+
+partial! {
+    /// The setting of a pressure-regulating valve: the pressure at which it
+    /// starts to act and the range over which its passage goes from one end
+    /// to the other.
+    pub(crate) PressureSetting {
+        parameters {
+            /// Valve pressure setting.
+            p_set: 50e5 "Pa",
+            /// Valve regulation range.
+            p_reg: 5e5 "Pa",
+        }
+        checks {
+            p_reg > 0.0;
+        }
+    }
+}

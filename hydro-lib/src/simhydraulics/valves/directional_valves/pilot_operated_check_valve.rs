@@ -10,48 +10,31 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::elements::partials::{
+    FlowPath, MaximumPassage, VariableOrificeCoefficients,
+};
+
 use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
 
 component! {
     /// Pilot-Operated Check Valve: a check valve that a pilot pressure opens for reverse flow.
-    pub PilotOperatedCheckValve {
+    pub PilotOperatedCheckValve extends FlowPath, MaximumPassage, VariableOrificeCoefficients {
         nodes {
-            /// Valve inlet.
-            A: hydraulic,
-            /// Valve outlet.
-            B: hydraulic,
             /// Pilot port.
             X: hydraulic,
         }
         parameters {
-            /// Maximum passage area.
-            area_max: 1e-4 "m^2",
             /// Cracking pressure.
             p_crack: 3e4 "Pa",
             /// Maximum opening pressure.
             p_max: 1.2e5 "Pa",
             /// Pilot ratio k_p (area ratio A_X/A_A).
             pilot_ratio: 5.0,
-            /// Flow discharge coefficient.
-            cd: 0.7,
-            /// Critical Reynolds number.
-            re_cr: 12.0,
-            /// Leakage area.
-            area_leak: 1e-12 "m^2",
         }
         checks {
-            area_max > area_leak;
-            area_leak > 0.0;
             p_max > p_crack;
             pilot_ratio > 0.0;
-            cd > 0.0;
-            re_cr > 0.0;
         }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
-        }
-        branches { q: A.q -> B.q; }
         intermediates {
             p = A.p - B.p;
             p_e = p + pilot_ratio * X.p;
