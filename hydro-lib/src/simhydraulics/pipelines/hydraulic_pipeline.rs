@@ -17,11 +17,13 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::elements::{NonCircularSection, TubeFriction};
+
 use crate::foundation::hydraulic::elements::{ConstantVolumeChamber, ResistiveTube};
 
 component! {
     /// Hydraulic Pipeline: friction losses and fluid compressibility of a pipe.
-    pub HydraulicPipeline {
+    pub HydraulicPipeline extends TubeFriction, NonCircularSection {
         nodes {
             /// Pipe inlet.
             A: hydraulic,
@@ -31,24 +33,6 @@ component! {
         parameters {
             /// Pipe cross section type.
             cross_section: "Circular" in ["Circular", "Noncircular"],
-            /// Pipe internal diameter.
-            diameter: 0.01 "m",
-            /// Non-circular pipe cross-sectional area.
-            area_nc: 1e-4 "m^2",
-            /// Non-circular pipe hydraulic diameter.
-            dh_nc: 0.0112 "m",
-            /// Geometrical shape factor.
-            shape_factor: 64.0,
-            /// Pipe length.
-            length: 5.0 "m",
-            /// Aggregate equivalent length of local resistances.
-            length_eq: 1.0 "m",
-            /// Internal surface roughness height.
-            roughness: 1.5e-5 "m",
-            /// Laminar flow upper margin.
-            re_l: 2000.0,
-            /// Turbulent flow lower margin.
-            re_t: 4000.0,
             /// Pipe wall type.
             wall: "Rigid" in ["Rigid", "Flexible"],
             /// Static pressure-diameter coefficient.
@@ -58,34 +42,20 @@ component! {
             /// Specific heat ratio.
             n: 1.4,
         }
-        checks {
-            length > 0.0;
-            diameter > 0.0;
-        }
         components {
             tube_a: ResistiveTube {
                 cross_section: if cross_section == "Circular" { "Circular" } else { "Non-circular" },
-                diameter: diameter,
-                area_nc: area_nc,
-                dh_nc: dh_nc,
-                shape_factor: shape_factor,
                 length: length / 2.0,
                 length_eq: length_eq / 2.0,
-                roughness: roughness,
-                re_l: re_l,
-                re_t: re_t,
+                ..TubeFriction,
+                ..NonCircularSection,
             },
             tube_b: ResistiveTube {
                 cross_section: if cross_section == "Circular" { "Circular" } else { "Non-circular" },
-                diameter: diameter,
-                area_nc: area_nc,
-                dh_nc: dh_nc,
-                shape_factor: shape_factor,
                 length: length / 2.0,
                 length_eq: length_eq / 2.0,
-                roughness: roughness,
-                re_l: re_l,
-                re_t: re_t,
+                ..TubeFriction,
+                ..NonCircularSection,
             },
             chamber: ConstantVolumeChamber {
                 spec: if cross_section == "Circular" { "By length and diameter" } else { "By volume" },

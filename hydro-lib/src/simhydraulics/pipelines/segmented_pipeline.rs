@@ -21,11 +21,13 @@
 
 use hydro_macros::component;
 
+use crate::foundation::hydraulic::elements::TubeFriction;
+
 use crate::foundation::hydraulic::elements::{ConstantVolumeChamber, FluidInertia, ResistiveTube};
 
 component! {
     /// Segmented Pipeline: friction, inertia and compressibility in N segments.
-    pub SegmentedPipeline {
+    pub SegmentedPipeline extends TubeFriction {
         nodes {
             /// Pipe inlet.
             A: hydraulic,
@@ -33,20 +35,8 @@ component! {
             B: hydraulic,
         }
         parameters {
-            /// Pipe internal diameter.
-            diameter: 0.01 "m",
-            /// Pipe length.
-            length: 5.0 "m",
             /// Number of segments N.
             segments: int 1,
-            /// Aggregate equivalent length of local resistances.
-            length_eq: 1.0 "m",
-            /// Internal surface roughness height.
-            roughness: 1.5e-5 "m",
-            /// Laminar flow upper margin.
-            re_l: 2000.0,
-            /// Turbulent flow lower margin.
-            re_t: 4000.0,
             /// Pipe wall type.
             wall: "Rigid" in ["Rigid", "Compliant"],
             /// Static pressure-diameter coefficient.
@@ -59,17 +49,12 @@ component! {
         checks {
             segments >= 1;
             segments <= 100000;
-            diameter > 0.0;
-            length > 0.0;
         }
         components {
             tube[k in 0..=segments]: ResistiveTube {
-                diameter: diameter,
                 length: length / (segments + 1.0),
                 length_eq: length_eq / (segments + 1.0),
-                roughness: roughness,
-                re_l: re_l,
-                re_t: re_t,
+                ..TubeFriction,
             },
             inertia[k in 0..=segments]: FluidInertia {
                 area: PI * diameter ^ 2.0 / 4.0,

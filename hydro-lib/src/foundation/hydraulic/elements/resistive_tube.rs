@@ -17,29 +17,20 @@
 //! given area and hydraulic diameter. Positive direction A → B.
 //! See also: Linear Hydraulic Resistance, Hydraulic Pipeline.
 
-use hydro_macros::component;
+use hydro_macros::{component, partial};
 
-component! {
-    /// Resistive Tube: hydraulic pipeline with friction losses.
-    pub ResistiveTube {
-        nodes {
-            /// Tube inlet.
-            A: hydraulic,
-            /// Tube outlet.
-            B: hydraulic,
-        }
+use super::partials::FlowPath;
+
+partial! {
+    /// A circular pipe's friction parameters, which the Resistive Tube and
+    /// the Hydraulic and Segmented Pipelines share: diameter, length, the
+    /// equivalent length of local resistances, roughness and the margins
+    /// of the laminar and turbulent regimes.
+    pub(crate) TubeFriction {
         parameters {
-            /// Tube cross section type.
-            cross_section: "Circular" in ["Circular", "Non-circular"],
-            /// Tube internal diameter.
+            /// Internal diameter.
             diameter: 0.01 "m",
-            /// Non-circular tube cross-sectional area.
-            area_nc: 1e-4 "m^2",
-            /// Non-circular tube hydraulic diameter.
-            dh_nc: 0.0112 "m",
-            /// Geometrical shape factor s.
-            shape_factor: 64.0,
-            /// Tube length.
+            /// Length.
             length: 5.0 "m",
             /// Aggregate equivalent length of local resistances.
             length_eq: 1.0 "m",
@@ -52,21 +43,44 @@ component! {
         }
         checks {
             diameter > 0.0;
-            area_nc > 0.0;
-            dh_nc > 0.0;
-            shape_factor > 0.0;
             length > 0.0;
             length_eq >= 0.0;
             roughness >= 0.0;
             re_l > 0.0;
             re_t > re_l;
         }
-        fluid { rho, nu }
-        variables {
-            /// Flow rate from A to B.
-            q: 0.0 "m^3/s",
+    }
+}
+
+partial! {
+    /// A non-circular cross section, given by its area, hydraulic diameter
+    /// and the shape factor of its laminar friction (the Resistive Tube's
+    /// and the Hydraulic Pipeline's).
+    pub(crate) NonCircularSection {
+        parameters {
+            /// Non-circular cross-sectional area.
+            area_nc: 1e-4 "m^2",
+            /// Non-circular hydraulic diameter.
+            dh_nc: 0.0112 "m",
+            /// Geometrical shape factor s.
+            shape_factor: 64.0,
         }
-        branches { q: A.q -> B.q; }
+        checks {
+            area_nc > 0.0;
+            dh_nc > 0.0;
+            shape_factor > 0.0;
+        }
+    }
+}
+
+component! {
+    /// Resistive Tube: hydraulic pipeline with friction losses.
+    pub ResistiveTube extends FlowPath, TubeFriction, NonCircularSection {
+        parameters {
+            /// Tube cross section type.
+            cross_section: "Circular" in ["Circular", "Non-circular"],
+        }
+        fluid { rho, nu }
         intermediates {
             area = if cross_section == "Circular" { PI * diameter^2 / 4.0 } else { area_nc };
             dh = if cross_section == "Circular" { diameter } else { dh_nc };
