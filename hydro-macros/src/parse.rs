@@ -720,7 +720,14 @@ impl Parse for ComponentDef {
         }
         let body;
         braced!(body in input);
+        let inherited = (def.components.len(), def.connections.len());
         sections(&mut def, &body, &mut errors)?;
+        // a composite's own parts and wiring come first, then those it
+        // inherits: the network's blocks in the order they had before the
+        // parts moved into partials (the order of the unknowns, and so the
+        // rounding of a run, follows it)
+        def.components.rotate_left(inherited.0);
+        def.connections.rotate_left(inherited.1);
         match errors.into_iter().reduce(|mut a, b| {
             a.combine(b);
             a

@@ -183,6 +183,8 @@ pub struct Ida<S: DaeSystem> {
     /// Counters.
     pub stats: Stats,
     pub(crate) roots: super::roots::RootState,
+    /// The unknowns the root functions read (`DaeSystem::root_support`).
+    pub(crate) root_support: Option<Vec<usize>>,
     pub(crate) first_step_done: bool,
     pub(crate) force_setup: bool,
     /// The step ratio a constraint failure of the corrector asks for.
@@ -268,6 +270,7 @@ impl<S: DaeSystem> Ida<S> {
         let mut phi = vec![vec![0.0; n]; MAXORD + 1];
         phi[0].copy_from_slice(y0);
         phi[1].copy_from_slice(yp0);
+        let root_support = sys.root_support();
         let mut ida = Ida {
             sys,
             opts,
@@ -302,6 +305,7 @@ impl<S: DaeSystem> Ida<S> {
             term_scale,
             stats: Stats::default(),
             roots: super::roots::RootState::new(n_roots, t0),
+            root_support,
             first_step_done: false,
             force_setup: true,
             constraint_rr: None,
@@ -461,12 +465,37 @@ impl<S: DaeSystem> Ida<S> {
     pub fn solution_at(&self, t: f64, y: &mut [f64], yp: &mut [f64]) {
         y.copy_from_slice(&self.phi[0]);
         yp.iter_mut().for_each(|v| *v = 0.0);
-        if !self.first_step_done {
-            yp.copy_from_slice(&self.phi[1]);
-            for (yi, p) in y.iter_mut().zip(&self.phi[1]) {
-                *yi += (t - self.tn) * p;
+        let (c, d, k) = self.interpolation(t);
+        for j in 1..=k {
+            for ((yi, ypi), p) in y.iter_mut().zip(yp.iter_mut()).zip(&self.phi[j]) {
+                *yi += c[j] * p;
+                *ypi += d[j] * p;
             }
-            return;
+        }
+    }
+
+    /// [`Ida::solution_at`] for the unknowns `only` (the others of `y` and
+    /// `yp` are left as they are), with the same arithmetic.
+    pub(crate) fn solution_at_only(&self, t: f64, only: &[usize], y: &mut [f64], yp: &mut [f64]) {
+        let (c, d, k) = self.interpolation(t);
+        for &i in only {
+            let (mut yi, mut ypi) = (self.phi[0][i], 0.0);
+            for j in 1..=k {
+                yi += c[j] * self.phi[j][i];
+                ypi += d[j] * self.phi[j][i];
+            }
+            (y[i], yp[i]) = (yi, ypi);
+        }
+    }
+
+    /// The interpolating polynomial at `t`: y(t) = φ₀ + Σ c_j·φ_j and
+    /// y'(t) = Σ d_j·φ_j over j = 1..=k. Before the first step is
+    /// complete, the line through the start: c₁ = t − t_n, d₁ = 1.
+    fn interpolation(&self, t: f64) -> ([f64; MAXORD + 1], [f64; MAXORD + 1], usize) {
+        let (mut cs, mut ds) = ([0.0; MAXORD + 1], [0.0; MAXORD + 1]);
+        if !self.first_step_done {
+            (cs[1], ds[1]) = (t - self.tn, 1.0);
+            return (cs, ds, 1);
         }
         let delt = t - self.tn;
         let mut c = 1.0;
@@ -477,11 +506,9 @@ impl<S: DaeSystem> Ida<S> {
             d = d * gam + c / self.psi[j - 1];
             c *= gam;
             gam = (delt + self.psi[j - 1]) / self.psi[j];
-            for ((yi, ypi), p) in y.iter_mut().zip(yp.iter_mut()).zip(&self.phi[j]) {
-                *yi += c * p;
-                *ypi += d * p;
-            }
+            (cs[j], ds[j]) = (c, d);
         }
+        (cs, ds, kord)
     }
 
     fn initial_step(&mut self, tout: f64, tstop: Option<f64>) {

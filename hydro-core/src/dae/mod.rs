@@ -57,6 +57,12 @@ pub trait DaeSystem {
     /// Evaluates the root functions into `g`. A continuous switch's function
     /// (which is no event) is given as a constant that never crosses zero.
     fn roots(&mut self, _t: f64, _y: &[f64], _yp: &[f64], _g: &mut [f64]) {}
+    /// The unknowns that [`DaeSystem::roots`] reads, if it reads only some
+    /// (`None`: any). Root functions are evaluated on the interpolated
+    /// solution after every step; only these unknowns are interpolated.
+    fn root_support(&self) -> Option<Vec<usize>> {
+        None
+    }
     /// A new correction (Newton solve) begins: continuous switches may flip again.
     fn begin_correction(&mut self) {}
     /// At a step's converged end: sets the modes of the continuous switches

@@ -57,7 +57,10 @@ impl<S: DaeSystem> Ida<S> {
         );
         y.resize(self.n, 0.0);
         yp.resize(self.n, 0.0);
-        self.solution_at(t, &mut y, &mut yp);
+        match &self.root_support {
+            Some(only) => self.solution_at_only(t, only, &mut y, &mut yp),
+            None => self.solution_at(t, &mut y, &mut yp),
+        }
         self.stats.root_evals += 1;
         self.sys.roots(t, &y, &yp, g);
         (self.roots.y, self.roots.yp) = (y, yp);

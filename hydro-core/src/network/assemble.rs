@@ -1153,6 +1153,24 @@ impl DaeSystem for Network {
         self.semi_smooth && self.update_modes(t, y, yp, true)
     }
 
+    fn root_support(&self) -> Option<Vec<usize>> {
+        // with the index reduced, blocks read y' with the dummy derivatives in place
+        if self.reduction.is_some() {
+            return None;
+        }
+        let mut read: Vec<usize> = self
+            .entries
+            .iter()
+            .filter(|e| e.events)
+            .flat_map(|e| &self.gather_at[e.slot_start..e.slot_start + e.slots])
+            .filter(|&&u| u != NONE)
+            .map(|&u| u as usize)
+            .collect();
+        read.sort_unstable();
+        read.dedup();
+        Some(read)
+    }
+
     fn roots(&mut self, t: f64, y: &[f64], yp: &[f64], g: &mut [f64]) {
         self.begin_correction();
         self.zero_crossings(t, y, yp, g, true);
