@@ -1,5 +1,6 @@
 //! Physical Signals/Nonlinear Operators.
 
+mod limits;
 mod ps_dead_zone;
 mod ps_saturation;
 

@@ -9,24 +9,11 @@
 
 use hydro_macros::component;
 
+use super::limits::SignalLimits;
+
 component! {
     /// PS Dead Zone: zero output within a region of the input.
-    pub PsDeadZone {
-        inputs {
-            /// Input u.
-            I,
-        }
-        outputs {
-            /// Output y.
-            O,
-        }
-        parameters {
-            /// Upper limit.
-            upper: 0.5,
-            /// Lower limit.
-            lower: -0.5,
-        }
-        checks { upper >= lower; }
+    pub PsDeadZone extends SignalLimits {
         equations {
             O == if I >= upper { I - upper } else if I <= lower { I - lower } else { 0.0 };
         }

@@ -8,24 +8,11 @@
 
 use hydro_macros::component;
 
+use super::limits::SignalLimits;
+
 component! {
     /// PS Saturation: limits a physical signal to a range.
-    pub PsSaturation {
-        inputs {
-            /// Input u.
-            I,
-        }
-        outputs {
-            /// Output y.
-            O,
-        }
-        parameters {
-            /// Upper limit.
-            upper: 0.5,
-            /// Lower limit.
-            lower: -0.5,
-        }
-        checks { upper >= lower; }
+    pub PsSaturation extends SignalLimits {
         equations {
             O == if I > upper { upper } else if I < lower { lower } else { I };
         }

@@ -13,49 +13,32 @@
 use hydro_macros::component;
 
 use super::TwoPositionValveActuator;
+use super::two_position_valve_actuator::ActuatorTiming;
 use crate::foundation::physical_signals::functions::PsAdd;
 
 component! {
     /// 3-Position Valve Actuator: push-pin driven to a neutral or either extended position.
-    pub ThreePositionValveActuator {
+    pub ThreePositionValveActuator extends ActuatorTiming {
         inputs {
             /// Control signal for the positive position.
             A,
             /// Control signal for the negative position.
             B,
         }
-        outputs {
-            /// Push-pin displacement.
-            O: "m",
-        }
         parameters {
-            /// Push-pin stroke.
-            stroke: 0.01 "m",
-            /// Switching-on time.
-            t_on: 0.1 "s",
-            /// Switching-off time.
-            t_off: 0.1 "s",
-            /// Nominal signal value.
-            u_nom: 24.0,
             /// Initial position.
             initial: "Neutral" in ["Extended positive", "Extended negative", "Neutral"],
         }
         components {
             half_a: TwoPositionValveActuator {
-                stroke: stroke,
-                t_on: t_on,
-                t_off: t_off,
-                u_nom: u_nom,
                 initial: if initial == "Extended positive" { "Extended" } else { "Retracted" },
                 orientation: "Acts in positive direction",
+                ..ActuatorTiming,
             },
             half_b: TwoPositionValveActuator {
-                stroke: stroke,
-                t_on: t_on,
-                t_off: t_off,
-                u_nom: u_nom,
                 initial: if initial == "Extended negative" { "Extended" } else { "Retracted" },
                 orientation: "Acts in negative direction",
+                ..ActuatorTiming,
             },
             sum: PsAdd {},
         }

@@ -19,15 +19,12 @@
 //! an actuator started extended with no signal retracts over t_off (the
 //! manual's 2-Position Valve Actuator demo).
 
-use hydro_macros::component;
+use hydro_macros::{component, partial};
 
-component! {
-    /// 2-Position Valve Actuator: push-pin driven between two positions by a control signal.
-    pub TwoPositionValveActuator {
-        inputs {
-            /// Control signal (e.g. a voltage, in the unit of U_nom).
-            I,
-        }
+partial! {
+    /// The push-pin's output, stroke and timing, which the 2- and
+    /// 3-Position Valve Actuators share, with the manual's constraints.
+    pub(crate) ActuatorTiming {
         outputs {
             /// Push-pin displacement.
             O: "m",
@@ -41,16 +38,28 @@ component! {
             t_off: 0.1 "s",
             /// Nominal signal value U_nom.
             u_nom: 24.0,
-            /// Initial position.
-            initial: "Retracted" in ["Extended", "Retracted"],
-            /// Actuator orientation.
-            orientation: "Acts in positive direction" in ["Acts in positive direction", "Acts in negative direction"],
         }
         checks {
             stroke > 0.0;
             t_on > 0.0;
             t_off > 0.0;
             u_nom > 0.0;
+        }
+    }
+}
+
+component! {
+    /// 2-Position Valve Actuator: push-pin driven between two positions by a control signal.
+    pub TwoPositionValveActuator extends ActuatorTiming {
+        inputs {
+            /// Control signal (e.g. a voltage, in the unit of U_nom).
+            I,
+        }
+        parameters {
+            /// Initial position.
+            initial: "Retracted" in ["Extended", "Retracted"],
+            /// Actuator orientation.
+            orientation: "Acts in positive direction" in ["Acts in positive direction", "Acts in negative direction"],
         }
         discrete {
             /// Time the current transition started.
