@@ -123,19 +123,38 @@ pub(crate) fn partial(def: &ComponentDef, input: TokenStream) -> syn::Result<Tok
              component extends it",
         ));
     }
-    if let syn::Visibility::Public(p) = &def.vis {
-        return Err(syn::Error::new(
-            p.span,
-            "a partial is visible within its crate at most: write `pub(crate)`",
-        ));
-    }
     let name = &def.name;
     let mut handed = handed(input);
     crate::parse::sort_by_extends(&mut handed, &def.extends);
     let bodies = handed.into_iter().map(|(_, body)| body);
-    let docs = &def.docs;
-    let vis = &def.vis;
-    let export = (!matches!(def.vis, syn::Visibility::Inherited)).then(|| {
+    answering_macro(
+        name,
+        &def.docs,
+        &def.vis,
+        "A partial component: `component! { Name extends ... }` inherits its members.",
+        quote!(#(@base [#name #bodies])*),
+    )
+}
+
+/// The `macro_rules!` through which a partial or a function reaches the
+/// declarations that name it: asked `@extend asker [declaration]`, it
+/// re-invokes `asker` with `handed` (its `@base`/`@function` groups) ahead
+/// of the declaration; re-exported with `vis` (crate-visible at most: a
+/// macro-expanded `#[macro_export]` cannot be named by path in its crate).
+fn answering_macro(
+    name: &Ident,
+    docs: &[String],
+    vis: &syn::Visibility,
+    what: &str,
+    handed: TokenStream,
+) -> syn::Result<TokenStream> {
+    if let syn::Visibility::Public(p) = vis {
+        return Err(syn::Error::new(
+            p.span,
+            format!("`{name}` can be visible within its crate at most: write `pub(crate)`"),
+        ));
+    }
+    let export = (!matches!(vis, syn::Visibility::Inherited)).then(|| {
         quote! {
             #[allow(unused_imports)]
             #vis use #name;
@@ -144,11 +163,11 @@ pub(crate) fn partial(def: &ComponentDef, input: TokenStream) -> syn::Result<Tok
     Ok(quote! {
         #(#[doc = #docs])*
         #[doc = ""]
-        #[doc = "A partial component: `component! { Name extends ... }` inherits its members."]
+        #[doc = #what]
         macro_rules! #name {
             (@extend $asker:ident [$($declaration:tt)*]) => {
                 ::hydro_macros::$asker! {
-                    #(@base [#name #bodies])*
+                    #handed
                     $($declaration)*
                 }
             };
@@ -287,32 +306,11 @@ pub(crate) fn function(
     handed: TokenStream,
     own: TokenStream,
 ) -> syn::Result<TokenStream> {
-    if let syn::Visibility::Public(p) = vis {
-        return Err(syn::Error::new(
-            p.span,
-            "a function is visible within its crate at most: write `pub(crate)`",
-        ));
-    }
-    let name = &f.name;
-    let export = (!matches!(vis, syn::Visibility::Inherited)).then(|| {
-        quote! {
-            #[allow(unused_imports)]
-            #vis use #name;
-        }
-    });
-    Ok(quote! {
-        #(#[doc = #docs])*
-        #[doc = ""]
-        #[doc = "A DSL function: `component!` inlines it where its equations call it."]
-        macro_rules! #name {
-            (@extend $asker:ident [$($declaration:tt)*]) => {
-                ::hydro_macros::$asker! {
-                    #handed
-                    @function [#own]
-                    $($declaration)*
-                }
-            };
-        }
-        #export
-    })
+    answering_macro(
+        &f.name,
+        docs,
+        vis,
+        "A DSL function: `component!` inlines it where its equations call it.",
+        quote!(#handed @function [#own]),
+    )
 }
