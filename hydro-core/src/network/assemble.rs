@@ -547,23 +547,32 @@ impl Network {
 
     /// [`Network::follow`] for an entry with continuous switches.
     fn follow_switches(&mut self, k: usize, t: f64) {
-        let info = self.entries[k].info;
-        let (roff, nr) = (self.entries[k].relation_offset, info.relations.len());
+        let (bi, roff, nr) = (
+            self.entries[k].block,
+            self.entries[k].relation_offset,
+            self.entries[k].relations,
+        );
+        let rels = roff..roff + nr;
         let mut g = std::mem::take(&mut self.scratch_g);
         for _ in 0..2 {
-            self.blocks[self.entries[k].block]
+            self.blocks[bi]
                 .1
                 .zero_crossings(&self.eval_of(k, t), &mut g[..nr]);
             let mut changed = false;
-            for (j, gj) in g[..nr].iter().enumerate() {
-                let i = roff + j;
-                if !info.continuous[j] || *gj == 0.0 || self.flips[i] >= MAX_FLIPS {
+            for ((((gj, mode), flips), op), continuous) in g[..nr]
+                .iter()
+                .zip(&mut self.modes[rels.clone()])
+                .zip(&mut self.flips[rels.clone()])
+                .zip(&self.ops[rels.clone()])
+                .zip(&self.continuous[rels.clone()])
+            {
+                if !*continuous || *gj == 0.0 || *flips >= MAX_FLIPS {
                     continue;
                 }
-                let m = self.ops[i].holds(*gj);
-                if m != self.modes[i] {
-                    self.modes[i] = m;
-                    self.flips[i] += 1;
+                let m = op.holds(*gj);
+                if m != *mode {
+                    *mode = m;
+                    *flips += 1;
                     changed = true;
                 }
             }
