@@ -164,7 +164,12 @@ fn a_floating_electrical_loop_names_what_nothing_fixes() {
             Ok(_) => panic!("a floating loop simulated"),
         },
     };
-    assert!(err.contains("src") || err.contains("r."), "{err}");
+    // the singular matrix's diagnostic names the two node voltages no
+    // reference fixes, and the missing block
+    assert!(
+        err.contains("nothing fixes `src.P.v`, `src.N.v`") && err.contains("Electrical Reference"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -572,7 +572,8 @@ fn describe(ida: &mut Ida<Network>, e: SolveError) -> String {
     match (&e, undetermined(ida)) {
         (SolveError::Singular { .. }, Some(names)) if !names.is_empty() => format!(
             "{e}: nothing fixes {} (a hydraulic loop without a Hydraulic Reference, a \
-             mechanical one without a reference, or two sources imposing one quantity?)",
+             mechanical one without a reference, an electrical one without an Electrical \
+             Reference, or two sources imposing one quantity?)",
             names.join(", ")
         ),
         _ => e.to_string(),
