@@ -474,6 +474,18 @@ impl<S: DaeSystem> Ida<S> {
         }
     }
 
+    /// The solution alone at `t` ([`Ida::solution_at`] without the
+    /// derivative, with the same arithmetic): what an output records.
+    pub fn solution_y_at(&self, t: f64, y: &mut [f64]) {
+        y.copy_from_slice(&self.phi[0]);
+        let (c, _, k) = self.interpolation(t);
+        for j in 1..=k {
+            for (yi, p) in y.iter_mut().zip(&self.phi[j]) {
+                *yi += c[j] * p;
+            }
+        }
+    }
+
     /// [`Ida::solution_at`] for the unknowns `only` (the others of `y` and
     /// `yp` are left as they are), with the same arithmetic.
     pub(crate) fn solution_at_only(&self, t: f64, only: &[usize], y: &mut [f64], yp: &mut [f64]) {

@@ -322,13 +322,13 @@ pub fn simulate_observed(
                 Some(to) => {
                     let dt = opts.output_step.unwrap_or(1.0);
                     while *to <= t_now * (1.0 + 1e-12) && *to <= opts.t1 * (1.0 + 1e-12) {
-                        ida.solution_at(*to, &mut y, &mut yp);
+                        ida.solution_y_at(*to, &mut y);
                         results.push(*to, &y);
                         *to += dt;
                     }
                 }
                 None => {
-                    ida.solution_at(t_now, &mut y, &mut yp);
+                    ida.solution_y_at(t_now, &mut y);
                     results.push(t_now, &y);
                 }
             }
