@@ -19,7 +19,7 @@ const DCJ: f64 = 0.25;
 /// arithmetic costs x86 tens to hundreds of cycles an operation.
 const NEGLIGIBLE: f64 = 1e-290;
 
-/// Sets the entries of a Newton correction below [`NEGLIGIBLE`] to zero.
+/// Sets an entry of a Newton correction below [`NEGLIGIBLE`] to zero.
 /// In a line at rest the linear solve's coupling spreads every correction
 /// over the whole line, decaying geometrically segment by segment; the
 /// unexcited part's values then fall into the subnormal range and stay
@@ -27,11 +27,10 @@ const NEGLIGIBLE: f64 = 1e-290;
 /// 6,000 values of a 1000-segment line): its step cost 3.7 ms instead of
 /// 1 ms. Flushed, an unexcited value stays exactly zero until the wave
 /// reaches it; the counters of the run do not change.
-fn flush_negligible(r: &mut [f64]) {
-    for v in r {
-        if v.abs() < NEGLIGIBLE {
-            *v = 0.0;
-        }
+#[inline(always)]
+fn flush_negligible(v: &mut f64) {
+    if v.abs() < NEGLIGIBLE {
+        *v = 0.0;
     }
 }
 
@@ -97,8 +96,11 @@ impl<S: DaeSystem> Ida<S> {
         let mut retried = false;
         loop {
             self.ee.iter_mut().for_each(|v| *v = 0.0);
-            self.yy.copy_from_slice(&self.ypred);
-            self.yp.copy_from_slice(&self.yppred);
+            // a retry starts again from the predictor (the first try is there)
+            if retried {
+                self.yy.copy_from_slice(&self.ypred);
+                self.yp.copy_from_slice(&self.yppred);
+            }
             if call_setup {
                 // the predictor, lent to the one setup routine (no copy)
                 let (y, yp) = (std::mem::take(&mut self.yy), std::mem::take(&mut self.yp));
@@ -162,18 +164,18 @@ impl<S: DaeSystem> Ida<S> {
                 let s = 2.0 / (1.0 + self.cjratio);
                 r.iter_mut().for_each(|v| *v *= s);
             }
-            flush_negligible(r);
             let cj = self.cj;
             for (((e, y), yp), d) in self
                 .ee
                 .iter_mut()
                 .zip(&mut self.yy)
                 .zip(&mut self.yp)
-                .zip(&*r)
+                .zip(r.iter_mut())
             {
-                *e -= d;
-                *y -= d;
-                *yp -= cj * d;
+                flush_negligible(d);
+                *e -= *d;
+                *y -= *d;
+                *yp -= cj * *d;
             }
             let delnrm = self.norm(r);
             if m == 0 {
