@@ -83,13 +83,7 @@ pub(crate) fn expand_function(input: TokenStream) -> syn::Result<TokenStream> {
         }
     }
     let mut calls = Vec::new();
-    for e in f
-        .args
-        .iter()
-        .filter_map(|(_, _, d)| d.as_ref())
-        .chain(f.locals.iter().map(|(_, e)| e))
-        .chain([&f.body])
-    {
+    for e in function_expressions(&f) {
         calls_in(e, &mut calls);
     }
     if let Some(own_call) = calls.iter().find(|c| ***c == f.name) {
@@ -101,15 +95,15 @@ pub(crate) fn expand_function(input: TokenStream) -> syn::Result<TokenStream> {
             ),
         ));
     }
-    let missing = calls.into_iter().find(|c| {
-        let name = c.to_string();
-        crate::ir::Func::from_name(&name).is_none()
-            && !BUILTINS.contains(&name.as_str())
-            && !functions.iter().any(|g: &FunctionDef| g.name == **c)
-    });
-    match missing {
+    match calls.into_iter().find(|c| unknown_call(c, &functions)) {
         Some(g) => Ok(ask(g, "function", input)),
-        None => function(&f, &docs, &vis, handed, own),
+        None => answering_macro(
+            &f.name,
+            &docs,
+            &vis,
+            "A DSL function: `component!` inlines it where its equations call it.",
+            quote!(#handed @function [#own]),
+        ),
     }
 }
 
@@ -124,9 +118,9 @@ pub(crate) fn partial(def: &ComponentDef, input: TokenStream) -> syn::Result<Tok
         ));
     }
     let name = &def.name;
-    let mut handed = handed(input);
+    let (mut handed, own) = handed(input);
     crate::parse::sort_by_extends(&mut handed, &def.extends);
-    let bodies = handed.into_iter().map(|(_, body)| body);
+    let bodies = handed.into_iter().map(|(_, body)| body).chain(own);
     answering_macro(
         name,
         &def.docs,
@@ -176,10 +170,10 @@ fn answering_macro(
     })
 }
 
-/// The braced bodies of a partial's invocation with their labels: those
-/// handed in by its own bases (`@base [Label { .. }]`), then its own (the
-/// last group, labelled with its name).
-fn handed(input: TokenStream) -> Vec<(Ident, Group)> {
+/// The braced bodies of a partial's invocation: those handed in by its
+/// own bases (`@base [Label { .. }]`) with their labels, and its own (the
+/// last brace group).
+fn handed(input: TokenStream) -> (Vec<(Ident, Group)>, Option<Group>) {
     let mut out = Vec::new();
     let mut own = None;
     let mut after_base = false;
@@ -202,10 +196,7 @@ fn handed(input: TokenStream) -> Vec<(Ident, Group)> {
         }
         after_base = matches!(&tree, TokenTree::Ident(i) if i == "base");
     }
-    // the own body sorts last: its label is no base's
-    let own_label = Ident::new("__own", Span::call_site());
-    out.extend(own.map(|g| (own_label, g)));
-    out
+    (out, own)
 }
 
 /// The functions the language itself knows (the rest are DSL functions,
@@ -235,12 +226,24 @@ pub(crate) fn unresolved_function(def: &ComponentDef) -> Option<&Ident> {
     for e in expressions(def) {
         calls_in(e, &mut calls);
     }
-    calls.into_iter().find(|f| {
-        let name = f.to_string();
-        crate::ir::Func::from_name(&name).is_none()
-            && !BUILTINS.contains(&name.as_str())
-            && !def.functions.iter().any(|g| g.name == **f)
-    })
+    calls.into_iter().find(|f| unknown_call(f, &def.functions))
+}
+
+/// Whether a call of `f` is neither built in nor of a function in `known`.
+fn unknown_call(f: &Ident, known: &[FunctionDef]) -> bool {
+    let name = f.to_string();
+    crate::ir::Func::from_name(&name).is_none()
+        && !BUILTINS.contains(&name.as_str())
+        && !known.iter().any(|g| g.name == *f)
+}
+
+/// A function's expressions: its defaults, locals and result.
+fn function_expressions(f: &FunctionDef) -> impl Iterator<Item = &Expr> {
+    f.args
+        .iter()
+        .filter_map(|(_, _, d)| d.as_ref())
+        .chain(f.locals.iter().map(|(_, e)| e))
+        .chain([&f.body])
 }
 
 /// Every expression of a declaration that the compiler lowers, with those
@@ -272,11 +275,7 @@ fn expressions(def: &ComponentDef) -> Vec<&Expr> {
         out.push(&ev.cond);
         out.extend(ev.then.iter().chain(&ev.otherwise).map(|(_, e)| e));
     }
-    for f in &def.functions {
-        out.extend(f.args.iter().filter_map(|(_, _, d)| d.as_ref()));
-        out.extend(f.locals.iter().map(|(_, e)| e));
-        out.push(&f.body);
-    }
+    out.extend(def.functions.iter().flat_map(function_expressions));
     out
 }
 
@@ -295,22 +294,4 @@ fn calls_in<'a>(e: &'a Expr, out: &mut Vec<&'a Ident>) {
         Expr::If(c, a, b, _) => [c, a, b].into_iter().for_each(|x| calls_in(x, out)),
         Expr::Num(..) | Expr::Quantity(..) | Expr::Str(_) | Expr::Name(_) | Expr::Port(..) => {}
     }
-}
-
-/// `function!`: the macro that hands the function (and those it calls)
-/// to the declarations that call it.
-pub(crate) fn function(
-    f: &FunctionDef,
-    docs: &[String],
-    vis: &syn::Visibility,
-    handed: TokenStream,
-    own: TokenStream,
-) -> syn::Result<TokenStream> {
-    answering_macro(
-        &f.name,
-        docs,
-        vis,
-        "A DSL function: `component!` inlines it where its equations call it.",
-        quote!(#handed @function [#own]),
-    )
 }

@@ -1144,7 +1144,6 @@ impl<'a> Lowerer<'a> {
             }
         }
         for (k, (name, unit, default)) in g.args.iter().enumerate() {
-            let want = unit.as_ref().map(|u| self.unit(&Some(u.clone())).dim);
             let ((id, d), span) = match lowered.get(k) {
                 Some(v) => (*v, args[k].span()),
                 None => {
@@ -1152,13 +1151,14 @@ impl<'a> Lowerer<'a> {
                     (self.expr(e), e.span())
                 }
             };
-            let d = match (want, unit) {
-                (Some(w), Some(u)) => {
+            let d = match unit {
+                Some(u) => {
+                    let want = self.unit(unit).dim;
                     let what = format!("the argument `{name}` of `{f}` and {}", u.value());
-                    self.same_dim(span, d, Some(w), &what);
-                    Some(w)
+                    self.same_dim(span, d, Some(want), &what);
+                    Some(want)
                 }
-                _ => d,
+                None => d,
             };
             self.syms.insert(name.to_string(), Sym::Value(id, d));
         }
@@ -1171,7 +1171,7 @@ impl<'a> Lowerer<'a> {
         self.syms = outer;
         match &g.ret {
             Some(u) => {
-                let want = self.unit(&Some(u.clone())).dim;
+                let want = self.unit(&g.ret).dim;
                 let what = format!("the result of `{f}` and {}", u.value());
                 self.same_dim(g.body.span(), d, Some(want), &what);
                 (id, Some(want))

@@ -738,6 +738,20 @@ impl Parse for ComponentDef {
     }
 }
 
+/// `name = expression;`: an intermediate, or a local name of a function.
+fn definition(s: &syn::Stmt) -> syn::Result<(Ident, Expr)> {
+    let syn::Stmt::Expr(syn::Expr::Assign(a), _) = s else {
+        return Err(syn::Error::new_spanned(s, "expected `name = expression;`"));
+    };
+    let e = convert(&a.right)?;
+    match &*a.left {
+        syn::Expr::Path(p) if p.path.get_ident().is_some() => {
+            Ok((p.path.get_ident().cloned().expect("checked"), e))
+        }
+        l => Err(syn::Error::new_spanned(l, "expected a name")),
+    }
+}
+
 impl Parse for FunctionDef {
     /// `fn name(x: "m", y: "Pa" = default, z) -> "unit" { fluid { rho }
     /// local = expr; ...; result }`, after its docs and visibility.
@@ -748,38 +762,33 @@ impl Parse for FunctionDef {
         let name: Ident = input.parse()?;
         let content;
         syn::parenthesized!(content in input);
-        let mut args = Vec::new();
-        while !content.is_empty() {
-            let arg: Ident = content.parse()?;
-            let unit = if content.peek(Token![:]) {
-                content.parse::<Token![:]>()?;
-                Some(content.parse::<LitStr>()?)
-            } else {
-                None
-            };
-            let default = if content.peek(Token![=]) {
-                content.parse::<Token![=]>()?;
-                let e: syn::Expr = syn::parse2(quantities(content.step(|c| {
-                    let mut rest = *c;
-                    let mut out = proc_macro2::TokenStream::new();
-                    while let Some((tt, next)) = rest.token_tree() {
-                        if matches!(&tt, proc_macro2::TokenTree::Punct(p) if p.as_char() == ',') {
-                            break;
-                        }
-                        out.extend([tt]);
-                        rest = next;
+        // the quantity forms (`1e4 "Pa"`) rewritten before syn reads the defaults
+        let args = syn::parse::Parser::parse2(
+            |list: ParseStream| {
+                let mut args = Vec::new();
+                while !list.is_empty() {
+                    let arg: Ident = list.parse()?;
+                    let unit = if list.peek(Token![:]) {
+                        list.parse::<Token![:]>()?;
+                        Some(list.parse::<LitStr>()?)
+                    } else {
+                        None
+                    };
+                    let default = if list.peek(Token![=]) {
+                        list.parse::<Token![=]>()?;
+                        Some(convert(&list.parse::<syn::Expr>()?)?)
+                    } else {
+                        None
+                    };
+                    args.push((arg, unit, default));
+                    if !list.is_empty() {
+                        list.parse::<Token![,]>()?;
                     }
-                    Ok((out, rest))
-                })?))?;
-                Some(convert(&e)?)
-            } else {
-                None
-            };
-            args.push((arg, unit, default));
-            if !content.is_empty() {
-                content.parse::<Token![,]>()?;
-            }
-        }
+                }
+                Ok(args)
+            },
+            quantities(content.parse()?),
+        )?;
         let ret = if input.peek(Token![->]) {
             input.parse::<Token![->]>()?;
             Some(input.parse::<LitStr>()?)
@@ -805,24 +814,7 @@ impl Parse for FunctionDef {
                 ));
             }
         };
-        let mut locals = Vec::new();
-        for s in lets {
-            match s {
-                syn::Stmt::Expr(syn::Expr::Assign(a), Some(_)) => match &*a.left {
-                    syn::Expr::Path(p) if p.path.get_ident().is_some() => locals.push((
-                        p.path.get_ident().cloned().expect("checked"),
-                        convert(&a.right)?,
-                    )),
-                    l => return Err(syn::Error::new_spanned(l, "expected a name")),
-                },
-                other => {
-                    return Err(syn::Error::new_spanned(
-                        other,
-                        "expected `name = expression;`",
-                    ));
-                }
-            }
-        }
+        let locals = lets.iter().map(definition).collect::<syn::Result<_>>()?;
         Ok(FunctionDef {
             name,
             args,
@@ -917,25 +909,9 @@ fn sections(
                 }
                 "intermediates" => {
                     for s in stmts(body)? {
-                        match &s {
-                            syn::Stmt::Expr(syn::Expr::Assign(a), _) => {
-                                match (&*a.left, convert(&a.right)) {
-                                    (syn::Expr::Path(p), Ok(e)) if p.path.get_ident().is_some() => {
-                                        def.intermediates.push((
-                                            p.path.get_ident().cloned().expect("checked"),
-                                            e,
-                                        ))
-                                    }
-                                    (_, Err(e)) => errors.push(e),
-                                    (l, _) => {
-                                        errors.push(syn::Error::new_spanned(l, "expected a name"))
-                                    }
-                                }
-                            }
-                            other => errors.push(syn::Error::new_spanned(
-                                other,
-                                "expected `name = expression;`",
-                            )),
+                        match definition(&s) {
+                            Ok(d) => def.intermediates.push(d),
+                            Err(e) => errors.push(e),
                         }
                     }
                 }

@@ -463,19 +463,18 @@ impl<S: DaeSystem> Ida<S> {
 
     /// Solution and derivative at `t` by the interpolating polynomial (IDAGetSolution).
     pub fn solution_at(&self, t: f64, y: &mut [f64], yp: &mut [f64]) {
-        y.copy_from_slice(&self.phi[0]);
+        self.solution_y_at(t, y);
         yp.iter_mut().for_each(|v| *v = 0.0);
-        let (c, d, k) = self.interpolation(t);
+        let (_, d, k) = self.interpolation(t);
         for j in 1..=k {
-            for ((yi, ypi), p) in y.iter_mut().zip(yp.iter_mut()).zip(&self.phi[j]) {
-                *yi += c[j] * p;
+            for (ypi, p) in yp.iter_mut().zip(&self.phi[j]) {
                 *ypi += d[j] * p;
             }
         }
     }
 
     /// The solution alone at `t` ([`Ida::solution_at`] without the
-    /// derivative, with the same arithmetic): what an output records.
+    /// derivative): what an output records.
     pub fn solution_y_at(&self, t: f64, y: &mut [f64]) {
         y.copy_from_slice(&self.phi[0]);
         let (c, _, k) = self.interpolation(t);

@@ -36,8 +36,6 @@ struct Entry {
     /// The block's description, kept here so that the hot loops do not
     /// ask the trait object for it.
     info: &'static ComponentInfo,
-    /// The network row of each block equation (None: solved by alias elimination).
-    rows: Vec<Option<usize>>,
     relation_offset: usize,
     discrete_offset: usize,
     /// Where the block's slots and rows start in [`Network::gather_at`]
@@ -57,12 +55,11 @@ struct Entry {
 /// The assembled network, ready to simulate.
 pub struct Network {
     blocks: Vec<(String, Box<dyn Block>)>,
-    slots: Vec<Vec<Slot>>,
-    /// Every block's slots flattened for the hot loops: the unknown behind
-    /// each, [`NONE`] for the across variable of a grounded node set.
+    /// Every block's slots, flattened: the unknown behind each, [`NONE`]
+    /// for the across variable of a grounded node set ([`Network::slot`]).
     gather_at: Vec<u32>,
-    /// Every block equation's network row flattened likewise ([`NONE`]:
-    /// solved by alias elimination).
+    /// Every block equation's network row, flattened likewise ([`NONE`]:
+    /// solved by alias elimination; [`Network::row`]).
     row_at: Vec<u32>,
     entries: Vec<Entry>,
     /// The (block, equation) of each block row.
@@ -207,7 +204,6 @@ impl Network {
             entries.push(Entry {
                 block: bi,
                 info: b.info(),
-                rows,
                 slot_start,
                 row_start,
                 relation_offset: rel,
@@ -248,7 +244,6 @@ impl Network {
             .unwrap_or(0);
         let mut net = Network {
             blocks,
-            slots,
             gather_at,
             row_at,
             entries,
@@ -369,10 +364,27 @@ impl Network {
             .any(|(n, b)| n == name && b.info().name == "Source")
     }
 
+    /// The unknown (or zero) behind slot `s` of block `bi`.
+    fn slot(&self, bi: usize, s: usize) -> Slot {
+        match self.gather_at[self.entries[bi].slot_start + s] {
+            NONE => Slot::Zero,
+            u => Slot::Unknown(u as usize),
+        }
+    }
+
+    /// The network row of block `bi`'s equation `i` (None: solved by alias
+    /// elimination).
+    fn row(&self, bi: usize, i: usize) -> Option<usize> {
+        match self.row_at[self.entries[bi].row_start + i] {
+            NONE => None,
+            r => Some(r as usize),
+        }
+    }
+
     /// The unknown (or zero) behind each of block `bi`'s own variables.
-    fn own_slots(&self, bi: usize) -> &[Slot] {
-        let s = &self.slots[bi];
-        &s[s.len() - self.blocks[bi].1.info().variables.len()..]
+    fn own_slots(&self, bi: usize) -> impl Iterator<Item = Slot> + '_ {
+        let e = &self.entries[bi];
+        (e.slots - e.info.variables.len()..e.slots).map(move |s| self.slot(bi, s))
     }
 
     /// Start values of all unknowns. An unknown that several variables
@@ -385,8 +397,8 @@ impl Network {
             let info = b.info();
             let mut v = vec![0.0; info.variables.len()];
             b.start(&mut v);
-            for ((slot, value), var) in self.own_slots(bi).iter().zip(v).zip(info.variables) {
-                let Slot::Unknown(u) = *slot else { continue };
+            for ((slot, value), var) in self.own_slots(bi).zip(v).zip(info.variables) {
+                let Slot::Unknown(u) = slot else { continue };
                 let is_high = var.priority == Priority::High;
                 if (is_high && !high[u]) || !set[u] {
                     y[u] = value;
@@ -402,8 +414,8 @@ impl Network {
     pub fn high_priority(&self) -> Vec<bool> {
         let mut v = vec![false; self.names.len()];
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
-            for (slot, var) in self.own_slots(bi).iter().zip(b.info().variables) {
-                if let Slot::Unknown(u) = *slot {
+            for (slot, var) in self.own_slots(bi).zip(b.info().variables) {
+                if let Slot::Unknown(u) = slot {
                     v[u] |= var.priority == Priority::High;
                 }
             }
@@ -608,16 +620,18 @@ impl Network {
         for e in &self.entries {
             let info = self.blocks[e.block].1.info();
             for (k, (i, s)) in info.jac_y.iter().enumerate() {
-                if let (Some(row), Slot::Unknown(u)) =
-                    (e.rows[*i as usize], self.slots[e.block][*s as usize])
-                {
+                if let (Some(row), Slot::Unknown(u)) = (
+                    self.row(e.block, *i as usize),
+                    self.slot(e.block, *s as usize),
+                ) {
                     p.push(Nonzero::new(row, u, Source::Y(e.block, k), false));
                 }
             }
             for (k, (i, s)) in info.jac_yp.iter().enumerate() {
-                if let (Some(row), Slot::Unknown(u)) =
-                    (e.rows[*i as usize], self.slots[e.block][*s as usize])
-                {
+                if let (Some(row), Slot::Unknown(u)) = (
+                    self.row(e.block, *i as usize),
+                    self.slot(e.block, *s as usize),
+                ) {
                     p.push(Nonzero::new(row, u, Source::Yp(e.block, k), true));
                 }
             }
@@ -817,14 +831,14 @@ impl Network {
             let dt = &self.blocks[bi].1.info().dt;
             for (k, (eq, s)) in dt.jac_y.iter().enumerate() {
                 if let (true, Slot::Unknown(u)) =
-                    (*eq as usize == local, self.slots[bi][*s as usize])
+                    (*eq as usize == local, self.slot(bi, *s as usize))
                 {
                     pattern.push(Nonzero::new(row, u, Source::DtY(bi, k), false));
                 }
             }
             for (k, (eq, s)) in dt.jac_yp.iter().enumerate() {
                 if let (true, Slot::Unknown(u)) =
-                    (*eq as usize == local, self.slots[bi][*s as usize])
+                    (*eq as usize == local, self.slot(bi, *s as usize))
                 {
                     pattern.push(Nonzero {
                         row,
