@@ -16,10 +16,10 @@
 use std::error::Error;
 use std::path::Path;
 
-use hydro::core::component::domain::{Hydraulic, Translational};
 use hydro::core::component::{Output, Port};
 use hydro::core::plot::{Panel, Series, plot};
 use hydro::core::results::Results;
+use hydro::lib::foundation::domains::{Hydraulic, Translational};
 use hydro::prelude::*;
 
 /// Supply pressure [Pa].

@@ -21,6 +21,7 @@ pub mod sweep;
 pub mod prelude {
     pub use hydro_core::network::{Circuit, SimOptions, simulate};
     pub use hydro_core::signal::{Signal, Source};
+    pub use hydro_lib::foundation::domains::*;
     pub use hydro_lib::foundation::electrical::{elements::*, sources::*};
     pub use hydro_lib::foundation::hydraulic::elements::*;
     pub use hydro_lib::foundation::hydraulic::sensors_and_sources::*;

@@ -5,8 +5,9 @@
 use std::io::Read;
 use std::process::{Command, Stdio};
 
-use hydro::core::component::{Input, Port, domain::Hydraulic};
+use hydro::core::component::{Input, Port};
 use hydro::core::network::BuildError;
+use hydro::lib::foundation::domains::Hydraulic;
 use hydro::prelude::*;
 
 /// A chamber charged through an orifice from a constant source.
@@ -299,9 +300,9 @@ hydro::component! {
     pub Recursive {
         nodes {
             /// Inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Resistance.

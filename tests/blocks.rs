@@ -373,7 +373,7 @@ fn every_no_event_law_is_continuous_across_its_surface() {
 hydro::component! {
     /// A law declared `no_event` that is not continuous: the checker must see its jump.
     pub Discontinuous {
-        nodes { A: hydraulic, }
+        nodes { A: Hydraulic, }
         variables { q: 0.0 "m^3/s", }
         branches { q: A.q -> *; }
         equations { q == if no_event(A.p > 1e5) { 1e-3 } else { 0.0 }; }

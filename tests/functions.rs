@@ -32,9 +32,9 @@ component! {
     pub Band {
         nodes {
             /// Inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Conductance beyond the band.

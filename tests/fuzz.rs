@@ -20,11 +20,13 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
+use hydro::core::component::domain::DomainType;
 use hydro::core::component::{Domain, ParamDefault, ParamInfo};
 use hydro::core::network::{AnyPort, Circuit, SimOptions, simulate};
 use hydro::core::param::{Rows, Value};
 use hydro::core::signal::{Signal, Source};
 use hydro::lib::catalog::{Entry, catalog};
+use hydro::lib::foundation::domains::{Hydraulic, Rotational, Translational};
 
 /// xorshift64*: a small seeded generator, so that a failing case can be replayed.
 struct Rng(u64);
@@ -213,13 +215,13 @@ fn wire_and_run(
             .any(|(_, p)| matches!(p, AnyPort::Node { domain, .. } if *domain == d))
     };
     let mut support = Vec::new();
-    if used(Domain::Hydraulic) {
+    if used(Hydraulic::DOMAIN) {
         support.extend(["Hydraulic Fluid", "Hydraulic Reference"]);
     }
-    if used(Domain::Translational) {
+    if used(Translational::DOMAIN) {
         support.push("Mechanical Translational Reference");
     }
-    if used(Domain::Rotational) {
+    if used(Rotational::DOMAIN) {
         support.push("Mechanical Rotational Reference");
     }
     for name in support {

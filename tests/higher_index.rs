@@ -194,7 +194,7 @@ component! {
     pub PositionSource {
         nodes {
             /// The driven port.
-            R: translational,
+            R: Translational,
         }
         inputs {
             /// Position.

@@ -5,7 +5,7 @@
 //! Checked against Ohm's law for linear resistances, q = Δp / r.
 
 use hydro::core::component::Port;
-use hydro::core::component::domain::Hydraulic;
+use hydro::lib::foundation::domains::Hydraulic;
 use hydro::prelude::*;
 use hydro::{component, partial};
 
@@ -14,9 +14,9 @@ partial! {
     TwoPort {
         nodes {
             /// Inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         variables {
             /// Flow rate from A to B.
@@ -66,9 +66,9 @@ component! {
     pub Series extends Law {
         nodes {
             /// Inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         components {
             first: Resistance { ..Law },

@@ -9,7 +9,7 @@ component! {
     /// at t = 0 (0.5 s earlier it was zero), in series with a resistance:
     /// every constant carries its unit.
     pub Ramped {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         parameters {
             /// Linear resistance.
             r: 1e10 "Pa*s/m^3",

@@ -11,8 +11,8 @@ fn flow_through<A: hydro::core::network::Addable>(
     ports: impl Fn(
         &A::Ports,
     ) -> (
-        hydro::core::component::Port<hydro::core::component::domain::Hydraulic>,
-        hydro::core::component::Port<hydro::core::component::domain::Hydraulic>,
+        hydro::core::component::Port<hydro::lib::foundation::domains::Hydraulic>,
+        hydro::core::component::Port<hydro::lib::foundation::domains::Hydraulic>,
     ),
     flow: &str,
 ) -> f64 {

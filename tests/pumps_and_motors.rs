@@ -16,9 +16,9 @@ fn run<C: hydro::core::component::Component>(
     wire: impl Fn(
         &mut Circuit,
         &C::Ports,
-        hydro::core::component::Port<hydro::core::component::domain::Hydraulic>,
-        hydro::core::component::Port<hydro::core::component::domain::Hydraulic>,
-        hydro::core::component::Port<hydro::core::component::domain::Rotational>,
+        hydro::core::component::Port<hydro::lib::foundation::domains::Hydraulic>,
+        hydro::core::component::Port<hydro::lib::foundation::domains::Hydraulic>,
+        hydro::core::component::Port<hydro::lib::foundation::domains::Rotational>,
     ),
 ) -> Results {
     let mut c = Circuit::new();

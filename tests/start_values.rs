@@ -14,9 +14,9 @@ component! {
     pub ForceSpring {
         nodes {
             /// Rod.
-            R: translational,
+            R: Translational,
             /// Case.
-            C: translational,
+            C: Translational,
         }
         parameters {
             /// Stiffness.

@@ -20,71 +20,60 @@ use crate::fluid::FluidProps;
 /// The number of base dimensions of a dimension vector (`PARAM_DIMS`).
 pub use hydro_units::MAX_DIMS;
 
-/// Physical domains of conserving ports.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Domain {
-    /// Across p \[Pa\], through q \[m^3/s\].
-    Hydraulic,
-    /// Across v \[m/s\], through f \[N\].
-    Translational,
-    /// Across w \[rad/s\], through t \[N*m\].
-    Rotational,
-    /// Across v \[V\], through i \[A\].
-    Electrical,
+/// A physical domain of conserving ports: its across and through
+/// variables with their SI units. Domains are declared in the library
+/// (`domain!` of hydro-macros), not known to the runtime: two ports are of
+/// one domain when their domains have the same name.
+#[derive(Clone, Copy, Debug)]
+pub struct Domain {
+    /// Lowercase name, as `hydro blocks --json` prints it (`hydraulic`).
+    pub name: &'static str,
+    /// The across variable's name and unit (`p`, `Pa`).
+    pub across: (&'static str, &'static str),
+    /// The through variable's name and unit (`q`, `m^3/s`).
+    pub through: (&'static str, &'static str),
+    /// Whether the domain carries a working fluid, whose properties the
+    /// circuit hands to the blocks of each loop of its nodes (the
+    /// hydraulic domain; Simscape's domain parameters).
+    pub fluid: bool,
 }
 
 impl Domain {
     /// Names of the across and through variables and their SI units.
     pub fn variables(self) -> (&'static str, &'static str, &'static str, &'static str) {
-        match self {
-            Domain::Hydraulic => ("p", "Pa", "q", "m^3/s"),
-            Domain::Translational => ("v", "m/s", "f", "N"),
-            Domain::Rotational => ("w", "rad/s", "t", "N*m"),
-            Domain::Electrical => ("v", "V", "i", "A"),
-        }
+        (self.across.0, self.across.1, self.through.0, self.through.1)
     }
 
     /// Lowercase name, as `hydro blocks --json` prints it.
     pub fn name(self) -> &'static str {
-        match self {
-            Domain::Hydraulic => "hydraulic",
-            Domain::Translational => "translational",
-            Domain::Rotational => "rotational",
-            Domain::Electrical => "electrical",
-        }
+        self.name
     }
 }
 
-/// Marker types that make port connections type-checked by domain.
+impl PartialEq for Domain {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
+}
+
+impl Eq for Domain {}
+
+impl std::hash::Hash for Domain {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.name.hash(state);
+    }
+}
+
+/// The type side of domains: each declared domain is a marker type, which
+/// makes port connections type-checked by domain.
 pub mod domain {
     use super::Domain;
 
-    /// A domain marker type.
+    /// A domain marker type (what `domain!` declares).
     pub trait DomainType: Copy + 'static {
         /// The domain.
         const DOMAIN: Domain;
     }
-
-    macro_rules! marker {
-        ($($(#[$m:meta])* $t:ident),*) => {$(
-            $(#[$m])*
-            #[derive(Clone, Copy, Debug)]
-            pub struct $t;
-            impl DomainType for $t {
-                const DOMAIN: Domain = Domain::$t;
-            }
-        )*};
-    }
-    marker!(
-        /// Hydraulic domain marker.
-        Hydraulic,
-        /// Mechanical translational domain marker.
-        Translational,
-        /// Mechanical rotational domain marker.
-        Rotational,
-        /// Electrical domain marker.
-        Electrical
-    );
 }
 
 /// A block of a circuit: its index there, and which circuit it is of (so

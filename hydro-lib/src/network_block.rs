@@ -11,7 +11,7 @@ macro_rules! network_block {
         #[derive(Clone, Copy, Debug)]
         pub struct $ports {
             /// The block's conserving port.
-            pub $port: hydro_core::component::Port<hydro_core::component::domain::$domain>,
+            pub $port: hydro_core::component::Port<crate::foundation::domains::$domain>,
         }
 
         impl hydro_core::network::PortList for $ports {
@@ -37,7 +37,7 @@ macro_rules! network_block {
                         doc: $doc,
                         nodes: &[hydro_core::component::NodeInfo {
                             name: stringify!($port),
-                            domain: hydro_core::component::Domain::$domain,
+                            domain: <crate::foundation::domains::$domain as hydro_core::component::domain::DomainType>::DOMAIN,
                             doc: "",
                         }],
                         inputs: &[],

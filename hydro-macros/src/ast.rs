@@ -20,6 +20,9 @@ pub(crate) struct ComponentDef {
     /// The DSL functions it calls, handed in by their macros
     /// (`@function [..]`), inlined where they are called.
     pub functions: Vec<FunctionDef>,
+    /// The domains its nodes name, handed in by their macros
+    /// (`@domain [..]`).
+    pub domains: Vec<crate::domain::DomainDef>,
     pub nodes: Vec<NodeDecl>,
     pub inputs: Vec<SignalDecl>,
     pub outputs: Vec<SignalDecl>,
@@ -39,6 +42,15 @@ pub(crate) struct ComponentDef {
     pub components: Vec<SubDecl>,
     /// Connections of a composite.
     pub connections: Vec<Connection>,
+}
+
+impl ComponentDef {
+    /// The domain a node names, as its macro handed it in (`None` when it
+    /// was not: the expansion asks for every domain first, so only a
+    /// hand-written `@domain` can miss one).
+    pub fn domain(&self, node: &NodeDecl) -> Option<&crate::domain::DomainDef> {
+        self.domains.iter().find(|d| d.label == node.domain)
+    }
 }
 
 /// A function of the DSL (`function! { fn name(args) -> "unit" { .. } }`):

@@ -507,13 +507,14 @@ fn port_items(
     let mut port_inits = Vec::new();
     for (k, n) in def.nodes.iter().enumerate() {
         let pn = &n.name;
-        let d = domain_tokens(&n.domain);
+        let ty = port_type(&n.domain);
         let doc = format!(
             "Conserving port `{pn}` ({}). {}",
-            n.domain,
+            def.domain(n)
+                .map_or_else(|| n.domain.to_string(), |d| d.name()),
             doc_text(&n.docs)
         );
-        port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Port<::hydro_core::component::domain::#d>,));
+        port_fields.push(quote!(#[doc = #doc] pub #pn: #ty,));
         port_inits.push(quote!(#pn: ::hydro_core::component::Port::new(block, #k),));
     }
     for (k, s) in def.inputs.iter().enumerate() {
@@ -532,14 +533,10 @@ fn port_items(
     (port_fields, port_inits)
 }
 
-/// The hydro-core domain marker named by a node's domain keyword.
-pub(crate) fn domain_tokens(domain: &Ident) -> TokenStream {
-    match domain.to_string().as_str() {
-        "translational" => quote!(Translational),
-        "rotational" => quote!(Rotational),
-        "electrical" => quote!(Electrical),
-        _ => quote!(Hydraulic),
-    }
+/// The handle type of a port of `domain` (the domain's marker type, as the
+/// declaration names it).
+pub(crate) fn port_type(domain: &Ident) -> TokenStream {
+    quote!(::hydro_core::component::Port<#domain>)
 }
 
 /// `NodeInfo` metadata of the declared nodes.
@@ -548,9 +545,13 @@ pub(crate) fn node_infos(def: &ComponentDef) -> Vec<TokenStream> {
         .iter()
         .map(|n| {
             let s = n.name.to_string();
-            let d = domain_tokens(&n.domain);
+            let d = &n.domain;
             let doc = doc_text(&n.docs);
-            quote!(::hydro_core::component::NodeInfo { name: #s, domain: ::hydro_core::component::Domain::#d, doc: #doc })
+            quote!(::hydro_core::component::NodeInfo {
+                name: #s,
+                domain: <#d as ::hydro_core::component::domain::DomainType>::DOMAIN,
+                doc: #doc,
+            })
         })
         .collect()
 }

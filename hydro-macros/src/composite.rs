@@ -16,7 +16,7 @@ use quote::{format_ident, quote};
 use syn::Ident;
 
 use crate::ast::{BinOp, ComponentDef, ConnEnd, Connection, Expr, IndexRange, ParamKind};
-use crate::codegen::{Params, check_tokens, domain_tokens, node_infos, params};
+use crate::codegen::{Params, check_tokens, node_infos, params, port_type};
 use crate::lower::Model;
 
 enum Kind {
@@ -27,7 +27,7 @@ enum Kind {
 
 fn kind_of(def: &ComponentDef, port: &Ident) -> Option<Kind> {
     if let Some(n) = def.nodes.iter().find(|n| n.name == *port) {
-        return Some(Kind::Node(domain_tokens(&n.domain)));
+        return Some(Kind::Node(port_type(&n.domain)));
     }
     if def.inputs.iter().any(|s| s.name == *port) {
         return Some(Kind::Input);
@@ -450,7 +450,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
                     wires.push(quote!(circuit.wire(#first_tokens, #o);));
                 }
                 let doc = format!("Conserving port `{port}`.");
-                port_fields.push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::Port<::hydro_core::component::domain::#d>,));
+                port_fields.push(quote!(#[doc = #doc] pub #port: #d,));
                 placeholders.push(quote!(#port: ::hydro_core::component::Port::new(#nowhere, 0),));
             }
             Kind::Input if list.len() > 1 => {

@@ -14,7 +14,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use crate::ast::ComponentDef;
-use crate::codegen::domain_tokens;
+use crate::codegen::port_type;
 
 /// The stub of `def`.
 pub(crate) fn stub(def: &ComponentDef) -> TokenStream {
@@ -27,10 +27,8 @@ pub(crate) fn stub(def: &ComponentDef) -> TokenStream {
     let mut inits = Vec::new();
     for n in &def.nodes {
         if seen.insert(n.name.to_string()) {
-            let (pn, d) = (&n.name, domain_tokens(&n.domain));
-            fields.push(
-                quote!(pub #pn: ::hydro_core::component::Port<::hydro_core::component::domain::#d>,),
-            );
+            let (pn, ty) = (&n.name, port_type(&n.domain));
+            fields.push(quote!(pub #pn: #ty,));
             inits.push(quote!(#pn: ::hydro_core::component::Port::new(#nowhere, 0),));
         }
     }

@@ -207,8 +207,8 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The bodies of the top-level `component! { .. }` invocations of a source file.
-fn declarations(source: &str) -> Vec<TokenStream> {
+/// The bodies of the top-level `name! { .. }` invocations of a source file.
+fn declarations(source: &str, name: &str) -> Vec<TokenStream> {
     let Ok(ts) = TokenStream::from_str(source) else {
         return Vec::new();
     };
@@ -219,7 +219,7 @@ fn declarations(source: &str) -> Vec<TokenStream> {
                 TokenTree::Ident(i),
                 TokenTree::Punct(p),
                 TokenTree::Group(g),
-            ] if i == "component" && p.as_char() == '!' && g.delimiter() == Delimiter::Brace => {
+            ] if i == name && p.as_char() == '!' && g.delimiter() == Delimiter::Brace => {
                 Some(g.stream())
             }
             _ => None,
@@ -235,7 +235,7 @@ fn corpus() -> Vec<(String, Vec<Piece>)> {
     let mut out = Vec::new();
     for f in files {
         let source = std::fs::read_to_string(&f).expect("a library source is readable");
-        for (k, d) in declarations(&source).into_iter().enumerate() {
+        for (k, d) in declarations(&source, "component").into_iter().enumerate() {
             let mut pieces = Vec::new();
             flatten(d, &mut pieces);
             out.push((format!("{}#{k}", f.display()), pieces));
@@ -244,13 +244,39 @@ fn corpus() -> Vec<(String, Vec<Piece>)> {
     out
 }
 
+/// The block library's domains as their macros hand them to a component
+/// (`@domain [..]`), read from its `domain!` declarations.
+fn library_domains() -> TokenStream {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../hydro-lib/src/foundation/domains.rs");
+    let source = std::fs::read_to_string(path).expect("the library's domains are readable");
+    declarations(&source, "domain")
+        .into_iter()
+        .map(|d| {
+            crate::domain::declaration(d)
+                .expect("a library domain parses")
+                .2
+                .handed()
+        })
+        .collect()
+}
+
+/// Expands a declaration as the library's sources do, with the library's
+/// domains handed in.
+fn expand(
+    source: &str,
+) -> Result<TokenStream, (syn::Error, Option<Box<crate::ast::ComponentDef>>)> {
+    let mut input = library_domains();
+    input.extend(TokenStream::from_str(source).expect("a declaration that lexes"));
+    crate::try_expand(input)
+}
+
 /// Expands one mutant: None if it is accepted or refused with errors that
 /// all have a place; otherwise what went wrong.
 fn check(source: &str) -> Option<String> {
-    let Ok(input) = TokenStream::from_str(source) else {
+    if TokenStream::from_str(source).is_err() {
         return None;
-    };
-    match catch_unwind(AssertUnwindSafe(|| crate::try_expand(input))) {
+    }
+    match catch_unwind(AssertUnwindSafe(|| expand(source))) {
         Err(panic) => Some(format!(
             "panicked: {}",
             panic
@@ -281,9 +307,8 @@ fn the_library_declarations_are_the_corpus() {
     // unmutated, every declaration expands
     for (name, pieces) in &corpus {
         let source = render(pieces);
-        let input = TokenStream::from_str(&source).expect("a rendered declaration lexes");
         assert!(
-            crate::try_expand(input).is_ok(),
+            expand(&source).is_ok(),
             "{name} does not expand once rendered"
         );
     }
@@ -322,7 +347,7 @@ fn malformed_declarations_give_located_errors_never_a_panic() {
         lexed += 1;
         if let Some(what) = check(&source) {
             failures.push(format!("seed {seed} ({name}): {what}\n  {source}"));
-        } else if crate::try_expand(TokenStream::from_str(&source).expect("lexed")).is_err() {
+        } else if expand(&source).is_err() {
             refused += 1;
         }
     }
@@ -344,13 +369,12 @@ fn malformed_declarations_give_located_errors_never_a_panic() {
 fn a_stray_semicolon_says_nothing_and_an_overflowing_number_is_refused_in_place() {
     let declaration = |equation: &str| {
         format!(
-            "pub T {{ nodes {{ A: hydraulic, B: hydraulic }} parameters {{ r: 1e9 \"Pa*s/m^3\" }} \
+            "pub T {{ nodes {{ A: Hydraulic, B: Hydraulic }} parameters {{ r: 1e9 \"Pa*s/m^3\" }} \
              variables {{ q: 0.0 \"m^3/s\" }} branches {{ q: A.q -> B.q; }} equations {{ {equation} }} }}"
         )
     };
-    let expand = |s: String| crate::try_expand(TokenStream::from_str(&s).expect("lexes"));
-    assert!(expand(declaration("A.p - B.p == r * q;;")).is_ok());
-    let Err((e, _)) = expand(declaration("A.p - B.p == r * q * 1e999;")) else {
+    assert!(expand(&declaration("A.p - B.p == r * q;;")).is_ok());
+    let Err((e, _)) = expand(&declaration("A.p - B.p == r * q * 1e999;")) else {
         panic!("1e999 accepted")
     };
     assert_eq!(e.to_string(), "number out of range of f64");

@@ -22,7 +22,7 @@
 //!     /// Doc of the component (manual name first).
 //!     pub Name {
 //!         nodes { /// doc
-//!                 A: hydraulic, R: translational, S: rotational, E: electrical }
+//!                 A: Hydraulic, R: Translational, S: Rotational, E: Electrical }
 //!         inputs { U: "m" }                      // physical-signal inputs (unit)
 //!         outputs { P: "Pa" }                    // physical-signal outputs (variables)
 //!         parameters {
@@ -121,7 +121,7 @@
 //! partial! {
 //!     /// Two ports with a flow from A to B (doc of the partial).
 //!     pub(crate) FlowPath {
-//!         nodes { A: hydraulic, B: hydraulic }
+//!         nodes { A: Hydraulic, B: Hydraulic }
 //!         variables { q: 0.0 "m^3/s" }
 //!         branches { q: A.q -> B.q; }
 //!     }
@@ -185,6 +185,7 @@ mod ast;
 mod codegen;
 mod composite;
 mod diff;
+mod domain;
 mod fallback;
 mod inherit;
 mod ir;
@@ -216,6 +217,15 @@ pub fn partial(input: TokenStream) -> TokenStream {
             Some(base) => Ok(inherit::ask(base, "partial", input.clone())),
             None => inherit::partial(&def, input),
         })
+        .unwrap_or_else(syn::Error::into_compile_error)
+        .into()
+}
+
+/// Declares a domain of conserving ports (its across and through
+/// variables); see the crate documentation.
+#[proc_macro]
+pub fn domain(input: TokenStream) -> TokenStream {
+    domain::expand(input.into())
         .unwrap_or_else(syn::Error::into_compile_error)
         .into()
 }
@@ -253,6 +263,9 @@ fn try_expand(
     }
     if let Some(f) = inherit::unresolved_function(&def) {
         return Ok(inherit::ask(f, "component", input));
+    }
+    if let Some(d) = domain::unresolved(&def) {
+        return Ok(domain::ask(d, input));
     }
     if let Err(e) = parse::resolve_inherited(&mut def) {
         return Err((e, Some(Box::new(def))));

@@ -161,18 +161,6 @@ fn dim_of(d: &Dim) -> String {
     }
 }
 
-pub(crate) fn domain_vars(
-    domain: &str,
-) -> Option<(&'static str, &'static str, &'static str, &'static str)> {
-    match domain {
-        "hydraulic" => Some(("p", "Pa", "q", "m^3/s")),
-        "translational" => Some(("v", "m/s", "f", "N")),
-        "rotational" => Some(("w", "rad/s", "t", "N*m")),
-        "electrical" => Some(("v", "V", "i", "A")),
-        _ => None,
-    }
-}
-
 fn si(unit: &str) -> Dimension {
     default_registry()
         .parse(unit)
@@ -371,20 +359,17 @@ impl<'a> Lowerer<'a> {
     fn slots_of_ports_and_variables(&mut self) -> usize {
         let def = self.def;
         for n in &def.nodes {
-            match domain_vars(&n.domain.to_string()) {
-                Some((across, unit, _, _)) => {
+            match def.domain(n) {
+                Some(d) => {
                     self.slots.push(Slot {
-                        name: format!("{}.{across}", n.name),
-                        dim: si(unit),
+                        name: format!("{}.{}", n.name, d.across.0),
+                        dim: si(&d.across.1.value()),
                     });
                 }
                 None => {
                     self.err(
                         n.domain.span(),
-                        format!(
-                            "unknown domain `{}`; expected one of: hydraulic, translational, rotational, electrical",
-                            n.domain
-                        ),
+                        format!("`{}` is no domain handed in by `domain!`", n.domain),
                     );
                     self.slots.push(Slot {
                         name: n.name.to_string(),
@@ -519,25 +504,26 @@ impl<'a> Lowerer<'a> {
                     self.err(node.span(), self.unknown_node(node));
                     continue;
                 };
-                let dname = def.nodes[idx].domain.to_string();
-                if let Some((_, _, through, unit)) = domain_vars(&dname) {
-                    if field != through {
-                        self.err(
-                            field.span(),
-                            format!("`{node}` is {dname}: its through variable is `{through}`, not `{field}`"),
-                        );
-                    }
-                    let vdim = self.slots[var_base + var].dim;
-                    if !vdim.compatible(si(unit)) {
-                        self.err(
-                            b.var.span(),
-                            format!(
-                                "`{}` has dimension {} but a {dname} flow is {unit}",
-                                b.var,
-                                dim_of(&Some(vdim))
-                            ),
-                        );
-                    }
+                let Some(dom) = def.domain(&def.nodes[idx]) else {
+                    continue;
+                };
+                let (dname, through, unit) = (dom.name(), &dom.through.0, dom.through.1.value());
+                if field != through {
+                    self.err(
+                        field.span(),
+                        format!("`{node}` is {dname}: its through variable is `{through}`, not `{field}`"),
+                    );
+                }
+                let vdim = self.slots[var_base + var].dim;
+                if !vdim.compatible(si(&unit)) {
+                    self.err(
+                        b.var.span(),
+                        format!(
+                            "`{}` has dimension {} but a {dname} flow is {unit}",
+                            b.var,
+                            dim_of(&Some(vdim))
+                        ),
+                    );
                 }
                 if let Some(d) = &domain
                     && *d != dname
@@ -1058,10 +1044,10 @@ impl<'a> Lowerer<'a> {
             self.err(node.span(), m);
             return (self.arena.num(0.0), POISON);
         };
-        let dname = self.def.nodes[idx].domain.to_string();
-        let Some((across, unit, through, _)) = domain_vars(&dname) else {
+        let Some(dom) = self.def.domain(&self.def.nodes[idx]) else {
             return (self.arena.num(0.0), POISON);
         };
+        let (dname, across, through) = (dom.name(), &dom.across.0, &dom.through.0);
         if field != across {
             let hint = if field == through {
                 format!("; a through variable `{through}` is reached through a branch")
@@ -1075,7 +1061,10 @@ impl<'a> Lowerer<'a> {
                 ),
             );
         }
-        (self.arena.intern(Node::Y(idx as u32)), Some(si(unit)))
+        (
+            self.arena.intern(Node::Y(idx as u32)),
+            Some(si(&dom.across.1.value())),
+        )
     }
 
     /// A call of the DSL function `g`: the arguments are lowered here

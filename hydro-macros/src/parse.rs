@@ -650,6 +650,7 @@ impl Parse for ComponentDef {
             modifiers: Vec::new(),
             bases: Vec::new(),
             functions: Vec::new(),
+            domains: Vec::new(),
             nodes: Vec::new(),
             inputs: Vec::new(),
             outputs: Vec::new(),
@@ -668,7 +669,8 @@ impl Parse for ComponentDef {
         let mut errors: Vec<syn::Error> = Vec::new();
         // the members of the partials it extends, handed in by their
         // macros ahead of the declaration: `@base [Partial { sections }]`
-        // and the functions it calls: `@function [fn name(..) { .. }]`
+        // and the functions it calls: `@function [fn name(..) { .. }]`,
+        // and the domains of its nodes: `@domain [Hydraulic { .. }]`
         let mut handed: Vec<(Ident, proc_macro2::TokenStream)> = Vec::new();
         while input.peek(Token![@]) {
             input.parse::<Token![@]>()?;
@@ -677,6 +679,10 @@ impl Parse for ComponentDef {
             bracketed!(group in input);
             if kw == "function" {
                 def.functions.push(group.parse()?);
+                continue;
+            }
+            if kw == "domain" {
+                def.domains.push(group.parse()?);
                 continue;
             }
             if kw != "base" {

@@ -228,13 +228,14 @@ fn power_binds_as_in_mathematics() {
 /// state with `der`, explicit time, and an equation-level `if` (an event).
 fn stage_fixture() -> crate::ast::ComponentDef {
     syn::parse_quote! {
+        @domain [Hydraulic { across p: "Pa", through q: "m^3/s", fluid }]
         /// Stage fixture: a first-order opening driving a piecewise conductance.
         pub StageFixture {
             nodes {
                 /// Inlet.
-                A: hydraulic,
+                A: Hydraulic,
                 /// Outlet.
-                B: hydraulic,
+                B: Hydraulic,
             }
             inputs {
                 /// Commanded opening.

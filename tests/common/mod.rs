@@ -52,7 +52,7 @@ pub fn rc_charge(
     fluid: CustomHydraulicFluid,
 ) -> (
     Circuit,
-    hydro::core::component::Port<hydro::core::component::domain::Hydraulic>,
+    hydro::core::component::Port<hydro::lib::foundation::domains::Hydraulic>,
 ) {
     let mut c = Circuit::new();
     let level = c.add("level", Source::new(level));

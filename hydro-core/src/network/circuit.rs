@@ -487,7 +487,7 @@ impl Circuit {
         let mut loops = UnionFind::new(total);
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
             let hyd: Vec<usize> = (0..b.info().nodes.len())
-                .filter(|n| b.info().nodes[*n].domain == crate::component::Domain::Hydraulic)
+                .filter(|n| b.info().nodes[*n].domain.fluid)
                 .map(|n| uf.find(offsets[bi] + n))
                 .collect();
             for w in hyd.windows(2) {
@@ -501,9 +501,7 @@ impl Circuit {
         let mut loop_blocks: std::collections::HashMap<usize, Vec<usize>> = Default::default();
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
             let info = b.info();
-            if let Some(n) = (0..info.nodes.len())
-                .find(|n| info.nodes[*n].domain == crate::component::Domain::Hydraulic)
-            {
+            if let Some(n) = (0..info.nodes.len()).find(|n| info.nodes[*n].domain.fluid) {
                 let l = loops.find(uf.find(offsets[bi] + n));
                 loop_blocks.entry(l).or_default().push(bi);
                 if let Role::Fluid(f) = b.role() {

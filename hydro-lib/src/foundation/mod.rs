@@ -1,5 +1,6 @@
 //! The Foundation library.
 
+pub mod domains;
 pub mod electrical;
 pub mod hydraulic;
 pub mod mechanical;

@@ -1,10 +1,11 @@
 use hydro_macros::component;
+use hydro::lib::foundation::domains::Hydraulic;
 
 include!("tube_part.in");
 
 component! {
     pub Chain {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         parameters { n: int 2, scale: 1.5 }
         components { tube[i in 0..n]: Tube { } }
         connections {

@@ -1,8 +1,9 @@
 use hydro_macros::component;
+use hydro::lib::foundation::domains::Hydraulic;
 
 component! {
     pub Part {
-        nodes { A: hydraulic }
+        nodes { A: Hydraulic }
         inputs { S: "Pa" }
         variables { q: 0.0 "m^3/s" }
         branches { q: A.q -> *; }
@@ -12,7 +13,7 @@ component! {
 
 component! {
     pub Whole {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         inputs { U: "Pa" }
         parameters { gain: 2.0 }
         components {

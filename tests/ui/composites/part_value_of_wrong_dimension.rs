@@ -1,10 +1,11 @@
 use hydro_macros::component;
+use hydro::lib::foundation::domains::Hydraulic;
 
 include!("tube_part.in");
 
 component! {
     pub Line {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         parameters { length: 5.0 "m", resistance: 1e10 "Pa*s/m^3" }
         // a length where the tube wants a resistance; the second part's
         // resistance per length times a length is right

@@ -1,8 +1,9 @@
 use hydro_macros::component;
+use hydro::lib::foundation::domains::Hydraulic;
 
 component! {
     pub T {
-        nodes { A: hydraulic }
+        nodes { A: Hydraulic }
         variables { q: 0.0 "m^3/s" }
         discrete { n: 0.0 "1" }
         branches { q: A.q -> *; }

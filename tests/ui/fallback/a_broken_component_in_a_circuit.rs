@@ -1,12 +1,13 @@
 use hydro::prelude::*;
 use hydro_macros::component;
+use hydro::lib::foundation::domains::Hydraulic;
 
 // One mistake in the declaration (the sides of the equation differ in
 // dimension): the circuit that uses the component, its setter and its
 // ports, gives no error of its own.
 component! {
     pub Broken {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         inputs { S }
         outputs { Y: "1" }
         parameters { r: 1e10 "Pa*s/m^3" }

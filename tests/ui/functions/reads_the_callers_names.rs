@@ -1,4 +1,5 @@
 use hydro_macros::{component, function};
+use hydro::lib::foundation::domains::Hydraulic;
 
 function! {
     /// `k` is the caller's parameter: a function sees only its arguments.
@@ -9,7 +10,7 @@ function! {
 
 component! {
     pub R {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         parameters { k: 1e-10 "m^3/s/Pa" }
         variables { q: 0.0 "m^3/s" }
         branches { q: A.q -> B.q; }

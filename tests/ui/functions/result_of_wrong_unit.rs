@@ -1,4 +1,5 @@
 use hydro_macros::{component, function};
+use hydro::lib::foundation::domains::Hydraulic;
 
 function! {
     /// Declared as a flow, computes a pressure.
@@ -9,7 +10,7 @@ function! {
 
 component! {
     pub R {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         variables { q: 0.0 "m^3/s" }
         branches { q: A.q -> B.q; }
         equations { q == wrong(A.p - B.p); }

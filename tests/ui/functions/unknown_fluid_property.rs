@@ -1,4 +1,5 @@
 use hydro_macros::{component, function};
+use hydro::lib::foundation::domains::Hydraulic;
 
 function! {
     /// `mu` is no property of the loop fluid.
@@ -10,7 +11,7 @@ function! {
 
 component! {
     pub R {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         variables { q: 0.0 "m^3/s" }
         branches { q: A.q -> B.q; }
         equations { A.p - B.p == viscous(q); }

@@ -1,4 +1,5 @@
 use hydro_macros::{component, partial};
+use hydro::lib::foundation::domains::Hydraulic;
 
 include!("law.in");
 

@@ -1,4 +1,5 @@
 use hydro_macros::{component, partial};
+use hydro::lib::foundation::domains::Hydraulic;
 
 include!("law.in");
 
@@ -18,7 +19,7 @@ partial! {
 component! {
     // `..Law` names a partial this composite does not extend
     pub Pair extends Coefficient {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         components { one: R { ..Law } }
         connections { connect(A, one.A); connect(one.B, B); }
     }

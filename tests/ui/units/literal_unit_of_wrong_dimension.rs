@@ -1,8 +1,9 @@
 use hydro_macros::component;
+use hydro::lib::foundation::domains::Hydraulic;
 
 component! {
     pub T {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         variables { q: 0.0 "m^3/s" }
         branches { q: A.q -> B.q; }
         equations {

@@ -2,7 +2,7 @@ use hydro_macros::component;
 
 component! {
     pub T {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         variables { q: 0.0 "m^3/s" }
         branches { q: A.q -> B.q; }
         equations {

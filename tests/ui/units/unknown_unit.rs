@@ -1,8 +1,9 @@
 use hydro_macros::component;
+use hydro::lib::foundation::domains::Hydraulic;
 
 component! {
     pub T {
-        nodes { A: hydraulic, B: hydraulic }
+        nodes { A: Hydraulic, B: Hydraulic }
         parameters { area: 1e-4 "m^2", spec: "X" in ["X", "Y"], xs: [0.0, 1.0], len: 1.0 "meterz" }
         fluid { rho }
         variables { q: 0.0 "m^3/s" }

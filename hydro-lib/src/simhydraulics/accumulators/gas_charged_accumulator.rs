@@ -12,6 +12,7 @@
 //! the inlet, as in the source; the errata's alternative of a free start is
 //! not adopted). The preload threshold is a zero-crossing event.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 component! {
@@ -19,7 +20,7 @@ component! {
     pub GasChargedAccumulator {
         nodes {
             /// Accumulator inlet.
-            A: hydraulic,
+            A: Hydraulic,
         }
         parameters {
             /// Accumulator capacity V_A.

@@ -11,6 +11,7 @@
 //! initial pressure by inverting the law (high priority). Both thresholds
 //! are zero-crossing events (V_F continuous).
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 component! {
@@ -18,7 +19,7 @@ component! {
     pub SpringLoadedAccumulator {
         nodes {
             /// Accumulator inlet.
-            A: hydraulic,
+            A: Hydraulic,
         }
         parameters {
             /// Accumulator capacity V_max.

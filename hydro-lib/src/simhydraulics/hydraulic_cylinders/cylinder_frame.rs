@@ -13,9 +13,9 @@ partial! {
     pub(crate) CylinderFrame {
         nodes {
             /// Rod port.
-            R: translational,
+            R: Translational,
             /// Case port.
-            C: translational,
+            C: Translational,
         }
         parameters {
             /// Piston stroke.

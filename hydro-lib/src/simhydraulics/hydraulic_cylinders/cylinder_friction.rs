@@ -11,6 +11,7 @@
 //! sense pressure (no flow). The switch |v| = v_th is an event; max() kinks
 //! at zero pressure are not.
 
+use crate::foundation::domains::{Hydraulic, Translational};
 use hydro_macros::component;
 
 component! {
@@ -18,13 +19,13 @@ component! {
     pub CylinderFriction {
         nodes {
             /// Chamber A pressure port.
-            A: hydraulic,
+            A: Hydraulic,
             /// Chamber B pressure port.
-            B: hydraulic,
+            B: Hydraulic,
             /// Rod port.
-            R: translational,
+            R: Translational,
             /// Case port.
-            C: translational,
+            C: Translational,
         }
         parameters {
             /// Preload force F_pr.

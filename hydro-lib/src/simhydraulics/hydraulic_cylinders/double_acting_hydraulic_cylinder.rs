@@ -13,6 +13,7 @@
 //! damping serve both caps. Parts are named `name.conv_a`, `name.chamber_a`,
 //! `name.conv_b`, `name.chamber_b`, `name.stop`, `name.sensor`, `name.gain`.
 
+use crate::foundation::domains::{Hydraulic, Translational};
 use hydro_macros::component;
 
 use super::cylinder_frame::CylinderFrame;
@@ -25,9 +26,9 @@ component! {
     pub DoubleActingHydraulicCylinder extends CylinderFrame {
         nodes {
             /// Chamber A port.
-            A: hydraulic,
+            A: Hydraulic,
             /// Chamber B port.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Chamber A piston area.

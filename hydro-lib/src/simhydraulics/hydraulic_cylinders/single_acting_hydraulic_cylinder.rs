@@ -15,6 +15,7 @@
 //! serve both caps. The parts are named `name.converter`, `name.chamber`,
 //! `name.stop`, `name.sensor`, `name.gain`.
 
+use crate::foundation::domains::{Hydraulic, Translational};
 use hydro_macros::component;
 
 use super::cylinder_frame::CylinderFrame;
@@ -27,7 +28,7 @@ component! {
     pub SingleActingHydraulicCylinder extends CylinderFrame {
         nodes {
             /// Cylinder chamber port.
-            A: hydraulic,
+            A: Hydraulic,
         }
         outputs {
             /// Rod displacement from the initial position.

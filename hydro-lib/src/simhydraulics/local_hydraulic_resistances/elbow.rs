@@ -10,6 +10,7 @@
 //! Local Resistance with K in both directions; part `name.resistance`.
 //! Defaults: d = 0.01 m, 90°, smooth: K ≈ 0.851.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use super::LocalResistance;
@@ -20,9 +21,9 @@ component! {
     pub Elbow {
         nodes {
             /// Elbow inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Elbow outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Elbow internal diameter.

@@ -11,6 +11,7 @@
 //! case: K jumps in the *parameter* at 45°, not an event). The default
 //! table is the manual's. The part is `name.resistance`.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use super::LocalResistance;

@@ -13,6 +13,7 @@
 //! node fed only through such resistances is singular at zero flow.
 //! Elbow, Pipe Bend, the area changes and the T-junction are built from it.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::{component, partial};
 
 partial! {
@@ -46,9 +47,9 @@ component! {
     pub LocalResistance extends LossCoefficientTable {
         nodes {
             /// Resistance inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Resistance outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Resistance area.

@@ -10,6 +10,7 @@
 //! series with the curvature loss (proposed, unverified: our choice).
 //! Parts: `name.tube` (A side) and `name.bend` (B side).
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use super::LocalResistance;
@@ -21,9 +22,9 @@ component! {
     pub PipeBend {
         nodes {
             /// Bend inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Bend outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Pipe diameter.

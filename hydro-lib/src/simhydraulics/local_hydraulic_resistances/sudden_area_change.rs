@@ -9,6 +9,7 @@
 //! D_H and Re are the small pipe's), with K_SE for direct and K_SC for
 //! reverse flow, or the K(Re) table (errata). The part is `name.resistance`.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::{component, partial};
 
 use super::LocalResistance;
@@ -21,9 +22,9 @@ partial! {
     pub(crate) AreaChange {
         nodes {
             /// Small-diameter end.
-            A: hydraulic,
+            A: Hydraulic,
             /// Large-diameter end.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Small diameter.

@@ -12,6 +12,7 @@
 //! A1–B with the branch-pipe area, each with its direct and reverse loss
 //! coefficients. Parts: `name.ab`, `name.aa1`, `name.a1b`.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use super::LocalResistance;
@@ -21,11 +22,11 @@ component! {
     pub TJunction {
         nodes {
             /// Main pipe end A.
-            A: hydraulic,
+            A: Hydraulic,
             /// Main pipe end B.
-            B: hydraulic,
+            B: Hydraulic,
             /// Branch pipe end A1.
-            A1: hydraulic,
+            A1: Hydraulic,
         }
         parameters {
             /// Main pipe diameter.

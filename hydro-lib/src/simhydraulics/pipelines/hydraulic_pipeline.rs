@@ -15,6 +15,7 @@
 //! Defaults as the manual (K_p = 2e-10 m/Pa, τ = 0.008 s). Parts:
 //! `name.tube_a`, `name.tube_b`, `name.chamber`.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::elements::{NonCircularSection, TubeFriction};
@@ -26,9 +27,9 @@ component! {
     pub HydraulicPipeline extends TubeFriction, NonCircularSection {
         nodes {
             /// Pipe inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Pipe outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Pipe cross section type.

@@ -19,6 +19,7 @@
 //! `inertia[0..=N]`, `chamber[1..=N]`), named `name.tube0`, `name.inertia0`,
 //! `name.chamber1`, … in the results.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::elements::TubeFriction;
@@ -30,9 +31,9 @@ component! {
     pub SegmentedPipeline extends TubeFriction {
         nodes {
             /// Pipe inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Pipe outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Number of segments N.

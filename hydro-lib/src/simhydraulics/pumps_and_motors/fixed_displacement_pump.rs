@@ -8,6 +8,7 @@
 //! shaft S. The law is the shared displacement machine (`machine`).
 
 use super::machine::machine;
+use crate::foundation::domains::{Hydraulic, Rotational};
 
 machine! {
     doc "Fixed-Displacement Pump: positive-displacement pump of constant displacement.",

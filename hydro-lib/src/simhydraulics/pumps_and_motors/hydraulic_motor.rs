@@ -8,6 +8,7 @@
 //! in all quadrants (errata). The law is the shared displacement machine.
 
 use super::machine::machine;
+use crate::foundation::domains::{Hydraulic, Rotational};
 
 machine! {
     doc "Hydraulic Motor: positive-displacement motor of constant displacement.",

@@ -33,11 +33,11 @@ macro_rules! machine {
             pub $ty {
                 nodes {
                     /// Inlet.
-                    $inlet: hydraulic,
+                    $inlet: Hydraulic,
                     /// Outlet.
-                    $outlet: hydraulic,
+                    $outlet: Hydraulic,
                     /// Shaft.
-                    S: rotational,
+                    S: Rotational,
                 }
                 inputs { $($inputs)* }
                 parameters {

@@ -8,6 +8,7 @@
 //! and torque; the table keeps the manual's name "Pump displacements table".
 
 use super::machine::variable_machine;
+use crate::foundation::domains::{Hydraulic, Rotational};
 
 variable_machine! {
     doc "Variable-Displacement Motor: motor whose displacement is set by the control member C.",

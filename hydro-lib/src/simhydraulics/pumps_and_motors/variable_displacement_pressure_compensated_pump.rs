@@ -11,6 +11,7 @@
 //! crossing).
 
 use super::machine::machine;
+use crate::foundation::domains::{Hydraulic, Rotational};
 
 machine! {
     doc "Variable-Displacement Pressure-Compensated Pump: displacement reduced as the outlet pressure rises.",

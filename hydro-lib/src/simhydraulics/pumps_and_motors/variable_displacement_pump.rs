@@ -11,6 +11,7 @@
 //! displacement is reversible. Saturation at ±x_max is a zero-crossing event.
 
 use super::machine::variable_machine;
+use crate::foundation::domains::{Hydraulic, Rotational};
 
 variable_machine! {
     doc "Variable-Displacement Pump: pump whose displacement is set by the control member C.",

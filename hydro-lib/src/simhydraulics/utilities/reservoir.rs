@@ -12,6 +12,7 @@
 //! loss is Δp = K·ρ·q|q|/(2A²) (errata: proposed, unverified; our choice;
 //! the source's √K inverts K, identical at the default K = 1).
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::orifice_flow;
@@ -21,9 +22,9 @@ component! {
     pub Reservoir {
         nodes {
             /// Pump (suction) line.
-            P: hydraulic,
+            P: Hydraulic,
             /// Return line.
-            R: hydraulic,
+            R: Hydraulic,
         }
         outputs {
             /// Fluid volume in the reservoir.

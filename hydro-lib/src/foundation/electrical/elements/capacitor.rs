@@ -6,6 +6,7 @@
 //! Positive direction P → N. The ideal element: Simscape's series
 //! resistance and parallel conductance are left out (add a Resistor).
 
+use crate::foundation::domains::Electrical;
 use hydro_macros::component;
 
 component! {
@@ -13,9 +14,9 @@ component! {
     pub Capacitor {
         nodes {
             /// Positive terminal.
-            P: electrical,
+            P: Electrical,
             /// Negative terminal.
-            N: electrical,
+            N: Electrical,
         }
         parameters {
             /// Capacitance.

@@ -5,6 +5,7 @@
 //! ```
 //! Positive direction P → N.
 
+use crate::foundation::domains::Electrical;
 use hydro_macros::component;
 
 component! {
@@ -12,9 +13,9 @@ component! {
     pub Resistor {
         nodes {
             /// Positive terminal.
-            P: electrical,
+            P: Electrical,
             /// Negative terminal.
-            N: electrical,
+            N: Electrical,
         }
         parameters {
             /// Resistance.

@@ -4,6 +4,7 @@
 //! i = I   (the physical signal, from P to N through the source)
 //! ```
 
+use crate::foundation::domains::Electrical;
 use hydro_macros::component;
 
 component! {
@@ -11,9 +12,9 @@ component! {
     pub ControlledCurrentSource {
         nodes {
             /// Positive terminal.
-            P: electrical,
+            P: Electrical,
             /// Negative terminal.
-            N: electrical,
+            N: Electrical,
         }
         inputs {
             /// Current from P to N through the source.

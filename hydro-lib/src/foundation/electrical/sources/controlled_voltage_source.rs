@@ -5,6 +5,7 @@
 //! ```
 //! Positive direction P → N, as the DC Voltage Source.
 
+use crate::foundation::domains::Electrical;
 use hydro_macros::component;
 
 component! {
@@ -12,9 +13,9 @@ component! {
     pub ControlledVoltageSource {
         nodes {
             /// Positive terminal.
-            P: electrical,
+            P: Electrical,
             /// Negative terminal.
-            N: electrical,
+            N: Electrical,
         }
         inputs {
             /// Voltage v_P − v_N.

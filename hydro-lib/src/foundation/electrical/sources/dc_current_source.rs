@@ -4,6 +4,7 @@
 //! i = i0   (from P to N through the source, whatever the voltage)
 //! ```
 
+use crate::foundation::domains::Electrical;
 use hydro_macros::component;
 
 component! {
@@ -11,9 +12,9 @@ component! {
     pub DcCurrentSource {
         nodes {
             /// Positive terminal.
-            P: electrical,
+            P: Electrical,
             /// Negative terminal.
-            N: electrical,
+            N: Electrical,
         }
         parameters {
             /// Constant current from P to N through the source.

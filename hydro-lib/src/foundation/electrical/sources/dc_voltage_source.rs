@@ -6,6 +6,7 @@
 //! Positive direction P → N: the current is positive if it flows from P to
 //! N through the source (negative while the source delivers power).
 
+use crate::foundation::domains::Electrical;
 use hydro_macros::component;
 
 component! {
@@ -13,9 +14,9 @@ component! {
     pub DcVoltageSource {
         nodes {
             /// Positive terminal.
-            P: electrical,
+            P: Electrical,
             /// Negative terminal.
-            N: electrical,
+            N: Electrical,
         }
         parameters {
             /// Constant voltage v_P − v_N.

@@ -11,6 +11,7 @@
 //! adopted). q is singular at L = 0; keep the overlap positive.
 //! No events. See also: Fixed Orifice, Variable Orifice.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use super::partials::FlowPath;

@@ -17,6 +17,7 @@
 //! same quantity (the DSL's `mixture_bulk_modulus`). No guard below p = −p_a (errata: proposed, not adopted).
 //! See also: Variable Volume Chamber.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::mixture_bulk_modulus;
@@ -26,7 +27,7 @@ component! {
     pub ConstantVolumeChamber {
         nodes {
             /// Chamber inlet.
-            A: hydraulic,
+            A: Hydraulic,
         }
         parameters {
             /// Chamber specification.

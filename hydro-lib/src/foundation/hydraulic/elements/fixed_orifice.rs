@@ -13,6 +13,7 @@
 //! shared `orifice_flow`. Fluid inertia is not taken into account.
 //! See also: Variable Orifice, Annular Orifice.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::orifice_flow;

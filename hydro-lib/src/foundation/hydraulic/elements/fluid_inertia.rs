@@ -6,6 +6,7 @@
 //! Positive direction A → B. The hidden "Initial flow rate" (default 0) is
 //! the flow's high-priority start value (errata).
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 component! {
@@ -13,9 +14,9 @@ component! {
     pub FluidInertia {
         nodes {
             /// Passage inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Passage outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Passage area.

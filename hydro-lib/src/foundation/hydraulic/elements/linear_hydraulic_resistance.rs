@@ -10,6 +10,7 @@
 //! The default 10e9 is copied verbatim (1e10 Pa·s/m^3).
 //! See also: Resistive Tube.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 component! {
@@ -17,9 +18,9 @@ component! {
     pub LinearHydraulicResistance {
         nodes {
             /// Resistance inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Resistance outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Resistance.

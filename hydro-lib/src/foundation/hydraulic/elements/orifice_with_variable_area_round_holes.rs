@@ -14,6 +14,7 @@
 //! therefore `no_event` conditions (no zero crossing); the regime is an
 //! event. Defaults as the manual (Re_cr 10).
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::orifice_flow;

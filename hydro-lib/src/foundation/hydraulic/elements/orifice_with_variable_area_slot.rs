@@ -9,6 +9,7 @@
 //! limit; the leakage is additive, as the manual prints. The opening's edge
 //! is continuous, a `no_event` condition; the regime is an event.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::orifice_flow;

@@ -11,9 +11,9 @@ partial! {
     pub(crate) FlowPath {
         nodes {
             /// Inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         variables {
             /// Flow rate from A to B.

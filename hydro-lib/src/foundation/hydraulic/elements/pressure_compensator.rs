@@ -11,6 +11,7 @@
 //! A building block of the Pressure Reducing and the
 //! Pressure-Compensated Flow Control Valves.)
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use super::partials::{FlowPath, MaximumPassage, PressureSetting, VariableOrificeCoefficients};
@@ -27,9 +28,9 @@ component! {
     {
         nodes {
             /// Control port X.
-            X: hydraulic,
+            X: Hydraulic,
             /// Control port Y.
-            Y: hydraulic,
+            Y: Hydraulic,
         }
         equations {
             q == orifice_flow(ramp(X.p - Y.p, p_set, p_set + p_reg, area_max, area_leak), A.p - B.p, cd, re_cr);

@@ -17,6 +17,7 @@
 //! given area and hydraulic diameter. Positive direction A → B.
 //! See also: Linear Hydraulic Resistance, Hydraulic Pipeline.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::{component, partial};
 
 use super::partials::FlowPath;

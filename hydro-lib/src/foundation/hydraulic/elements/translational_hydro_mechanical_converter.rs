@@ -8,6 +8,7 @@
 //! in the positive direction), −1 "Acts in negative direction". Only the
 //! displacement flow is here; compressibility is the chamber's (errata).
 
+use crate::foundation::domains::{Hydraulic, Translational};
 use hydro_macros::component;
 
 component! {
@@ -15,11 +16,11 @@ component! {
     pub TranslationalHydroMechanicalConverter {
         nodes {
             /// Hydraulic port.
-            A: hydraulic,
+            A: Hydraulic,
             /// Rod port.
-            R: translational,
+            R: Translational,
             /// Case port.
-            C: translational,
+            C: Translational,
         }
         parameters {
             /// Piston area.

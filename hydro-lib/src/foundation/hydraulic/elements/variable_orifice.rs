@@ -24,6 +24,7 @@
 //! so an area table of any length goes with the 4x4 default flow table.
 //! See also: Fixed Orifice.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::{component, partial};
 
 use crate::foundation::hydraulic::laws::orifice_flow;

@@ -11,6 +11,7 @@
 //! displacement flow is the converter's); the hidden initial pressure p0
 //! (default 0) is a high-priority start value. Flow positive into the chamber.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::mixture_bulk_modulus;
@@ -20,7 +21,7 @@ component! {
     pub VariableVolumeChamber {
         nodes {
             /// Chamber inlet.
-            A: hydraulic,
+            A: Hydraulic,
         }
         inputs {
             /// Piston displacement x.

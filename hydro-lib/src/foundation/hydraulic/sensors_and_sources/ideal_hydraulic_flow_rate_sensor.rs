@@ -6,6 +6,7 @@
 //! Positive direction A → B: Q is positive for flow from A to B. An ideal
 //! sensor: no pressure drop.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 component! {
@@ -13,9 +14,9 @@ component! {
     pub IdealHydraulicFlowRateSensor {
         nodes {
             /// Sensor inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Sensor outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         outputs {
             /// Flow rate from A to B.

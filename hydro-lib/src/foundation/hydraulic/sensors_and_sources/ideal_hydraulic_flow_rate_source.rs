@@ -6,6 +6,7 @@
 //! Positive direction T → P: the flow rate S is positive if it flows from T
 //! through the source to P, whatever the pressure differential.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 component! {
@@ -13,9 +14,9 @@ component! {
     pub IdealHydraulicFlowRateSource {
         nodes {
             /// Source inlet.
-            T: hydraulic,
+            T: Hydraulic,
             /// Source outlet.
-            P: hydraulic,
+            P: Hydraulic,
         }
         inputs {
             /// Flow rate from T to P.

@@ -5,6 +5,7 @@
 //! ```
 //! Positive direction A → B; the sensor draws no flow.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 component! {
@@ -12,9 +13,9 @@ component! {
     pub IdealHydraulicPressureSensor {
         nodes {
             /// Sensor inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Sensor outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         outputs {
             /// Pressure differential p_A − p_B.

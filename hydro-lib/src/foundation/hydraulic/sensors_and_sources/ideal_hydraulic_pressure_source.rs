@@ -6,6 +6,7 @@
 //! Positive direction P → T: the flow rate is positive if it flows from P
 //! to T through the source.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 component! {
@@ -13,9 +14,9 @@ component! {
     pub IdealHydraulicPressureSource {
         nodes {
             /// Source outlet.
-            P: hydraulic,
+            P: Hydraulic,
             /// Source inlet.
-            T: hydraulic,
+            T: Hydraulic,
         }
         inputs {
             /// Pressure differential p_P − p_T.

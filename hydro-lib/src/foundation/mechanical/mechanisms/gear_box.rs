@@ -6,6 +6,7 @@
 //! Ideal (lossless): ω_S·t_S + ω_O·t_O = 0. N ≠ 0, either sign (errata).
 //! Positive directions from S to the reference and from the reference to O.
 
+use crate::foundation::domains::Rotational;
 use hydro_macros::component;
 
 component! {
@@ -13,9 +14,9 @@ component! {
     pub GearBox {
         nodes {
             /// Input shaft.
-            S: rotational,
+            S: Rotational,
             /// Output shaft.
-            O: rotational,
+            O: Rotational,
         }
         parameters {
             /// Gear ratio N.

@@ -9,6 +9,7 @@
 //! from the power balance f_A·v_A + f_B·v_B + f_C·v_C = 0. Displacements are
 //! positive in the globally assigned positive direction.
 
+use crate::foundation::domains::Translational;
 use hydro_macros::component;
 
 component! {
@@ -16,11 +17,11 @@ component! {
     pub Lever {
         nodes {
             /// Arm end A.
-            A: translational,
+            A: Translational,
             /// Arm end B.
-            B: translational,
+            B: Translational,
             /// Joint C.
-            C: translational,
+            C: Translational,
         }
         parameters {
             /// AC arm length.

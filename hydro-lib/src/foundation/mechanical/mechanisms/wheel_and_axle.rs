@@ -6,6 +6,7 @@
 //! or = +1 "Drives in positive direction", −1 otherwise (errata). Positive
 //! directions from A to the reference and from the reference to P.
 
+use crate::foundation::domains::{Rotational, Translational};
 use hydro_macros::component;
 
 component! {
@@ -13,9 +14,9 @@ component! {
     pub WheelAndAxle {
         nodes {
             /// Axle (rotational).
-            A: rotational,
+            A: Rotational,
             /// Wheel rim point (translational).
-            P: translational,
+            P: Translational,
         }
         parameters {
             /// Wheel radius.

@@ -7,13 +7,14 @@
 //! the reference. Default 0.001 kg·m² as the manual prints it (the errata note
 //! 0.01 in a later release). The hidden initial velocity (default 0) is honoured.
 
+use crate::foundation::domains::Rotational;
 use crate::foundation::mechanical::templates::inertia;
 
 inertia!(
     doc: "Inertia: ideal rotational inertia.",
     name: Inertia,
     port: I,
-    domain: rotational,
+    domain: Rotational,
     across: w,
     through: t,
     effort_unit: "N*m",

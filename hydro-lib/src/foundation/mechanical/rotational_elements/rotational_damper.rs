@@ -5,12 +5,13 @@
 //! ```
 //! Positive direction R → C.
 
+use crate::foundation::domains::Rotational;
 use crate::foundation::mechanical::templates::damper;
 
 damper!(
     doc: "Rotational Damper: ideal viscous rotational damper.",
     name: RotationalDamper,
-    domain: rotational,
+    domain: Rotational,
     across: w,
     through: t,
     effort_unit: "N*m",

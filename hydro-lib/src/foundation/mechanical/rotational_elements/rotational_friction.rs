@@ -8,12 +8,13 @@
 //! As the translational block (errata); the transition coefficient is in
 //! s/rad (the manual prints rad/s).
 
+use crate::foundation::domains::Rotational;
 use crate::foundation::mechanical::templates::friction;
 
 friction!(
     doc: "Rotational Friction: Coulomb, breakaway (Stribeck) and viscous friction in rotation.",
     name: RotationalFriction,
-    domain: rotational,
+    domain: Rotational,
     across: w,
     through: t,
     effort_unit: "N*m",

@@ -10,12 +10,13 @@
 //! Defaults ±0.1 rad, 1e6 N·m/rad, 0.01 N·m·s/rad. Both bounds are events.
 //! Positive direction R → C (clockwise).
 
+use crate::foundation::domains::Rotational;
 use crate::foundation::mechanical::templates::hard_stop;
 
 hard_stop!(
     doc: "Rotational Hard Stop: double-sided angular stop with stiffness and damping.",
     name: RotationalHardStop,
-    domain: rotational,
+    domain: Rotational,
     across: w,
     through: t,
     effort_unit: "N*m",

@@ -5,12 +5,13 @@
 //! ```
 //! Positive direction R → C: the torque is positive when it acts from R to C.
 
+use crate::foundation::domains::Rotational;
 use crate::foundation::mechanical::templates::spring;
 
 spring!(
     doc: "Rotational Spring: ideal torsional spring.",
     name: RotationalSpring,
-    domain: rotational,
+    domain: Rotational,
     across: w,
     through: t,
     effort_unit: "N*m",

@@ -5,12 +5,13 @@
 //! ```
 //! A positive force applied at R (the positive probe) gives a positive signal.
 
+use crate::foundation::domains::Translational;
 use crate::foundation::mechanical::templates::effort_sensor;
 
 effort_sensor!(
     doc: "Ideal Force Sensor: force through it as a signal.",
     name: IdealForceSensor,
-    domain: translational,
+    domain: Translational,
     across: v,
     through: f,
     effort_unit: "N",

@@ -5,12 +5,13 @@
 //! ```
 //! Positive direction R → C.
 
+use crate::foundation::domains::Rotational;
 use crate::foundation::mechanical::templates::motion_sensor;
 
 motion_sensor!(
     doc: "Ideal Rotational Motion Sensor: relative angular velocity and angle as signals.",
     name: IdealRotationalMotionSensor,
-    domain: rotational,
+    domain: Rotational,
     across: w,
     through: t,
     effort_unit: "N*m",

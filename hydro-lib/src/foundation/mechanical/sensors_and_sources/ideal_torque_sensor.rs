@@ -5,12 +5,13 @@
 //! ```
 //! Positive direction R → C.
 
+use crate::foundation::domains::Rotational;
 use crate::foundation::mechanical::templates::effort_sensor;
 
 effort_sensor!(
     doc: "Ideal Torque Sensor: torque through it as a signal.",
     name: IdealTorqueSensor,
-    domain: rotational,
+    domain: Rotational,
     across: w,
     through: t,
     effort_unit: "N*m",

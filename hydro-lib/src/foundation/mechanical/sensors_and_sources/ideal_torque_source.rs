@@ -5,12 +5,13 @@
 //! ```
 //! Positive direction C → R.
 
+use crate::foundation::domains::Rotational;
 use crate::foundation::mechanical::templates::effort_source;
 
 effort_source!(
     doc: "Ideal Torque Source: torque set by the signal S.",
     name: IdealTorqueSource,
-    domain: rotational,
+    domain: Rotational,
     through: t,
     effort_unit: "N*m"
 );

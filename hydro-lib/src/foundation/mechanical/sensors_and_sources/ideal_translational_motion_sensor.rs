@@ -5,12 +5,13 @@
 //! ```
 //! Positive direction R → C.
 
+use crate::foundation::domains::Translational;
 use crate::foundation::mechanical::templates::motion_sensor;
 
 motion_sensor!(
     doc: "Ideal Translational Motion Sensor: relative velocity and position as signals.",
     name: IdealTranslationalMotionSensor,
-    domain: translational,
+    domain: Translational,
     across: v,
     through: f,
     effort_unit: "N",

@@ -5,12 +5,13 @@
 //! ```
 //! Positive direction R → C; the force through the source adapts.
 
+use crate::foundation::domains::Translational;
 use crate::foundation::mechanical::templates::velocity_source;
 
 velocity_source!(
     doc: "Ideal Translational Velocity Source: relative velocity set by the signal S.",
     name: IdealTranslationalVelocitySource,
-    domain: translational,
+    domain: Translational,
     across: v,
     through: f,
     effort_unit: "N",

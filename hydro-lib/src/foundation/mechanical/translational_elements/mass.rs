@@ -8,13 +8,14 @@
 //! when the mass accelerates in the positive direction. The hidden initial
 //! velocity (default 0) is the port velocity's high-priority start value.
 
+use crate::foundation::domains::Translational;
 use crate::foundation::mechanical::templates::inertia;
 
 inertia!(
     doc: "Mass: ideal translational mass.",
     name: Mass,
     port: M,
-    domain: translational,
+    domain: Translational,
     across: v,
     through: f,
     effort_unit: "N",

@@ -5,12 +5,13 @@
 //! ```
 //! Positive direction R → C.
 
+use crate::foundation::domains::Translational;
 use crate::foundation::mechanical::templates::damper;
 
 damper!(
     doc: "Translational Damper: ideal viscous damper.",
     name: TranslationalDamper,
-    domain: translational,
+    domain: Translational,
     across: v,
     through: f,
     effort_unit: "N",

@@ -9,12 +9,13 @@
 //! equation's (continuous at v_th), not the text's F_brk/v_th. Checks
 //! 0 < F_C ≤ F_brk, f ≥ 0, c_v > 0, v_th > 0. The switch is an event.
 
+use crate::foundation::domains::Translational;
 use crate::foundation::mechanical::templates::friction;
 
 friction!(
     doc: "Translational Friction: Coulomb, breakaway (Stribeck) and viscous friction.",
     name: TranslationalFriction,
-    domain: translational,
+    domain: Translational,
     across: v,
     through: f,
     effort_unit: "N",

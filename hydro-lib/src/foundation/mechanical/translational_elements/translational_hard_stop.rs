@@ -14,12 +14,13 @@
 //! Defaults as the manual prints them (±0.005 m, 10e6 N/m, 150 N·s/m).
 //! Positive direction R → C.
 
+use crate::foundation::domains::Translational;
 use crate::foundation::mechanical::templates::hard_stop;
 
 hard_stop!(
     doc: "Translational Hard Stop: double-sided stop with stiffness and damping.",
     name: TranslationalHardStop,
-    domain: translational,
+    domain: Translational,
     across: v,
     through: f,
     effort_unit: "N",

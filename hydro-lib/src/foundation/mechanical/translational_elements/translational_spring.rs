@@ -6,12 +6,13 @@
 //! Positive direction R → C: the force is positive when it acts from R to C
 //! (transmitted through the spring). The deformation x is the state.
 
+use crate::foundation::domains::Translational;
 use crate::foundation::mechanical::templates::spring;
 
 spring!(
     doc: "Translational Spring: ideal linear spring.",
     name: TranslationalSpring,
-    domain: translational,
+    domain: Translational,
     across: v,
     through: f,
     effort_unit: "N",

@@ -11,6 +11,7 @@
 //! `ramp`, whose thresholds are continuous and no zero crossings; the
 //! regime is an event.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::elements::partials::{

@@ -11,6 +11,7 @@
 //! (errata: proposed, unverified; our choice). Orifices: `name.orifice_pa`, `name.orifice_pb`, `name.orifice_at`, `name.orifice_bt`.
 
 use super::spool_valve::spool_valve;
+use crate::foundation::domains::Hydraulic;
 use crate::foundation::hydraulic::elements::VariableOrifice;
 
 spool_valve! {

@@ -8,6 +8,7 @@
 //! The pilot port X draws no flow (errata). The thresholds are the `ramp`'s
 //! (no zero crossing); the regime is an event.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::elements::partials::{
@@ -21,7 +22,7 @@ component! {
     pub PilotOperatedCheckValve extends FlowPath, MaximumPassage, VariableOrificeCoefficients {
         nodes {
             /// Pilot port.
-            X: hydraulic,
+            X: Hydraulic,
         }
         parameters {
             /// Cracking pressure.

@@ -10,6 +10,7 @@
 //! differential p_c (the manual prints them against each path's own
 //! pressure); no flow between A and A1; p_cr ≤ 0 is checked.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
@@ -19,11 +20,11 @@ component! {
     pub ShuttleValve {
         nodes {
             /// First inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Second inlet.
-            A1: hydraulic,
+            A1: Hydraulic,
             /// Outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Maximum passage area.

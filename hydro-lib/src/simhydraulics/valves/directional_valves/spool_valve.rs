@@ -27,7 +27,7 @@ macro_rules! spool_valve {
                 crate::foundation::hydraulic::elements::partials::VariableOrificeCoefficients
             {
                 nodes {
-                    $(#[doc = $node_doc] $node: hydraulic,)*
+                    $(#[doc = $node_doc] $node: Hydraulic,)*
                 }
                 inputs {
                     /// Spool displacement x.

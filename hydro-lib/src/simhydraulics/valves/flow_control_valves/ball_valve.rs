@@ -13,6 +13,7 @@
 //! form: D* = (r_O + √(r_O² + 4r_B²))/2, h_max = √(D*² − r_O²) − √(r_B² − r_O²)
 //! (1.566 mm for the defaults, as the errata give). D_H = √(4A/π) as printed.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::orifice_flow;

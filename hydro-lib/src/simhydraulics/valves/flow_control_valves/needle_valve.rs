@@ -12,6 +12,7 @@
 //! defined in the manual) is where the frustum area reaches A_max (2.294 mm
 //! for the defaults). D_H = √(4A/π) as printed.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::orifice_flow;

@@ -12,6 +12,7 @@
 //! defined in the manual) is where the area reaches A_max (2.595 mm for the
 //! defaults); the laminar denominator ν·ρ (printed "v·p").
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::laws::orifice_flow;

@@ -15,6 +15,7 @@
 //! max(…, A_leak) — a difference of at most A_leak. Checked: p_reg < Δp_set.
 //! Parts: `name.compensator`, `name.orifice`.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::elements::{PressureCompensator, VariableOrifice};
@@ -24,9 +25,9 @@ component! {
     pub PressureCompensatedFlowControlValve {
         nodes {
             /// Valve inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Valve outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         inputs {
             /// Control member displacement.

@@ -10,6 +10,7 @@
 //! ```
 //! Parts: `name.compensator`, `name.reference`.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::elements::{HydraulicReference, PressureCompensator};
@@ -19,9 +20,9 @@ component! {
     pub PressureReducingValve {
         nodes {
             /// Valve inlet.
-            A: hydraulic,
+            A: Hydraulic,
             /// Valve outlet.
-            B: hydraulic,
+            B: Hydraulic,
         }
         parameters {
             /// Maximum passage area.

@@ -9,6 +9,7 @@
 //! setting "50e5" is 5 MPa. The thresholds are the `ramp`'s, continuous
 //! and with no zero crossing; the regime is an event.
 
+use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
 use crate::foundation::hydraulic::elements::partials::{
