@@ -8,7 +8,7 @@
 
 pub use hydro_core as core;
 pub use hydro_lib as lib;
-pub use hydro_macros::{component, function, partial};
+pub use hydro_macros::{component, domain, function, partial};
 pub use hydro_units as units;
 
 pub mod model;

@@ -6,6 +6,8 @@
 
 use hydro::core::component::Port;
 use hydro::lib::foundation::domains::Hydraulic;
+use hydro::lib::foundation::hydraulic::elements::partials::{FlowPath, OrificeCoefficients};
+use hydro::lib::foundation::hydraulic::laws::orifice_flow;
 use hydro::prelude::*;
 use hydro::{component, partial};
 
@@ -82,6 +84,18 @@ component! {
     }
 }
 
+component! {
+    /// A fixed orifice written outside the library, from the library's
+    /// public partials and its orifice law.
+    pub UserOrifice extends FlowPath, OrificeCoefficients(cd: 0.6) {
+        parameters {
+            /// Orifice area.
+            area: 1e-5 "m^2",
+        }
+        equations { q == orifice_flow(area, A.p - B.p, cd, re_cr); }
+    }
+}
+
 /// The steady flow through a two-port between a 1 bar source and tank:
 /// `add` puts the block in the circuit and gives its ports and the name
 /// of its flow variable.
@@ -117,6 +131,23 @@ fn a_component_inherits_ports_variables_branches_intermediates_and_parameters() 
         (b.A, b.B, "r.q".into())
     });
     assert!((q - 1e5 / 2e10).abs() < 1e-12 * 1e-5, "{q}");
+}
+
+#[test]
+fn another_crate_extends_the_librarys_partials_and_calls_its_laws() {
+    // turbulent at 1 bar: q = C_D A sqrt(2/rho |p|), rho = 850 kg/m^3
+    let q = flow(|c| {
+        let b = c.add("o", UserOrifice::default());
+        (b.A, b.B, "o.q".into())
+    });
+    let exact = 0.6 * 1e-5 * (2.0 / 850.0 * 1e5_f64).sqrt();
+    assert!((q - exact).abs() < 1e-9 * exact, "{q} against {exact}");
+    // the library's own Fixed Orifice, written from the same members, agrees
+    let lib = flow(|c| {
+        let b = c.add("o", FixedOrifice::default().area((1e-5, "m^2")).cd(0.6));
+        (b.A, b.B, "o.q".into())
+    });
+    assert!((q - lib).abs() < 1e-12 * exact, "{q} against {lib}");
 }
 
 #[test]

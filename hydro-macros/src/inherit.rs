@@ -97,13 +97,13 @@ pub(crate) fn expand_function(input: TokenStream) -> syn::Result<TokenStream> {
     }
     match calls.into_iter().find(|c| unknown_call(c, &functions)) {
         Some(g) => Ok(ask(g, "function", input)),
-        None => answering_macro(
+        None => Ok(answering_macro(
             &f.name,
             &docs,
             &vis,
             "A DSL function: `component!` inlines it where its equations call it.",
             quote!(#handed @function [#own]),
-        ),
+        )),
     }
 }
 
@@ -121,53 +121,65 @@ pub(crate) fn partial(def: &ComponentDef, input: TokenStream) -> syn::Result<Tok
     let (mut handed, own) = handed(input);
     crate::parse::sort_by_extends(&mut handed, &def.extends);
     let bodies = handed.into_iter().map(|(_, body)| body).chain(own);
-    answering_macro(
+    Ok(answering_macro(
         name,
         &def.docs,
         &def.vis,
         "A partial component: `component! { Name extends ... }` inherits its members.",
         quote!(#(@base [#name #bodies])*),
-    )
+    ))
 }
 
 /// The `macro_rules!` through which a partial or a function reaches the
 /// declarations that name it: asked `@extend asker [declaration]`, it
 /// re-invokes `asker` with `handed` (its `@base`/`@function` groups) ahead
-/// of the declaration; re-exported with `vis` (crate-visible at most: a
-/// macro-expanded `#[macro_export]` cannot be named by path in its crate).
+/// of the declaration; re-exported with `vis`. A `pub` one is exported
+/// under a hidden name at the crate's root and re-exported under its own
+/// (a macro-expanded `#[macro_export]` cannot be named by path in its own
+/// crate, but a `use` of it can), as `domain!` does.
 fn answering_macro(
     name: &Ident,
     docs: &[String],
     vis: &syn::Visibility,
     what: &str,
     handed: TokenStream,
-) -> syn::Result<TokenStream> {
-    if let syn::Visibility::Public(p) = vis {
-        return Err(syn::Error::new(
-            p.span,
-            format!("`{name}` can be visible within its crate at most: write `pub(crate)`"),
-        ));
-    }
-    let export = (!matches!(vis, syn::Visibility::Inherited)).then(|| {
-        quote! {
+) -> TokenStream {
+    let rules = quote! {
+        (@extend $asker:ident [$($declaration:tt)*]) => {
+            ::hydro_macros::$asker! {
+                #handed
+                $($declaration)*
+            }
+        };
+    };
+    match vis {
+        syn::Visibility::Public(_) => {
+            let hidden = quote::format_ident!("__hydro_{}", name);
+            quote! {
+                #[doc(hidden)]
+                #[macro_export]
+                macro_rules! #hidden { #rules }
+                #(#[doc = #docs])*
+                #[doc = ""]
+                #[doc = #what]
+                pub use #hidden as #name;
+            }
+        }
+        syn::Visibility::Inherited => quote! {
+            #(#[doc = #docs])*
+            #[doc = ""]
+            #[doc = #what]
+            macro_rules! #name { #rules }
+        },
+        _ => quote! {
+            #(#[doc = #docs])*
+            #[doc = ""]
+            #[doc = #what]
+            macro_rules! #name { #rules }
             #[allow(unused_imports)]
             #vis use #name;
-        }
-    });
-    Ok(quote! {
-        #(#[doc = #docs])*
-        #[doc = ""]
-        #[doc = #what]
-        macro_rules! #name {
-            (@extend $asker:ident [$($declaration:tt)*]) => {
-                ::hydro_macros::$asker! {
-                    #handed
-                    $($declaration)*
-                }
-            };
-        }
-        #export
-    })
+        },
+    }
 }
 
 /// The braced bodies of a partial's invocation: those handed in by its

@@ -109,7 +109,7 @@
 //! The body sees its arguments, its locals, the fluid properties it names
 //! and the constants, nothing of the caller's. It may call other
 //! functions, not itself. `function!` expands to a macro of the function's
-//! name (visible in the crate at most), through which `component!` gets
+//! name, through which `component!` gets
 //! the definition: a call of a name that is no built-in asks that macro,
 //! so a misspelt function is the error "cannot find macro" at the call.
 //! The library's shared hydraulic laws are such functions
@@ -145,8 +145,37 @@
 //! modifier names a parameter some base declares and keeps its kind.
 //! `..Base` in a part's arguments passes every parameter of `Base` (with
 //! what `Base` inherited) under its own name, after the arguments written,
-//! which win. Like functions, partials are macros visible in their crate
-//! at most.
+//! which win. Partials and functions are macros of their names; `pub` ones
+//! can be extended and called from other crates (the library's
+//! `hydro_lib::foundation::hydraulic::elements::partials` and
+//! `hydro_lib::foundation::hydraulic::laws` are). Names in inherited members
+//! (domains, functions) resolve where the extending component is written.
+//!
+//! # Domains
+//! ```text
+//! domain! {
+//!     /// The thermal domain (doc of the domain).
+//!     pub Thermal {
+//!         across T: "K",        // the across variable, reached as `A.T`
+//!         through Q: "W",       // the through variable, reached in branches: `q: A.Q -> B.Q`
+//!                               // `, fluid`: the domain carries a working fluid (the hydraulic one)
+//!     }
+//! }
+//! // in a component, with the domain in scope (`use ...::Thermal;`):
+//! //     nodes { A: Thermal, B: Thermal }
+//! ```
+//! A domain declares the across and through variables of its ports with
+//! their units; the compiler knows no domain of its own (the library's
+//! `Hydraulic`, `Translational`, `Rotational` and `Electrical` are declared
+//! so, in `hydro_lib::foundation::domains`). `domain!` expands to a marker
+//! type of the domain's name, which types the circuit's port handles
+//! (`Port<Thermal>`: ports of two domains cannot be connected), and to a
+//! macro of the same name through which `component!` gets the variables:
+//! one `use` brings both. A node's domain is named where the component is
+//! written, inherited nodes too (import the domains of a partial's ports
+//! where it is extended); an unknown domain is the error "cannot find
+//! macro" at the port. The domain's name in the runtime (`hydro blocks
+//! --json`, error messages) is the type's in snake case (`thermal`).
 //!
 //! An option parameter (`spec: "By volume" in [...]`) is stored as a Rust
 //! enum generated beside the component and named after it and the

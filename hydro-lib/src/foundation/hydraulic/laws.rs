@@ -11,7 +11,7 @@ function! {
     /// above the critical pressure p_cr = ρ/2·(Re_cr·ν/(C_D·D_H))², laminar,
     /// q = 2·C_D²/Re_cr·A·D_H/(ν·ρ)·p, below it; the regime switch is an
     /// event. D_H is the orifice's hydraulic diameter, √(4A/π) unless given.
-    pub(crate) fn orifice_flow(
+    pub fn orifice_flow(
         area: "m^2",
         p: "Pa",
         cd: "1",
@@ -34,7 +34,7 @@ function! {
     /// ratio: E = β·(1 + α·r)/(1 + α·r·β/(n·(p_a + p))), r = (p_a/(p_a + p))^(1/n).
     /// Without gas it is β at every pressure, below −p_a too (where r, a
     /// power of a negative ratio, is not a number).
-    pub(crate) fn mixture_bulk_modulus(p: "Pa", n: "1") -> "Pa" {
+    pub fn mixture_bulk_modulus(p: "Pa", n: "1") -> "Pa" {
         fluid { beta, alpha }
         if alpha == 0.0 {
             beta
@@ -52,7 +52,7 @@ function! {
     /// so both are continuous switches (`no_event`): no zero crossing is
     /// located, the solver sets their modes from the state. Any units:
     /// x and the thresholds share one, the levels another.
-    pub(crate) fn ramp(x, x_lo, x_hi, y_lo, y_hi) {
+    pub fn ramp(x, x_lo, x_hi, y_lo, y_hi) {
         if no_event(x <= x_lo) {
             y_lo
         } else if no_event(x >= x_hi) {

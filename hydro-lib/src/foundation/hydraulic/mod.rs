@@ -1,6 +1,6 @@
 //! Foundation/Hydraulic.
 
 pub mod elements;
-pub(crate) mod laws;
+pub mod laws;
 pub mod sensors_and_sources;
 pub mod utilities;

@@ -8,7 +8,7 @@ mod hydraulic_reference;
 mod linear_hydraulic_resistance;
 mod orifice_with_variable_area_round_holes;
 mod orifice_with_variable_area_slot;
-pub(crate) mod partials;
+pub mod partials;
 mod pressure_compensator;
 mod resistive_tube;
 mod translational_hydro_mechanical_converter;
