@@ -80,6 +80,7 @@ pub(crate) struct EventDecl {
 
 /// `chamber: VariableVolumeChamber { area: area, x0: x0 }`, or an array of
 /// parts `tube[i in 0..=segments]: ResistiveTube { ... }`.
+#[derive(Clone)]
 pub(crate) struct SubDecl {
     pub name: Ident,
     pub ty: syn::Path,
@@ -93,6 +94,7 @@ pub(crate) struct SubDecl {
 
 /// `i in lo..=hi` (or `lo..hi`): integer expressions of integer parameters
 /// (and of enclosing loop variables).
+#[derive(Clone)]
 pub(crate) struct IndexRange {
     pub var: Ident,
     pub lo: Expr,
@@ -105,6 +107,7 @@ pub(crate) struct IndexRange {
 
 /// `A` (a port of the composite), `chamber.A` (a port of a part) or
 /// `tube[i - 1].B` (a port of an element of an array of parts).
+#[derive(Clone)]
 pub(crate) struct ConnEnd {
     pub part: Option<Ident>,
     pub index: Option<Expr>,
@@ -112,6 +115,7 @@ pub(crate) struct ConnEnd {
 }
 
 /// One statement of `connections`.
+#[derive(Clone)]
 pub(crate) enum Connection {
     /// `connect(a, b);`
     Connect(ConnEnd, ConnEnd),
@@ -127,6 +131,7 @@ pub(crate) struct NodeDecl {
 }
 
 /// `S: "m"`
+#[derive(Clone)]
 pub(crate) struct SignalDecl {
     pub docs: Vec<String>,
     pub name: Ident,
@@ -141,6 +146,7 @@ pub(crate) struct ParamDecl {
 }
 
 /// The kinds of parameter.
+#[derive(Clone)]
 pub(crate) enum ParamKind {
     /// `1e-4 "m^2"`
     Scalar { value: f64, unit: Option<LitStr> },

@@ -12,7 +12,8 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use syn::Ident;
 
-use crate::ast::{BinOp, ComponentDef, Expr, ParamKind};
+use crate::ast::{BinOp, Expr, ParamKind};
+use crate::declared::Declared;
 use crate::diff::{Differ, Var};
 use crate::ir::{Arena, Cond, Func, Id, Node, Rel, children, cond_operands};
 use crate::lower::{Choice, Model};
@@ -40,7 +41,6 @@ fn doc_text(docs: &[String]) -> String {
 }
 
 struct Gen<'a> {
-    def: &'a ComponentDef,
     m: &'a Model,
     /// Parameter-only subexpressions computed once in `prepare` (read as
     /// `self.hoisted[k]`); empty for the code that computes them.
@@ -97,7 +97,7 @@ fn parameter_only(a: &Arena, roots: &[Id]) -> Vec<Id> {
 
 impl Gen<'_> {
     fn param_ident(&self, scalar: u32) -> TokenStream {
-        let decl = &self.def.params[self.m.scalar_params[scalar as usize]];
+        let decl = &self.m.declared.params[self.m.scalar_params[scalar as usize]];
         let name = &decl.name;
         if matches!(decl.kind, ParamKind::Integer { .. }) {
             quote!((self.#name as f64))
@@ -159,7 +159,7 @@ impl Gen<'_> {
                 }
             }
             Cond::Enum(p, o) => {
-                let name = &self.def.params[self.m.enum_params[*p as usize]].name;
+                let name = &self.m.declared.params[self.m.enum_params[*p as usize]].name;
                 let o = *o as usize;
                 quote!((self.#name as usize == #o))
             }
@@ -450,7 +450,7 @@ impl Gen<'_> {
     /// The discrete variables' start values and the event actions;
     /// nothing if there are none.
     fn discrete_fns(&self) -> TokenStream {
-        let (g, m, def, a) = (self, self.m, self.def, &self.m.arena);
+        let (g, m, a) = (self, self.m, &self.m.arena);
         let d_lets = g.lets(a, &m.discrete_starts);
         let d_assign = m.discrete_starts.iter().enumerate().map(|(k, id)| {
             let v = g.operand(a, *id);
@@ -474,7 +474,7 @@ impl Gen<'_> {
                 }
             }
         });
-        if def.discrete.is_empty() {
+        if self.m.declared.discrete.is_empty() {
             quote!()
         } else {
             quote! {
@@ -499,33 +499,28 @@ fn unit_of(u: &Option<syn::LitStr>) -> String {
 
 /// The fields of a leaf component's port struct and their values for
 /// block `block`.
-fn port_items(
-    def: &ComponentDef,
-    output_var: impl Fn(&crate::ast::SignalDecl) -> usize,
-) -> (Vec<TokenStream>, Vec<TokenStream>) {
+fn port_items(d: &Declared) -> (Vec<TokenStream>, Vec<TokenStream>) {
     let mut port_fields = Vec::new();
     let mut port_inits = Vec::new();
-    for (k, n) in def.nodes.iter().enumerate() {
+    for (k, n) in d.nodes.iter().enumerate() {
         let pn = &n.name;
         let ty = port_type(&n.domain);
         let doc = format!(
             "Conserving port `{pn}` ({}). {}",
-            def.domain(n)
-                .map_or_else(|| n.domain.to_string(), |d| d.name()),
+            n.domain_name,
             doc_text(&n.docs)
         );
         port_fields.push(quote!(#[doc = #doc] pub #pn: #ty,));
         port_inits.push(quote!(#pn: ::hydro_core::component::Port::new(block, #k),));
     }
-    for (k, s) in def.inputs.iter().enumerate() {
+    for (k, s) in d.inputs.iter().enumerate() {
         let pn = &s.name;
         let doc = format!("Physical-signal input `{pn}`. {}", doc_text(&s.docs));
         port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Input,));
         port_inits.push(quote!(#pn: ::hydro_core::component::Input { block, index: #k },));
     }
-    for s in &def.outputs {
-        let pn = &s.name;
-        let var = output_var(s);
+    for s in &d.outputs {
+        let (pn, var) = (&s.name, s.var);
         let doc = format!("Physical-signal output `{pn}`. {}", doc_text(&s.docs));
         port_fields.push(quote!(#[doc = #doc] pub #pn: ::hydro_core::component::Output,));
         port_inits.push(quote!(#pn: ::hydro_core::component::Output { block, var: #var },));
@@ -540,7 +535,7 @@ pub(crate) fn port_type(domain: &Ident) -> TokenStream {
 }
 
 /// `NodeInfo` metadata of the declared nodes.
-pub(crate) fn node_infos(def: &ComponentDef) -> Vec<TokenStream> {
+pub(crate) fn node_infos(def: &Declared) -> Vec<TokenStream> {
     def.nodes
         .iter()
         .map(|n| {
@@ -557,7 +552,7 @@ pub(crate) fn node_infos(def: &ComponentDef) -> Vec<TokenStream> {
 }
 
 /// Translates a `checks` condition into Rust over `self`.
-pub(crate) fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
+pub(crate) fn check_tokens(def: &Declared, e: &Expr) -> Result<TokenStream, syn::Error> {
     let rec = |x: &Expr| check_tokens(def, x);
     Ok(match e {
         Expr::Num(v, _) | Expr::Quantity(v, _, _) => lit(*v),
@@ -692,7 +687,7 @@ pub(crate) fn check_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, 
     })
 }
 
-fn first_param(def: &ComponentDef, e: &Expr) -> Option<String> {
+fn first_param(def: &Declared, e: &Expr) -> Option<String> {
     match e {
         Expr::Name(n) if def.params.iter().any(|p| p.name == *n) => Some(n.to_string()),
         Expr::Paren(x) | Expr::Neg(x, _) | Expr::Not(x, _) => first_param(def, x),
@@ -756,15 +751,15 @@ fn variant_name(option: &str) -> Option<String> {
 
 /// The enum type of option parameter `param` of `def`: the component's
 /// name and the parameter's, `VariableOrificeMethod`.
-pub(crate) fn option_type(def: &ComponentDef, param: &Ident) -> Ident {
+pub(crate) fn option_type(def: &Declared, param: &Ident) -> Ident {
     format_ident!("{}{}", def.name, camel(&param.to_string()))
 }
 
 /// The enum of an option parameter: one variant per option, its
 /// `OptionSet` and `Display` (the option's name).
 fn option_enum(
-    def: &ComponentDef,
-    p: &crate::ast::ParamDecl,
+    def: &Declared,
+    p: &crate::declared::Param,
     options: &[syn::LitStr],
     default: &syn::LitStr,
 ) -> Result<TokenStream, syn::Error> {
@@ -865,7 +860,7 @@ pub(crate) fn by_name(
 }
 
 /// Fields with SI defaults, unit-aware setters, metadata and checks of the parameters.
-pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error> {
+pub(crate) fn params(def: &Declared) -> Result<Params, syn::Error> {
     let mut fields = Vec::new();
     let mut defaults = Vec::new();
     let mut setters = Vec::new();
@@ -875,13 +870,13 @@ pub(crate) fn params(def: &ComponentDef, m: &Model) -> Result<Params, syn::Error
     let mut dim_entries = Vec::new();
     let mut checks = Vec::new();
     let mut enums = Vec::new();
-    for (k, p) in def.params.iter().enumerate() {
+    for p in &def.params {
         let pn = &p.name;
         let ps = pn.to_string();
         if let ParamKind::Enum { options, default } = &p.kind {
             enums.push(option_enum(def, p, options, default)?);
         }
-        let unit = m.param_units[k];
+        let unit = p.unit;
         let unit_str = match &p.kind {
             ParamKind::Scalar { unit: Some(u), .. }
             | ParamKind::Vector { unit: Some(u), .. }
@@ -1177,100 +1172,125 @@ pub(crate) fn derivatives(model: &mut Model) -> Derivatives {
     }
 }
 
-pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStream, syn::Error> {
+/// The leaf component's Rust items, in stages: differentiation, the
+/// parameter-only subexpressions hoisted into `prepare`, the parameters,
+/// the static metadata, the evaluation functions, and the items that hold
+/// them together.
+pub(crate) fn generate(mut model: Model) -> Result<TokenStream, syn::Error> {
     let derivs = derivatives(&mut model);
     let text = crate::text::derivatives_text(&model, &derivs);
-    let Derivatives {
-        jac, dt, dt_jac, ..
-    } = derivs;
     let m = &model;
+    let hoisted = hoisted(m, &derivs);
+    let params = params(&m.declared)?;
+    let info = info(m, &derivs, &text, &params.infos);
+    let g = Gen {
+        m,
+        hoisted: &hoisted.index,
+    };
+    let evaluation = evaluation(&g, &derivs);
+    let prepare = prepare(m, &params.checks, &hoisted);
+    Ok(items(&m.declared, params, info, prepare, evaluation))
+}
+
+/// The parameter-only subexpressions of the hot paths, computed once in
+/// `prepare`.
+struct Hoisted {
+    /// Each one's position in `self.hoisted`.
+    index: std::collections::HashMap<Id, usize>,
+    /// The statements that compute them, from the parameters.
+    lets: TokenStream,
+    /// Their values, in order.
+    values: Vec<TokenStream>,
+}
+
+fn hoisted(m: &Model, d: &Derivatives) -> Hoisted {
     let a = &m.arena;
-    // parameter-only subexpressions of the hot paths, computed in prepare
     let hot: Vec<Id> = m
         .residuals
         .iter()
         .copied()
-        .chain(jac.iter().map(|j| j.3))
+        .chain(d.jac.iter().map(|j| j.3))
         .chain(m.relations.iter().map(|(g, _)| *g))
-        .chain(dt.iter().map(|d| d.1))
-        .chain(dt_jac.iter().map(|j| j.3))
+        .chain(d.dt.iter().map(|d| d.1))
+        .chain(d.dt_jac.iter().map(|j| j.3))
         .collect();
-    let hoisted_ids = parameter_only(a, &hot);
+    let ids = parameter_only(a, &hot);
     let none = std::collections::HashMap::new();
-    let plain = Gen {
-        def,
-        m,
-        hoisted: &none,
-    };
-    let hoist_lets = plain.lets(a, &hoisted_ids);
-    let hoist_values = hoisted_ids.iter().map(|id| plain.operand(a, *id));
-    let hoisted_map: std::collections::HashMap<Id, usize> = hoisted_ids
+    let plain = Gen { m, hoisted: &none };
+    Hoisted {
+        lets: plain.lets(a, &ids),
+        values: ids.iter().map(|id| plain.operand(a, *id)).collect(),
+        index: ids.iter().enumerate().map(|(k, id)| (*id, k)).collect(),
+    }
+}
+
+/// `prepare`: the parameter checks, the tables, the hoisted values.
+fn prepare(m: &Model, checks: &[TokenStream], hoisted: &Hoisted) -> TokenStream {
+    let none = std::collections::HashMap::new();
+    let tables = Gen { m, hoisted: &none }.table_builds();
+    let (lets, values) = (&hoisted.lets, &hoisted.values);
+    quote! {
+        fn prepare(&mut self) -> ::std::result::Result<(), ::std::vec::Vec<::hydro_core::component::ParamError>> {
+            let mut errs = self.errors.clone();
+            #(#checks)*
+            let mut tables = ::std::vec::Vec::new();
+            #(#tables)*
+            self.tables = tables;
+            #lets
+            self.hoisted = vec![#(#values),*];
+            if errs.is_empty() { Ok(()) } else { Err(errs) }
+        }
+    }
+}
+
+/// The `(row, column)` patterns of the entries of `jac` over y' (`prime`)
+/// or over y.
+fn pattern(jac: &[Entry], prime: bool) -> Vec<TokenStream> {
+    jac.iter()
+        .filter(|j| j.2 == prime)
+        .map(|(i, j, _, _)| {
+            let (i, j) = (*i as u32, *j as u32);
+            quote!((#i, #j))
+        })
+        .collect()
+}
+
+/// A signal's metadata (`var`: the variable an output reads, 0 for an input).
+pub(crate) fn signal_info(
+    name: &Ident,
+    unit: &Option<syn::LitStr>,
+    docs: &[String],
+    var: usize,
+) -> TokenStream {
+    let (n, u, d) = (name.to_string(), unit_of(unit), doc_text(docs));
+    let var = Literal::usize_unsuffixed(var);
+    quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: #var, doc: #d })
+}
+
+/// A variable's metadata.
+fn var_info(v: &crate::declared::Variable) -> TokenStream {
+    let (n, u, d) = (v.name.to_string(), unit_of(&v.unit), doc_text(&v.docs));
+    let pr = if v.high { quote!(High) } else { quote!(Low) };
+    quote!(::hydro_core::component::VarInfo { name: #n, unit: #u, priority: ::hydro_core::component::Priority::#pr, doc: #d })
+}
+
+/// The static `ComponentInfo`: ports, signals, variables, branches,
+/// parameters, relations, the Jacobian patterns, the equations' text.
+fn info(m: &Model, d: &Derivatives, text: &str, params: &[TokenStream]) -> TokenStream {
+    let decl = &m.declared;
+    let name_str = decl.name.to_string();
+    let doc = doc_text(&decl.docs);
+    let nodes = node_infos(decl);
+    let inputs = decl
+        .inputs
         .iter()
-        .enumerate()
-        .map(|(k, id)| (*id, k))
-        .collect();
-    let g = Gen {
-        def,
-        m,
-        hoisted: &hoisted_map,
-    };
-    let name = &def.name;
-    let vis = &def.vis;
-    let name_str = name.to_string();
-    let doc = doc_text(&def.docs);
-
-    let Params {
-        fields,
-        defaults,
-        setters,
-        infos,
-        values,
-        checks,
-        arms,
-        dims,
-        enums,
-    } = params(def, m)?;
-    let tables = plain.table_builds();
-
-    // metadata
-    let nodes = node_infos(def);
-    let inputs = def.inputs.iter().map(|s| {
-        let (n, u, d) = (s.name.to_string(), unit_of(&s.unit), doc_text(&s.docs));
-        quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: 0, doc: #d })
-    });
-    let n_vars = def.variables.len();
-    // an output is a declared variable of its name, or a variable of its own after them
-    let own_outputs: Vec<&crate::ast::SignalDecl> = def
+        .map(|s| signal_info(&s.name, &s.unit, &s.docs, 0));
+    let outputs = decl
         .outputs
         .iter()
-        .filter(|s| !def.variables.iter().any(|v| v.name == s.name))
-        .collect();
-    let output_var = |s: &crate::ast::SignalDecl| {
-        def.variables
-            .iter()
-            .position(|v| v.name == s.name)
-            .unwrap_or_else(|| {
-                n_vars
-                    + own_outputs
-                        .iter()
-                        .position(|o| o.name == s.name)
-                        .unwrap_or(0)
-            })
-    };
-    let outputs = def.outputs.iter().map(|s| {
-        let (n, u, d) = (s.name.to_string(), unit_of(&s.unit), doc_text(&s.docs));
-        let var = output_var(s);
-        quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: #var, doc: #d })
-    });
-    let vars = def
-        .variables
-        .iter()
-        .map(|v| (v.name.to_string(), unit_of(&v.unit), v.high, doc_text(&v.docs)))
-        .chain(own_outputs.iter().map(|s| (s.name.to_string(), unit_of(&s.unit), false, doc_text(&s.docs))))
-        .map(|(n, u, high, d)| {
-            let pr = if high { quote!(High) } else { quote!(Low) };
-            quote!(::hydro_core::component::VarInfo { name: #n, unit: #u, priority: ::hydro_core::component::Priority::#pr, doc: #d })
-        });
+        .map(|s| signal_info(&s.name, &s.unit, &s.docs, s.var));
+    let vars = decl.variables.iter().map(var_info);
+    let discrete = decl.discrete.iter().map(var_info);
     let branches = m.branches.iter().map(|(v, f, t)| {
         let f = f.map_or(quote!(None), |x| quote!(Some(#x)));
         let t = t.map_or(quote!(None), |x| quote!(Some(#x)));
@@ -1283,40 +1303,51 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         Rel::Gt => quote!(Gt),
         _ => quote!(Ge),
     });
-    let jy: Vec<_> = jac.iter().filter(|j| !j.2).collect();
-    let jyp: Vec<_> = jac.iter().filter(|j| j.2).collect();
-    let jy_pat = jy.iter().map(|(i, j, _, _)| {
-        let (i, j) = (*i as u32, *j as u32);
-        quote!((#i, #j))
-    });
-    let jyp_pat = jyp.iter().map(|(i, j, _, _)| {
-        let (i, j) = (*i as u32, *j as u32);
-        quote!((#i, #j))
-    });
+    let (jy, jyp) = (pattern(&d.jac, false), pattern(&d.jac, true));
+    let dt_eqs = d.dt.iter().map(|(i, _)| *i as u32);
+    let (dt_jy, dt_jyp) = (pattern(&d.dt_jac, false), pattern(&d.dt_jac, true));
     let uses_fluid = m.uses_fluid;
+    quote! {
+        fn info(&self) -> &'static ::hydro_core::component::ComponentInfo {
+            static INFO: ::hydro_core::component::ComponentInfo = ::hydro_core::component::ComponentInfo {
+                name: #name_str,
+                doc: #doc,
+                nodes: &[#(#nodes),*],
+                inputs: &[#(#inputs),*],
+                outputs: &[#(#outputs),*],
+                variables: &[#(#vars),*],
+                branches: &[#(#branches),*],
+                parameters: &[#(#params),*],
+                relations: &[#(::hydro_core::component::RelOp::#rels),*],
+                continuous: &[#(#continuous),*],
+                discrete: &[#(#discrete),*],
+                uses_fluid: #uses_fluid,
+                jac_y: &[#(#jy),*],
+                jac_yp: &[#(#jyp),*],
+                equations_text: #text,
+                dt: ::hydro_core::component::TimeDerivatives {
+                    equations: &[#(#dt_eqs),*],
+                    jac_y: &[#(#dt_jy),*],
+                    jac_yp: &[#(#dt_jyp),*],
+                },
+            };
+            &INFO
+        }
+    }
+}
 
-    // evaluation bodies
+/// The functions the solver calls: start values, residual and Jacobian,
+/// zero crossings, the alias equations, the time derivatives, the
+/// discrete variables' start and event actions.
+fn evaluation(g: &Gen, d: &Derivatives) -> TokenStream {
+    let (m, a) = (g.m, &g.m.arena);
     let rows: Vec<(usize, Id)> = m.residuals.iter().copied().enumerate().collect();
     let evaluation_fns = g.evaluation_fns(
         (format_ident!("residual"), format_ident!("jacobian")),
         &rows,
-        &jac,
+        &d.jac,
     );
-    // time derivatives (index reduction)
-    let dt_eqs = dt.iter().map(|(i, _)| *i as u32);
-    let dt_pattern = |prime: bool| {
-        let entries: Vec<TokenStream> = dt_jac
-            .iter()
-            .filter(|j| j.2 == prime)
-            .map(|(i, j, _, _)| {
-                let (i, j) = (*i as u32, *j as u32);
-                quote!((#i, #j))
-            })
-            .collect();
-        entries
-    };
-    let (dt_jy_pat, dt_jyp_pat) = (dt_pattern(false), dt_pattern(true));
-    let dt_fns = g.time_derivative_fns(&dt, &dt_jac);
+    let dt_fns = g.time_derivative_fns(&d.dt, &d.dt_jac);
     // alias equations `a − b = 0` between two slots: the network eliminates them
     let alias_eqs: Vec<TokenStream> = m
         .residuals
@@ -1325,25 +1356,18 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         .filter_map(|(i, r)| alias_of(a, *r).map(|(p, q)| (i as u32, p, q)))
         .map(|(i, p, q)| quote!((#i, #p, #q)))
         .collect();
-    let alias_fn = if alias_eqs.is_empty() {
-        quote!()
-    } else {
+    let alias_fn = (!alias_eqs.is_empty()).then(|| {
         quote! {
             fn alias_equations(&self) -> &'static [(u32, u32, u32)] {
                 &[#(#alias_eqs),*]
             }
         }
-    };
+    });
     let g_roots: Vec<Id> = m.relations.iter().map(|r| r.0).collect();
     let g_lets = g.lets(a, &g_roots);
     let g_assign = g_roots.iter().enumerate().map(|(k, id)| {
         let v = g.operand(a, *id);
         quote!(g[#k] = #v;)
-    });
-    // discrete variables and event actions
-    let discrete_infos = def.discrete.iter().map(|d| {
-        let (n, u, doc) = (d.name.to_string(), unit_of(&d.unit), doc_text(&d.docs));
-        quote!(::hydro_core::component::VarInfo { name: #n, unit: #u, priority: ::hydro_core::component::Priority::High, doc: #doc })
     });
     let discrete_fns = g.discrete_fns();
     let s_lets = g.lets(a, &m.starts);
@@ -1351,16 +1375,62 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         let v = g.operand(a, *id);
         quote!(y[#k] = #v;)
     });
+    let unused_e = m.relations.is_empty().then(|| quote!(let _ = e;));
+    let unused_start = m.starts.is_empty().then(|| quote!(let _ = y;));
+    quote! {
+        fn start(&self, y: &mut [f64]) {
+            #unused_start
+            #s_lets
+            #(#s_assign)*
+        }
 
+        #evaluation_fns
+
+        fn zero_crossings(&self, e: &::hydro_core::component::Eval, g: &mut [f64]) {
+            #unused_e
+            let _ = &g;
+            #g_lets
+            #(#g_assign)*
+        }
+
+        #alias_fn
+
+        #dt_fns
+
+        #discrete_fns
+    }
+}
+
+/// The items: the parameter struct with its defaults and setters, the
+/// port handles, `Component`, `Configure` and `PortList`, and `Block`
+/// from the metadata, `prepare` and the evaluation functions.
+fn items(
+    decl: &Declared,
+    params: Params,
+    info: TokenStream,
+    prepare: TokenStream,
+    evaluation: TokenStream,
+) -> TokenStream {
+    let Params {
+        fields,
+        defaults,
+        setters,
+        values,
+        arms,
+        dims,
+        enums,
+        ..
+    } = params;
+    let (name, vis, doc) = (&decl.name, &decl.vis, doc_text(&decl.docs));
     let ports_name = format_ident!("{}Ports", name);
-    let (port_fields, port_inits) = port_items(def, output_var);
+    let (port_fields, port_inits) = port_items(decl);
     let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
-    let port_idents: Vec<&Ident> = def
+    let port_idents: Vec<&Ident> = decl
         .nodes
         .iter()
         .map(|n| &n.name)
-        .chain(def.inputs.iter().map(|s| &s.name))
-        .chain(def.outputs.iter().map(|s| &s.name))
+        .chain(decl.inputs.iter().map(|s| &s.name))
+        .chain(decl.outputs.iter().map(|s| &s.name))
         .collect();
     let by_name = by_name(
         name,
@@ -1369,18 +1439,7 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
         &port_idents,
         quote!(::hydro_core::component::Block::info(self).parameters),
     );
-    let unused_e = if m.relations.is_empty() {
-        quote!(let _ = e;)
-    } else {
-        quote!()
-    };
-    let unused_start = if m.starts.is_empty() {
-        quote!(let _ = y;)
-    } else {
-        quote!()
-    };
-
-    Ok(quote! {
+    quote! {
         #enums
 
         #[doc = #doc]
@@ -1424,67 +1483,15 @@ pub(crate) fn generate(def: &ComponentDef, mut model: Model) -> Result<TokenStre
 
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::neg_multiply, clippy::double_parens, clippy::unnecessary_cast)]
         impl ::hydro_core::component::Block for #name {
-            fn info(&self) -> &'static ::hydro_core::component::ComponentInfo {
-                static INFO: ::hydro_core::component::ComponentInfo = ::hydro_core::component::ComponentInfo {
-                    name: #name_str,
-                    doc: #doc,
-                    nodes: &[#(#nodes),*],
-                    inputs: &[#(#inputs),*],
-                    outputs: &[#(#outputs),*],
-                    variables: &[#(#vars),*],
-                    branches: &[#(#branches),*],
-                    parameters: &[#(#infos),*],
-                    relations: &[#(::hydro_core::component::RelOp::#rels),*],
-                    continuous: &[#(#continuous),*],
-                    discrete: &[#(#discrete_infos),*],
-                    uses_fluid: #uses_fluid,
-                    jac_y: &[#(#jy_pat),*],
-                    jac_yp: &[#(#jyp_pat),*],
-                    equations_text: #text,
-                    dt: ::hydro_core::component::TimeDerivatives {
-                        equations: &[#(#dt_eqs),*],
-                        jac_y: &[#(#dt_jy_pat),*],
-                        jac_yp: &[#(#dt_jyp_pat),*],
-                    },
-                };
-                &INFO
-            }
+            #info
 
-            fn prepare(&mut self) -> ::std::result::Result<(), ::std::vec::Vec<::hydro_core::component::ParamError>> {
-                let mut errs = self.errors.clone();
-                #(#checks)*
-                let mut tables = ::std::vec::Vec::new();
-                #(#tables)*
-                self.tables = tables;
-                #hoist_lets
-                self.hoisted = vec![#(#hoist_values),*];
-                if errs.is_empty() { Ok(()) } else { Err(errs) }
-            }
+            #prepare
 
-            fn start(&self, y: &mut [f64]) {
-                #unused_start
-                #s_lets
-                #(#s_assign)*
-            }
-
-            #evaluation_fns
-
-            fn zero_crossings(&self, e: &::hydro_core::component::Eval, g: &mut [f64]) {
-                #unused_e
-                let _ = &g;
-                #g_lets
-                #(#g_assign)*
-            }
-
-            #alias_fn
-
-            #dt_fns
-
-            #discrete_fns
+            #evaluation
 
             fn parameter_values(&self) -> ::std::vec::Vec<(&'static str, ::std::string::String)> {
                 vec![#(#values),*]
             }
         }
-    })
+    }
 }

@@ -15,8 +15,9 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 use syn::Ident;
 
-use crate::ast::{BinOp, ComponentDef, ConnEnd, Connection, Expr, IndexRange, ParamKind};
-use crate::codegen::{Params, check_tokens, node_infos, params, port_type};
+use crate::ast::{BinOp, ConnEnd, Connection, Expr, IndexRange, ParamKind};
+use crate::codegen::{Params, check_tokens, node_infos, params, port_type, signal_info};
+use crate::declared::Declared;
 use crate::lower::Model;
 
 enum Kind {
@@ -25,7 +26,7 @@ enum Kind {
     Output,
 }
 
-fn kind_of(def: &ComponentDef, port: &Ident) -> Option<Kind> {
+fn kind_of(def: &Declared, port: &Ident) -> Option<Kind> {
     if let Some(n) = def.nodes.iter().find(|n| n.name == *port) {
         return Some(Kind::Node(port_type(&n.domain)));
     }
@@ -40,7 +41,7 @@ fn kind_of(def: &ComponentDef, port: &Ident) -> Option<Kind> {
 
 /// An index or a count: an integer expression of integer parameters, loop
 /// variables in scope and integer literals, as `i64` tokens.
-fn int_tokens(def: &ComponentDef, vars: &[&Ident], e: &Expr) -> Result<TokenStream, syn::Error> {
+fn int_tokens(def: &Declared, vars: &[&Ident], e: &Expr) -> Result<TokenStream, syn::Error> {
     let int = |x: &Expr| int_tokens(def, vars, x);
     Ok(match e {
         Expr::Num(v, _) if v.fract() == 0.0 && v.abs() < 1e15 => {
@@ -86,12 +87,7 @@ fn int_tokens(def: &ComponentDef, vars: &[&Ident], e: &Expr) -> Result<TokenStre
 
 /// Checks the parts and ports a connection names (recursively through
 /// `for` loops, whose variables are `vars`).
-fn check_connection(
-    def: &ComponentDef,
-    c: &Connection,
-    vars: &[&Ident],
-    errors: &mut Vec<syn::Error>,
-) {
+fn check_connection(def: &Declared, c: &Connection, vars: &[&Ident], errors: &mut Vec<syn::Error>) {
     match c {
         Connection::Connect(a, b) => {
             for end in [a, b] {
@@ -159,7 +155,7 @@ fn check_connection(
 /// The first and last index of a range as `i64` tokens (malformed bounds
 /// are reported into `errors`).
 fn bounds(
-    def: &ComponentDef,
+    def: &Declared,
     vars: &[&Ident],
     r: &IndexRange,
     errors: &mut Vec<syn::Error>,
@@ -182,7 +178,7 @@ struct Arrays {
 }
 
 impl Arrays {
-    fn of(def: &ComponentDef, errors: &mut Vec<syn::Error>) -> Arrays {
+    fn of(def: &Declared, errors: &mut Vec<syn::Error>) -> Arrays {
         let mut ranges = Vec::new();
         for part in &def.components {
             let Some(r) = &part.array else { continue };
@@ -197,7 +193,7 @@ impl Arrays {
     /// The port handle `end` names (`part_x.A`, `part_tube[(i - lo) as usize].A`).
     fn part_port(
         &self,
-        def: &ComponentDef,
+        def: &Declared,
         end: &ConnEnd,
         vars: &[&Ident],
         errors: &mut Vec<syn::Error>,
@@ -224,7 +220,7 @@ impl Arrays {
     /// The run-time check that `end`'s index lies within its array
     /// (pushing a description onto `bad` if not).
     /// (A malformed index is reported by [`Arrays::part_port`].)
-    fn check(&self, def: &ComponentDef, end: &ConnEnd, vars: &[&Ident]) -> TokenStream {
+    fn check(&self, def: &Declared, end: &ConnEnd, vars: &[&Ident]) -> TokenStream {
         let (Some(part), Some(ix)) = (end.part.as_ref(), end.index.as_ref()) else {
             return quote!();
         };
@@ -244,7 +240,7 @@ impl Arrays {
     /// The wiring of a connection between parts, and its index checks.
     fn wiring(
         &self,
-        def: &ComponentDef,
+        def: &Declared,
         c: &Connection,
         vars: &[&Ident],
         errors: &mut Vec<syn::Error>,
@@ -297,21 +293,21 @@ const PARAMETER_FUNCTIONS: &[&str] = &[
 /// The dimension of a value passed to a part, where the composite can tell
 /// it: its own parameters, numbers with units and their products and
 /// quotients; `None` (not checked) for bare numbers, options and calls.
-fn arg_dim(def: &ComponentDef, m: &Model, e: &Expr) -> Option<hydro_units::Dimension> {
+fn arg_dim(def: &Declared, e: &Expr) -> Option<hydro_units::Dimension> {
     match e {
         Expr::Quantity(_, d, _) => Some(*d),
         Expr::Name(n) => {
-            let k = def.params.iter().position(|p| p.name == *n)?;
-            match def.params[k].kind {
+            let p = def.param(n)?;
+            match p.kind {
                 ParamKind::Scalar { .. } | ParamKind::Vector { .. } | ParamKind::Matrix { .. } => {
-                    Some(m.param_units[k].dim)
+                    Some(p.unit.dim)
                 }
                 _ => None,
             }
         }
-        Expr::Paren(x) | Expr::Neg(x, _) => arg_dim(def, m, x),
+        Expr::Paren(x) | Expr::Neg(x, _) => arg_dim(def, x),
         Expr::Binary(op, a, b, _) => {
-            let (da, db) = (arg_dim(def, m, a), arg_dim(def, m, b));
+            let (da, db) = (arg_dim(def, a), arg_dim(def, b));
             let zero = hydro_units::Dimension::default();
             match op {
                 BinOp::Add | BinOp::Sub => da.or(db),
@@ -326,7 +322,7 @@ fn arg_dim(def: &ComponentDef, m: &Model, e: &Expr) -> Option<hydro_units::Dimen
 }
 
 /// The value passed to a part's setter.
-fn arg_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
+fn arg_tokens(def: &Declared, e: &Expr) -> Result<TokenStream, syn::Error> {
     if let Expr::Str(s) = e {
         return Ok(quote!(#s));
     }
@@ -364,25 +360,12 @@ fn arg_tokens(def: &ComponentDef, e: &Expr) -> Result<TokenStream, syn::Error> {
     check_tokens(def, e)
 }
 
-pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn::Error> {
+pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
+    let def = &m.declared;
     let mut errors: Vec<syn::Error> = Vec::new();
     let err = |errors: &mut Vec<syn::Error>, span: proc_macro2::Span, msg: String| {
         errors.push(syn::Error::new(span, msg))
     };
-    if !(def.variables.is_empty()
-        && def.equations.is_empty()
-        && def.branches.is_empty()
-        && def.intermediates.is_empty())
-    {
-        err(
-            &mut errors,
-            def.name.span(),
-            format!(
-                "composite `{}` cannot have variables, branches, intermediates or equations of its own",
-                def.name
-            ),
-        );
-    }
     for (k, part) in def.components.iter().enumerate() {
         if def.components[..k].iter().any(|p| p.name == part.name) {
             err(
@@ -523,7 +506,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         let var = local("part", pn);
         let mut setters = Vec::new();
         for (arg, e) in &part.args {
-            if let Some(d) = arg_dim(def, m, e) {
+            if let Some(d) = arg_dim(def, e) {
                 let exps = d.0;
                 let a = arg.to_string();
                 let msg = format!(
@@ -595,7 +578,7 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         arms,
         dims,
         enums,
-    } = params(def, m)?;
+    } = params(def)?;
     let (vis, name) = (&def.vis, &def.name);
     let name_str = name.to_string();
     let doc = def.docs.join("\n");
@@ -613,17 +596,15 @@ pub(crate) fn generate(def: &ComponentDef, m: &Model) -> Result<TokenStream, syn
         quote!(Self::info().parameters),
     );
     let nodes = node_infos(def);
-    let signal = |s: &crate::ast::SignalDecl| {
-        let (n, d) = (s.name.to_string(), s.docs.join("\n"));
-        let u = s
-            .unit
-            .as_ref()
-            .map(|l| l.value())
-            .unwrap_or_else(|| "1".into());
-        quote!(::hydro_core::component::SignalInfo { name: #n, unit: #u, var: 0, doc: #d })
-    };
-    let inputs = def.inputs.iter().map(signal);
-    let outputs = def.outputs.iter().map(signal);
+    // a composite's outputs are its parts' (`var` is never read)
+    let inputs = def
+        .inputs
+        .iter()
+        .map(|s| signal_info(&s.name, &s.unit, &s.docs, 0));
+    let outputs = def
+        .outputs
+        .iter()
+        .map(|s| signal_info(&s.name, &s.unit, &s.docs, 0));
     let part_list: Vec<String> = def
         .components
         .iter()

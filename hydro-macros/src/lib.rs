@@ -213,6 +213,7 @@
 mod ast;
 mod codegen;
 mod composite;
+mod declared;
 mod diff;
 mod domain;
 mod fallback;
@@ -302,10 +303,10 @@ fn try_expand(
     lower::Lowerer::new(&def)
         .lower()
         .and_then(|model| {
-            if def.components.is_empty() {
-                codegen::generate(&def, model)
+            if model.declared.components.is_empty() {
+                codegen::generate(model)
             } else {
-                composite::generate(&def, &model)
+                composite::generate(&model)
             }
         })
         .map_err(|e| (e, Some(Box::new(def))))

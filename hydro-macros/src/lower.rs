@@ -16,6 +16,7 @@ use proc_macro2::Span;
 use syn::{Ident, LitStr};
 
 use crate::ast::*;
+use crate::declared::Declared;
 use crate::ir::{Arena, Cond, FLUID_NAMES, Func, Id, Names, Node, Rel};
 
 /// Dimension of an expression; `None` for a bare number, which fits any
@@ -93,12 +94,12 @@ pub(crate) struct Model {
     pub tables: Vec<TableSpec>,
     /// Branches: (variable index, from node, to node).
     pub branches: Vec<(usize, Option<usize>, Option<usize>)>,
-    /// Scalar parameters (Param index order): declaration index.
+    /// Scalar parameters (`Node::Param` index order): index in
+    /// `declared.params`.
     pub scalar_params: Vec<usize>,
-    /// Enumerated parameters (enum index order): declaration index.
+    /// Enumerated parameters (`Cond::Enum` index order): index in
+    /// `declared.params`.
     pub enum_params: Vec<usize>,
-    /// SI unit of each declared parameter.
-    pub param_units: Vec<Unit>,
     pub uses_fluid: bool,
     /// Start values of the discrete variables (parameter expressions).
     pub discrete_starts: Vec<Id>,
@@ -107,6 +108,9 @@ pub(crate) struct Model {
     /// The declared intermediates and their nodes (for the printout, which
     /// names them where the code inlines them).
     pub intermediates: Vec<(String, Id)>,
+    /// The declaration's interface (parameters with their units, ports,
+    /// signals, variables, checks, a composite's parts and wiring).
+    pub declared: Declared,
 }
 
 /// Assignments `discrete[k] = value` of an event action.
@@ -231,6 +235,19 @@ impl<'a> Lowerer<'a> {
             residuals.extend(self.equation(eq));
         }
         let events = self.event_actions();
+        let own_equations = !(def.variables.is_empty()
+            && def.equations.is_empty()
+            && def.branches.is_empty()
+            && def.intermediates.is_empty());
+        if !def.components.is_empty() && own_equations {
+            self.err(
+                def.name.span(),
+                format!(
+                    "composite `{}` cannot have variables, branches, intermediates or equations of its own",
+                    def.name
+                ),
+            );
+        }
         if residuals.len() != n_vars && self.errors.is_empty() && def.components.is_empty() {
             let vars: Vec<String> = self.slots[var_base..]
                 .iter()
@@ -265,11 +282,11 @@ impl<'a> Lowerer<'a> {
             branches,
             scalar_params,
             enum_params,
-            param_units: self.param_units,
             uses_fluid: self.fluid_used,
             discrete_starts,
             events,
             intermediates,
+            declared: Declared::of(def, &self.param_units),
         })
     }
 

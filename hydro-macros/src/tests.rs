@@ -314,7 +314,7 @@ fn every_stage_of_the_fixture_is_pinned() {
     let model = crate::lower::Lowerer::new(&def)
         .lower()
         .expect("the fixture lowers");
-    let tokens = crate::codegen::generate(&def, model).expect("the fixture generates");
+    let tokens = crate::codegen::generate(model).expect("the fixture generates");
     let file: syn::File = syn::parse2(tokens).expect("generated code parses");
     insta::assert_snapshot!("stage_3_generated", prettyplease::unparse(&file));
 }
