@@ -859,6 +859,169 @@ pub(crate) fn by_name(
     }
 }
 
+/// The parameter checks of `prepare`: each refused value is an error
+/// naming the first parameter the check reads.
+fn check_items(def: &Declared) -> Result<Vec<TokenStream>, syn::Error> {
+    let mut checks = Vec::new();
+    for (c, src) in &def.checks {
+        let t = check_tokens(def, c)?;
+        let param = first_param(def, c).unwrap_or_default();
+        let pid = format_ident!(
+            "{}",
+            if param.is_empty() {
+                "errors".to_string()
+            } else {
+                param.clone()
+            }
+        );
+        let msg = format!("must satisfy `{src}`");
+        checks.push(quote! {
+            if !(#t) {
+                errs.push(::hydro_core::component::ParamError { param: #param.into(), message: format!("{} (value {:?})", #msg, self.#pid) });
+            }
+        });
+    }
+    Ok(checks)
+}
+
+/// A parameter's field type, default, `ParamDefault`, setter and default
+/// as declared (for the docs), by its kind.
+fn kind_items(
+    def: &Declared,
+    p: &crate::declared::Param,
+    unit_str: &str,
+    suffix: &str,
+) -> KindItems {
+    let (pn, ps, unit) = (&p.name, p.name.to_string(), p.unit);
+    let (ty, default, info_default, setter, shown) = match &p.kind {
+        ParamKind::Scalar { value, .. } => {
+            let v = unit.to_si(*value);
+            let l = lit(v);
+            (
+                quote!(f64),
+                quote!(#l),
+                quote!(::hydro_core::component::ParamDefault::Scalar(#l)),
+                quote! {
+                    pub fn #pn(mut self, value: impl Into<::hydro_core::param::Quantity>) -> Self {
+                        match value.into().to_si(#unit_str) {
+                            Ok(v) => self.#pn = v,
+                            Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
+                        }
+                        self
+                    }
+                },
+                format!("{}{suffix}", number_text(*value)),
+            )
+        }
+        ParamKind::Integer { value } => (
+            quote!(i64),
+            quote!(#value),
+            quote!(::hydro_core::component::ParamDefault::Integer(#value)),
+            quote! {
+                pub fn #pn(mut self, value: i64) -> Self {
+                    self.#pn = value;
+                    self
+                }
+            },
+            format!("{value}"),
+        ),
+        ParamKind::Enum { default, .. } => {
+            let ty = option_type(def, pn);
+            (
+                quote!(#ty),
+                quote!(#ty::default()),
+                quote!(::hydro_core::component::ParamDefault::Option(#default)),
+                quote! {
+                    pub fn #pn(mut self, option: impl ::hydro_core::param::OptionArg<#ty>) -> Self {
+                        match option.resolve() {
+                            Ok(o) => self.#pn = o,
+                            Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
+                        }
+                        self
+                    }
+                },
+                format!("\"{}\"", default.value()),
+            )
+        }
+        ParamKind::Vector { values, .. } => {
+            let vs: Vec<TokenStream> = values.iter().map(|v| lit(unit.to_si(*v))).collect();
+            (
+                quote!(::std::vec::Vec<f64>),
+                quote!(vec![#(#vs),*]),
+                quote!(::hydro_core::component::ParamDefault::Vector(&[#(#vs),*])),
+                quote! {
+                    pub fn #pn(mut self, value: impl Into<::hydro_core::param::Values>) -> Self {
+                        match value.into().to_si(#unit_str) {
+                            Ok(v) => self.#pn = v,
+                            Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
+                        }
+                        self
+                    }
+                },
+                format!(
+                    "[{}]{suffix}",
+                    values
+                        .iter()
+                        .map(|v| number_text(*v))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )
+        }
+        ParamKind::Matrix { rows, .. } => {
+            let rs: Vec<Vec<TokenStream>> = rows
+                .iter()
+                .map(|r| r.iter().map(|v| lit(unit.to_si(*v))).collect())
+                .collect();
+            let rows_vec = rs.iter().map(|r| quote!(vec![#(#r),*]));
+            let rows_ref = rs.iter().map(|r| quote!(&[#(#r),*]));
+            (
+                quote!(::std::vec::Vec<::std::vec::Vec<f64>>),
+                quote!(vec![#(#rows_vec),*]),
+                quote!(::hydro_core::component::ParamDefault::Matrix(&[#(#rows_ref),*])),
+                quote! {
+                    pub fn #pn(mut self, value: impl Into<::hydro_core::param::Rows>) -> Self {
+                        match value.into().to_si(#unit_str) {
+                            Ok(v) => self.#pn = v,
+                            Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
+                        }
+                        self
+                    }
+                },
+                format!(
+                    "[{}]{suffix}",
+                    rows.iter()
+                        .map(|r| format!(
+                            "[{}]",
+                            r.iter()
+                                .map(|v| number_text(*v))
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )
+        }
+    };
+    KindItems {
+        ty,
+        default,
+        info_default,
+        setter,
+        shown,
+    }
+}
+
+/// What [`kind_items`] gives.
+struct KindItems {
+    ty: TokenStream,
+    default: TokenStream,
+    info_default: TokenStream,
+    setter: TokenStream,
+    shown: String,
+}
+
 /// Fields with SI defaults, unit-aware setters, metadata and checks of the parameters.
 pub(crate) fn params(def: &Declared) -> Result<Params, syn::Error> {
     let mut fields = Vec::new();
@@ -868,7 +1031,6 @@ pub(crate) fn params(def: &Declared) -> Result<Params, syn::Error> {
     let mut values = Vec::new();
     let mut arms = Vec::new();
     let mut dim_entries = Vec::new();
-    let mut checks = Vec::new();
     let mut enums = Vec::new();
     for p in &def.params {
         let pn = &p.name;
@@ -907,117 +1069,13 @@ pub(crate) fn params(def: &Declared) -> Result<Params, syn::Error> {
                 quote!(#ps => { self.#pn = value.matrix()?.to_si(#unit_str)?; Ok(()) })
             }
         });
-        let (ty, default, info_default, setter, shown) = match &p.kind {
-            ParamKind::Scalar { value, .. } => {
-                let v = unit.to_si(*value);
-                let l = lit(v);
-                (
-                    quote!(f64),
-                    quote!(#l),
-                    quote!(::hydro_core::component::ParamDefault::Scalar(#l)),
-                    quote! {
-                        pub fn #pn(mut self, value: impl Into<::hydro_core::param::Quantity>) -> Self {
-                            match value.into().to_si(#unit_str) {
-                                Ok(v) => self.#pn = v,
-                                Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
-                            }
-                            self
-                        }
-                    },
-                    format!("{}{suffix}", number_text(*value)),
-                )
-            }
-            ParamKind::Integer { value } => (
-                quote!(i64),
-                quote!(#value),
-                quote!(::hydro_core::component::ParamDefault::Integer(#value)),
-                quote! {
-                    pub fn #pn(mut self, value: i64) -> Self {
-                        self.#pn = value;
-                        self
-                    }
-                },
-                format!("{value}"),
-            ),
-            ParamKind::Enum { default, .. } => {
-                let ty = option_type(def, pn);
-                (
-                    quote!(#ty),
-                    quote!(#ty::default()),
-                    quote!(::hydro_core::component::ParamDefault::Option(#default)),
-                    quote! {
-                        pub fn #pn(mut self, option: impl ::hydro_core::param::OptionArg<#ty>) -> Self {
-                            match option.resolve() {
-                                Ok(o) => self.#pn = o,
-                                Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
-                            }
-                            self
-                        }
-                    },
-                    format!("\"{}\"", default.value()),
-                )
-            }
-            ParamKind::Vector { values, .. } => {
-                let vs: Vec<TokenStream> = values.iter().map(|v| lit(unit.to_si(*v))).collect();
-                (
-                    quote!(::std::vec::Vec<f64>),
-                    quote!(vec![#(#vs),*]),
-                    quote!(::hydro_core::component::ParamDefault::Vector(&[#(#vs),*])),
-                    quote! {
-                        pub fn #pn(mut self, value: impl Into<::hydro_core::param::Values>) -> Self {
-                            match value.into().to_si(#unit_str) {
-                                Ok(v) => self.#pn = v,
-                                Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
-                            }
-                            self
-                        }
-                    },
-                    format!(
-                        "[{}]{suffix}",
-                        values
-                            .iter()
-                            .map(|v| number_text(*v))
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    ),
-                )
-            }
-            ParamKind::Matrix { rows, .. } => {
-                let rs: Vec<Vec<TokenStream>> = rows
-                    .iter()
-                    .map(|r| r.iter().map(|v| lit(unit.to_si(*v))).collect())
-                    .collect();
-                let rows_vec = rs.iter().map(|r| quote!(vec![#(#r),*]));
-                let rows_ref = rs.iter().map(|r| quote!(&[#(#r),*]));
-                (
-                    quote!(::std::vec::Vec<::std::vec::Vec<f64>>),
-                    quote!(vec![#(#rows_vec),*]),
-                    quote!(::hydro_core::component::ParamDefault::Matrix(&[#(#rows_ref),*])),
-                    quote! {
-                        pub fn #pn(mut self, value: impl Into<::hydro_core::param::Rows>) -> Self {
-                            match value.into().to_si(#unit_str) {
-                                Ok(v) => self.#pn = v,
-                                Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
-                            }
-                            self
-                        }
-                    },
-                    format!(
-                        "[{}]{suffix}",
-                        rows.iter()
-                            .map(|r| format!(
-                                "[{}]",
-                                r.iter()
-                                    .map(|v| number_text(*v))
-                                    .collect::<Vec<_>>()
-                                    .join(", ")
-                            ))
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    ),
-                )
-            }
-        };
+        let KindItems {
+            ty,
+            default,
+            info_default,
+            setter,
+            shown,
+        } = kind_items(def, p, &unit_str, &suffix);
         let full_doc = format!("{pdoc}\n\nDefault: {shown}. Stored in SI ({si_unit}).");
         let setter_doc = format!(
             "Sets `{ps}` ({}); see the field.",
@@ -1042,25 +1100,7 @@ pub(crate) fn params(def: &Declared) -> Result<Params, syn::Error> {
         });
     }
 
-    // checks
-    for (c, src) in &def.checks {
-        let t = check_tokens(def, c)?;
-        let param = first_param(def, c).unwrap_or_default();
-        let pid = format_ident!(
-            "{}",
-            if param.is_empty() {
-                "errors".to_string()
-            } else {
-                param.clone()
-            }
-        );
-        let msg = format!("must satisfy `{src}`");
-        checks.push(quote! {
-            if !(#t) {
-                errs.push(::hydro_core::component::ParamError { param: #param.into(), message: format!("{} (value {:?})", #msg, self.#pid) });
-            }
-        });
-    }
+    let checks = check_items(def)?;
     Ok(Params {
         fields,
         defaults,

@@ -360,26 +360,71 @@ fn arg_tokens(def: &Declared, e: &Expr) -> Result<TokenStream, syn::Error> {
     check_tokens(def, e)
 }
 
+/// What adding the composite to a circuit does, gathered stage by stage.
+#[derive(Default)]
+struct Expansion {
+    /// `let part_x = circuit.add(..);` per part (and per pass-through).
+    parts: Vec<TokenStream>,
+    /// `circuit.wire(..);` per connection.
+    wires: Vec<TokenStream>,
+    /// The run-time checks that indices lie within their arrays.
+    index_checks: Vec<TokenStream>,
+    /// The compile-time checks of the values' dimensions.
+    dim_checks: Vec<TokenStream>,
+    /// The port struct's fields, their values, and the placeholders of a
+    /// composite that adds nothing.
+    port_fields: Vec<TokenStream>,
+    port_values: Vec<TokenStream>,
+    placeholders: Vec<TokenStream>,
+    /// `circuit.name_port(..)` / `name_output(..)`: the composite's own
+    /// names for its ports in the results.
+    names: Vec<TokenStream>,
+}
+
+/// The composite's Rust items, in stages: the parts and their wiring are
+/// checked, the connections wired, the composite's own ports resolved to
+/// its parts', the parts added with their values; then the items.
 pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
     let def = &m.declared;
     let mut errors: Vec<syn::Error> = Vec::new();
-    let err = |errors: &mut Vec<syn::Error>, span: proc_macro2::Span, msg: String| {
-        errors.push(syn::Error::new(span, msg))
-    };
     for (k, part) in def.components.iter().enumerate() {
         if def.components[..k].iter().any(|p| p.name == part.name) {
-            err(
-                &mut errors,
+            errors.push(syn::Error::new(
                 part.name.span(),
                 format!("duplicate part `{}`", part.name),
-            );
+            ));
         }
     }
     let arrays = Arrays::of(def, &mut errors);
     for c in &def.connections {
         check_connection(def, c, &[], &mut errors);
     }
-    // partners of every external port, in connection order
+    let mut x = Expansion::default();
+    let partners = wire_connections(def, &arrays, &mut x, &mut errors);
+    external_ports(def, &arrays, &partners, &mut x, &mut errors);
+    add_parts(def, &mut x, &mut errors);
+    if let Some(e) = errors.into_iter().reduce(|mut a, b| {
+        a.combine(b);
+        a
+    }) {
+        return Err(e);
+    }
+    let port_idents: Vec<&Ident> = partners
+        .iter()
+        .filter(|(p, list)| kind_of(def, p).is_some() && !list.is_empty())
+        .map(|(p, _)| p)
+        .collect();
+    Ok(items(def, params(def)?, &port_idents, &arrays.ranges, x))
+}
+
+/// Wires the connections between parts, and gathers the partners of every
+/// port of the composite's own, in connection order.
+fn wire_connections<'d>(
+    def: &'d Declared,
+    arrays: &Arrays,
+    x: &mut Expansion,
+    errors: &mut Vec<syn::Error>,
+) -> Vec<(Ident, Vec<&'d ConnEnd>)> {
     let mut partners: Vec<(Ident, Vec<&ConnEnd>)> = def
         .nodes
         .iter()
@@ -388,8 +433,6 @@ pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
         .chain(def.outputs.iter().map(|s| s.name.clone()))
         .map(|n| (n, Vec::new()))
         .collect();
-    let mut wires = Vec::new();
-    let mut index_checks = Vec::new();
     for c in &def.connections {
         match c {
             Connection::Connect(a, b) if a.part.is_some() && b.part.is_some() => {}
@@ -398,70 +441,81 @@ pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
                 if let Some((_, list)) = partners.iter_mut().find(|(n, _)| *n == outer.port) {
                     list.push(inner);
                 }
-                index_checks.push(arrays.check(def, inner, &[]));
+                x.index_checks.push(arrays.check(def, inner, &[]));
                 continue;
             }
             Connection::For(..) => {}
         }
-        let (w, k) = arrays.wiring(def, c, &[], &mut errors);
-        wires.push(w);
-        index_checks.push(k);
+        let (w, k) = arrays.wiring(def, c, &[], errors);
+        x.wires.push(w);
+        x.index_checks.push(k);
     }
-    let mut port_fields = Vec::new();
-    let mut port_values = Vec::new();
-    let mut placeholders = Vec::new();
-    let mut names = Vec::new();
-    let mut parts = Vec::new();
-    for (port, list) in &partners {
+    partners
+}
+
+/// Each port of the composite's own is the port of the first part it is
+/// connected to; a node's other partners are wired to it, an input that
+/// feeds several parts gets a pass-through.
+fn external_ports(
+    def: &Declared,
+    arrays: &Arrays,
+    partners: &[(Ident, Vec<&ConnEnd>)],
+    x: &mut Expansion,
+    errors: &mut Vec<syn::Error>,
+) {
+    let nowhere = quote!(::hydro_core::component::BlockId::NOWHERE);
+    for (port, list) in partners {
         let Some(kind) = kind_of(def, port) else {
             continue;
         };
         let Some(first) = list.first() else {
-            err(
-                &mut errors,
+            errors.push(syn::Error::new(
                 port.span(),
                 format!("port `{port}` is connected to no part"),
-            );
+            ));
             continue;
         };
-        let first_tokens = arrays.part_port(def, first, &[], &mut errors);
-        let nowhere = quote!(::hydro_core::component::BlockId::NOWHERE);
+        let first_tokens = arrays.part_port(def, first, &[], errors);
+        let label = port.to_string();
         match kind {
             Kind::Node(d) => {
                 for other in &list[1..] {
-                    let o = arrays.part_port(def, other, &[], &mut errors);
-                    wires.push(quote!(circuit.wire(#first_tokens, #o);));
+                    let o = arrays.part_port(def, other, &[], errors);
+                    x.wires.push(quote!(circuit.wire(#first_tokens, #o);));
                 }
                 let doc = format!("Conserving port `{port}`.");
-                port_fields.push(quote!(#[doc = #doc] pub #port: #d,));
-                placeholders.push(quote!(#port: ::hydro_core::component::Port::new(#nowhere, 0),));
+                x.port_fields.push(quote!(#[doc = #doc] pub #port: #d,));
+                x.placeholders
+                    .push(quote!(#port: ::hydro_core::component::Port::new(#nowhere, 0),));
+                x.names.push(
+                    quote!(circuit.name_port(&format!("{}.{}", name, #label), #first_tokens);),
+                );
             }
             Kind::Input if list.len() > 1 => {
                 // one input for several parts: a pass-through hands the signal on
                 let pass = format_ident!("pass_{}", port.to_string().to_lowercase());
-                let label = port.to_string();
-                parts.push(quote! {
+                x.parts.push(quote! {
                     let #pass = circuit.add(&format!("{}.{}", name, #label), ::hydro_core::signal::Pass);
                 });
                 for other in list.iter() {
-                    let o = arrays.part_port(def, other, &[], &mut errors);
-                    wires.push(quote!(circuit.wire(#pass.O, #o);));
+                    let o = arrays.part_port(def, other, &[], errors);
+                    x.wires.push(quote!(circuit.wire(#pass.O, #o);));
                 }
                 let doc = format!("Physical-signal input `{port}`.");
-                port_fields.push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::Input,));
-                port_values.push(quote!(#port: #pass.I,));
-                placeholders.push(
+                x.port_fields
+                    .push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::Input,));
+                x.port_values.push(quote!(#port: #pass.I,));
+                x.placeholders.push(
                     quote!(#port: ::hydro_core::component::Input { block: #nowhere, index: 0 },),
                 );
                 continue;
             }
             Kind::Input | Kind::Output => {
                 if list.len() > 1 {
-                    err(
-                        &mut errors,
+                    errors.push(syn::Error::new(
                         port.span(),
                         format!("signal output `{port}` of a composite is one part's output"),
-                    );
+                    ));
                 }
                 let (ty, what, placeholder) = if matches!(kind, Kind::Input) {
                     (
@@ -477,30 +531,26 @@ pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
                     )
                 };
                 let doc = format!("Physical-signal {what} `{port}`.");
-                port_fields.push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::#ty,));
-                placeholders.push(quote!(#port: ::hydro_core::component::#placeholder,));
+                x.port_fields
+                    .push(quote!(#[doc = #doc] pub #port: ::hydro_core::component::#ty,));
+                x.placeholders
+                    .push(quote!(#port: ::hydro_core::component::#placeholder,));
+                if let Some(o) = def.outputs.iter().find(|o| o.name == *port) {
+                    let unit = o.unit.as_ref().map_or_else(|| "1".into(), |u| u.value());
+                    x.names.push(quote!(
+                        circuit.name_output(&format!("{}.{}", name, #label), #first_tokens, #unit);
+                    ));
+                }
             }
         }
-        port_values.push(quote!(#port: #first_tokens,));
-        let label = port.to_string();
-        match kind_of(def, port) {
-            Some(Kind::Node(_)) => names
-                .push(quote!(circuit.name_port(&format!("{}.{}", name, #label), #first_tokens);)),
-            Some(Kind::Output) => {
-                let unit = def
-                    .outputs
-                    .iter()
-                    .find(|o| o.name == *port)
-                    .and_then(|o| o.unit.as_ref().map(|u| u.value()))
-                    .unwrap_or_else(|| "1".into());
-                names.push(quote!(
-                    circuit.name_output(&format!("{}.{}", name, #label), #first_tokens, #unit);
-                ))
-            }
-            _ => {}
-        }
+        x.port_values.push(quote!(#port: #first_tokens,));
     }
-    let mut dim_checks = Vec::new();
+}
+
+/// Adds every part (an array's elements in a loop) with the values the
+/// composite gives its parameters, each checked against the parameter's
+/// dimension at compile time.
+fn add_parts(def: &Declared, x: &mut Expansion, errors: &mut Vec<syn::Error>) {
     for part in &def.components {
         let (pn, ty) = (&part.name, &part.ty);
         let var = local("part", pn);
@@ -513,7 +563,7 @@ pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
                     "part `{pn}`: the value given to `{a}` is in {}, not in the parameter's dimension",
                     hydro_units::default_registry().describe(d)
                 );
-                dim_checks.push(quote::quote_spanned! {e.span()=>
+                x.dim_checks.push(quote::quote_spanned! {e.span()=>
                     const _: () = ::std::assert!(
                         ::hydro_core::component::param_dim_is(<#ty>::PARAM_DIMS, #a, [#(#exps),*]),
                         #msg
@@ -526,7 +576,7 @@ pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
             }
         }
         let label = pn.to_string();
-        parts.push(match &part.array {
+        x.parts.push(match &part.array {
             None => quote! {
                 let #var = circuit.add(&format!("{}.{}", name, #label), #ty::default() #(#setters)*);
             },
@@ -541,11 +591,44 @@ pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
             }
         });
     }
-    let ranges = arrays.ranges;
-    let ports_name = format_ident!("{}Ports", def.name);
+}
+
+/// The items: the parameter struct with its defaults, setters and
+/// `info()`, the port handles, `Configure` and `PortList`, and `Addable`,
+/// which checks the parameters and the indices and then adds the parts.
+fn items(
+    def: &Declared,
+    params: Params,
+    port_idents: &[&Ident],
+    ranges: &[TokenStream],
+    x: Expansion,
+) -> TokenStream {
+    let Params {
+        fields,
+        defaults,
+        setters,
+        infos,
+        values: _,
+        checks,
+        arms,
+        dims,
+        enums,
+    } = params;
+    let Expansion {
+        parts,
+        wires,
+        index_checks,
+        dim_checks,
+        port_fields,
+        port_values,
+        placeholders,
+        names,
+    } = x;
+    let (vis, name) = (&def.vis, &def.name);
+    let ports_name = format_ident!("{}Ports", name);
     // an index outside its array (for some parameter values) is a build
     // error naming the part, not a panic: the composite then adds nothing
-    let index_guard = if def.components.iter().any(|p| p.array.is_some()) {
+    let index_guard = def.components.iter().any(|p| p.array.is_some()).then(|| {
         quote! {
             let mut bad: ::std::vec::Vec<::std::string::String> = ::std::vec::Vec::new();
             #(#index_checks)*
@@ -558,41 +641,15 @@ pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
                 return #ports_name { #(#placeholders)* };
             }
         }
-    } else {
-        quote!()
-    };
-    if let Some(e) = errors.into_iter().reduce(|mut a, b| {
-        a.combine(b);
-        a
-    }) {
-        return Err(e);
-    }
-
-    let Params {
-        fields,
-        defaults,
-        setters,
-        infos,
-        values: _,
-        checks,
-        arms,
-        dims,
-        enums,
-    } = params(def)?;
-    let (vis, name) = (&def.vis, &def.name);
+    });
     let name_str = name.to_string();
     let doc = def.docs.join("\n");
     let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
-    let port_idents: Vec<&Ident> = partners
-        .iter()
-        .filter(|(p, list)| kind_of(def, p).is_some() && !list.is_empty())
-        .map(|(p, _)| p)
-        .collect();
     let by_name = crate::codegen::by_name(
         name,
         &ports_name,
         &arms,
-        &port_idents,
+        port_idents,
         quote!(Self::info().parameters),
     );
     let nodes = node_infos(def);
@@ -614,7 +671,7 @@ pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
         })
         .collect();
     let text = format!("composite of: {}\n", part_list.join(", "));
-    Ok(quote! {
+    quote! {
         #enums
 
         #[doc = #doc]
@@ -705,7 +762,7 @@ pub(crate) fn generate(m: &Model) -> Result<TokenStream, syn::Error> {
                 #ports_name { #(#port_values)* }
             }
         }
-    })
+    }
 }
 
 /// The generated local variable `prefix_name` of a part: placed at the
