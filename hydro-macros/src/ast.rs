@@ -123,7 +123,7 @@ pub(crate) enum Connection {
     For(IndexRange, Vec<Connection>),
 }
 
-/// `A: hydraulic`
+/// `A: Hydraulic` (a node and the domain it names)
 pub(crate) struct NodeDecl {
     pub docs: Vec<String>,
     pub name: Ident,

@@ -483,7 +483,7 @@ impl Circuit {
                 )
             })
             .collect();
-        // fluids: loops of hydraulic node sets joined through blocks
+        // fluids: loops of node sets of a fluid-carrying domain (hydraulic) joined through blocks
         let mut loops = UnionFind::new(total);
         for (bi, (_, b)) in self.blocks.iter().enumerate() {
             let hyd: Vec<usize> = (0..b.info().nodes.len())
