@@ -561,7 +561,7 @@ pub(crate) fn check_tokens(def: &Declared, e: &Expr) -> Result<TokenStream, syn:
             quote!((#x))
         }
         Expr::Name(n) if n == "PI" => quote!(::std::f64::consts::PI),
-        Expr::Name(n) => match def.params.iter().find(|p| p.name == *n).map(|p| &p.kind) {
+        Expr::Name(n) => match def.param(n).map(|p| &p.kind) {
             Some(ParamKind::Scalar { .. }) => quote!(self.#n),
             Some(ParamKind::Integer { .. }) => quote!((self.#n as f64)),
             _ => {
@@ -591,9 +591,7 @@ pub(crate) fn check_tokens(def: &Declared, e: &Expr) -> Result<TokenStream, syn:
                     ));
                 }
             };
-            let Some(ParamKind::Enum { options, .. }) =
-                def.params.iter().find(|p| p.name == *name).map(|p| &p.kind)
-            else {
+            let Some(ParamKind::Enum { options, .. }) = def.param(name).map(|p| &p.kind) else {
                 return Err(syn::Error::new(
                     name.span(),
                     format!("`{name}` is not an enumerated parameter"),
@@ -637,7 +635,7 @@ pub(crate) fn check_tokens(def: &Declared, e: &Expr) -> Result<TokenStream, syn:
         Expr::Call(f, args) => {
             let vec_arg = |i: usize| -> Result<&Ident, syn::Error> {
                 match args.get(i) {
-                    Some(Expr::Name(n)) if def.params.iter().any(|p| p.name == *n) => Ok(n),
+                    Some(Expr::Name(n)) if def.param(n).is_some() => Ok(n),
                     _ => Err(syn::Error::new(
                         f.span(),
                         format!("`{f}` takes a vector or matrix parameter"),
@@ -689,7 +687,7 @@ pub(crate) fn check_tokens(def: &Declared, e: &Expr) -> Result<TokenStream, syn:
 
 fn first_param(def: &Declared, e: &Expr) -> Option<String> {
     match e {
-        Expr::Name(n) if def.params.iter().any(|p| p.name == *n) => Some(n.to_string()),
+        Expr::Name(n) if def.param(n).is_some() => Some(n.to_string()),
         Expr::Paren(x) | Expr::Neg(x, _) | Expr::Not(x, _) => first_param(def, x),
         Expr::Binary(_, x, y, _) => first_param(def, x).or_else(|| first_param(def, y)),
         Expr::Call(_, args) => args.iter().find_map(|a| first_param(def, a)),

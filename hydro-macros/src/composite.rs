@@ -344,7 +344,7 @@ fn arg_tokens(def: &Declared, e: &Expr) -> Result<TokenStream, syn::Error> {
         return Ok(quote!(#f(#(#args),*)));
     }
     if let Expr::Name(n) = e
-        && let Some(p) = def.params.iter().find(|p| p.name == *n)
+        && let Some(p) = def.param(n)
     {
         match &p.kind {
             ParamKind::Enum { .. } => {

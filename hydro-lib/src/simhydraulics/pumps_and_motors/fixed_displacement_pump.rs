@@ -7,22 +7,11 @@
 //! Flow from the suction T to the outlet P; T is the torque drawn at the
 //! shaft S. The law is the shared displacement machine (`machine`).
 
-use super::machine::machine;
+use super::machine::fixed_machine;
 use crate::foundation::domains::{Hydraulic, Rotational};
 
-machine! {
+fixed_machine! {
     doc "Fixed-Displacement Pump: positive-displacement pump of constant displacement.",
     name FixedDisplacementPump, inlet T, outlet P, leak -, torque (displacement * p / eta_mech),
-    eta_v 0.92, eta_total 0.8,
-    inputs {}
-    parameters {
-        /// Pump displacement.
-        d: 5e-6 "m^3/rad",
-    }
-    checks { d > 0.0; }
-    intermediates {
-        p = P.p - T.p;
-        displacement = d;
-        d_nom = d;
-    }
+    pressure (P.p - T.p), displacement "Pump displacement."
 }

@@ -7,22 +7,11 @@
 //! Flow from A to B through the motor; the efficiency applies identically
 //! in all quadrants (errata). The law is the shared displacement machine.
 
-use super::machine::machine;
+use super::machine::fixed_machine;
 use crate::foundation::domains::{Hydraulic, Rotational};
 
-machine! {
+fixed_machine! {
     doc "Hydraulic Motor: positive-displacement motor of constant displacement.",
     name HydraulicMotor, inlet A, outlet B, leak +, torque (-displacement * p * eta_mech),
-    eta_v 0.92, eta_total 0.8,
-    inputs {}
-    parameters {
-        /// Motor displacement.
-        d: 5e-6 "m^3/rad",
-    }
-    checks { d > 0.0; }
-    intermediates {
-        p = A.p - B.p;
-        displacement = d;
-        d_nom = d;
-    }
+    pressure (A.p - B.p), displacement "Motor displacement."
 }

@@ -88,6 +88,33 @@ macro_rules! machine {
 
 pub(crate) use machine;
 
+/// A fixed-displacement machine (the Fixed-Displacement Pump and the
+/// Hydraulic Motor): the displacement D, positive, which also sizes the
+/// leakage; `pressure` is the manual's pressure differential of the
+/// machine, `displacement` the doc of D.
+macro_rules! fixed_machine {
+    (doc $doc:literal, name $ty:ident, inlet $inlet:ident, outlet $outlet:ident, leak $leak:tt, torque $torque:tt, pressure $p:tt, displacement $ddoc:literal) => {
+        $crate::simhydraulics::pumps_and_motors::machine::machine! {
+            doc $doc,
+            name $ty, inlet $inlet, outlet $outlet, leak $leak, torque $torque,
+            eta_v 0.92, eta_total 0.8,
+            inputs {}
+            parameters {
+                #[doc = $ddoc]
+                d: 5e-6 "m^3/rad",
+            }
+            checks { d > 0.0; }
+            intermediates {
+                p = $p;
+                displacement = d;
+                d_nom = d;
+            }
+        }
+    };
+}
+
+pub(crate) use fixed_machine;
+
 /// A variable-displacement machine (the Variable-Displacement Pump and
 /// Motor): the displacement set by the control member C, either
 /// D_max/x_max·sat(x, −x_max, x_max) or a table D(x); `pressure` is the
