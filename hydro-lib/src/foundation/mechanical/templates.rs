@@ -6,20 +6,44 @@
 //! is the positive direction of two-port elements; a one-port inertia's
 //! positive direction is from its port to the reference. Every argument
 //! is named at the call (`breakaway: 25.0, coulomb: 20.0`), in the order
-//! the template lists them.
+//! the template lists them. The two flanges of a two-port element, rod R
+//! and case C, are the partials `TranslationalFlanges` and
+//! `RotationalFlanges`, which the templates extend (`flanges:`).
+
+use hydro_macros::partial;
+
+partial! {
+    /// The flanges of a translational two-port element: rod R and case C
+    /// (R → C positive).
+    pub(crate) TranslationalFlanges {
+        nodes {
+            /// Rod port.
+            R: Translational,
+            /// Case port.
+            C: Translational,
+        }
+    }
+}
+
+partial! {
+    /// The flanges of a rotational two-port element: rod R and case C
+    /// (R → C positive).
+    pub(crate) RotationalFlanges {
+        nodes {
+            /// Rod port.
+            R: Rotational,
+            /// Case port.
+            C: Rotational,
+        }
+    }
+}
 
 /// `effort = k·x`, `dx/dt = across_R − across_C`, `x(0) = x0`; effort R → C.
 macro_rules! spring {
-    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, position_unit: $disp:literal, stiffness: $k:literal, stiffness_unit: $kunit:literal) => {
+    (doc: $doc:literal, name: $ty:ident, flanges: $flanges:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, position_unit: $disp:literal, stiffness: $k:literal, stiffness_unit: $kunit:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
-            pub $ty {
-                nodes {
-                    /// Rod port.
-                    R: $domain,
-                    /// Case port.
-                    C: $domain,
-                }
+            pub $ty extends $flanges {
                 parameters {
                     /// Spring rate.
                     k: $k $kunit,
@@ -45,16 +69,10 @@ macro_rules! spring {
 
 /// `effort = d·(across_R − across_C)`; effort R → C.
 macro_rules! damper {
-    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, damping: $d:literal, damping_unit: $dunit:literal) => {
+    (doc: $doc:literal, name: $ty:ident, flanges: $flanges:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, damping: $d:literal, damping_unit: $dunit:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
-            pub $ty {
-                nodes {
-                    /// Rod port.
-                    R: $domain,
-                    /// Case port.
-                    C: $domain,
-                }
+            pub $ty extends $flanges {
                 parameters {
                     /// Damping coefficient.
                     d: $d $dunit,
@@ -76,16 +94,10 @@ macro_rules! damper {
 /// Double-sided stop in the continuous penetration form (errata): effort
 /// K·(δ − g) + D·(across_R − across_C) beyond a bound, 0 between, δ a state.
 macro_rules! hard_stop {
-    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, position_unit: $disp:literal, bound: $bound:literal, stiffness: $k:literal, stiffness_unit: $kunit:literal, damping: $d:literal, damping_unit: $dunit:literal) => {
+    (doc: $doc:literal, name: $ty:ident, flanges: $flanges:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, position_unit: $disp:literal, bound: $bound:literal, stiffness: $k:literal, stiffness_unit: $kunit:literal, damping: $d:literal, damping_unit: $dunit:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
-            pub $ty {
-                nodes {
-                    /// Rod port.
-                    R: $domain,
-                    /// Case port.
-                    C: $domain,
-                }
+            pub $ty extends $flanges {
                 parameters {
                     /// Upper bound g_p.
                     upper: $bound $disp,
@@ -167,16 +179,10 @@ macro_rules! inertia {
 
 /// `across_R − across_C = S`; the effort through the source adapts (R → C).
 macro_rules! velocity_source {
-    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, speed_unit: $speed:literal) => {
+    (doc: $doc:literal, name: $ty:ident, flanges: $flanges:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, speed_unit: $speed:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
-            pub $ty {
-                nodes {
-                    /// Rod port.
-                    R: $domain,
-                    /// Case port.
-                    C: $domain,
-                }
+            pub $ty extends $flanges {
                 inputs {
                     /// Relative velocity R − C.
                     S: $speed,
@@ -196,16 +202,10 @@ macro_rules! velocity_source {
 
 /// Effort `S` acting from C to R, whatever the motion.
 macro_rules! effort_source {
-    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, through: $through:ident, effort_unit: $effort:literal) => {
+    (doc: $doc:literal, name: $ty:ident, flanges: $flanges:ident, through: $through:ident, effort_unit: $effort:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
-            pub $ty {
-                nodes {
-                    /// Rod port.
-                    R: $domain,
-                    /// Case port.
-                    C: $domain,
-                }
+            pub $ty extends $flanges {
                 inputs {
                     /// Force or torque from C to R.
                     S: $effort,
@@ -297,16 +297,10 @@ macro_rules! effort_sensor {
 /// exponentially decaying breakaway excess plus viscous above; the switch
 /// |v| = v_th is an event.
 macro_rules! friction {
-    (doc: $doc:literal, name: $ty:ident, domain: $domain:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, speed_unit: $speed:literal, breakaway: $brk:literal, coulomb: $coul:literal, viscous: $visc:literal, viscous_unit: $viscunit:literal, cv: $cv:literal, cv_unit: $cvunit:literal, v_th: $vth:literal) => {
+    (doc: $doc:literal, name: $ty:ident, flanges: $flanges:ident, across: $across:ident, through: $through:ident, effort_unit: $effort:literal, speed_unit: $speed:literal, breakaway: $brk:literal, coulomb: $coul:literal, viscous: $visc:literal, viscous_unit: $viscunit:literal, cv: $cv:literal, cv_unit: $cvunit:literal, v_th: $vth:literal) => {
         hydro_macros::component! {
             #[doc = $doc]
-            pub $ty {
-                nodes {
-                    /// Rod port.
-                    R: $domain,
-                    /// Case port.
-                    C: $domain,
-                }
+            pub $ty extends $flanges {
                 parameters {
                     /// Breakaway friction.
                     breakaway: $brk $effort,

@@ -6,12 +6,12 @@
 //! Positive direction R → C.
 
 use crate::foundation::domains::Rotational;
-use crate::foundation::mechanical::templates::damper;
+use crate::foundation::mechanical::templates::{RotationalFlanges, damper};
 
 damper!(
     doc: "Rotational Damper: ideal viscous rotational damper.",
     name: RotationalDamper,
-    domain: Rotational,
+    flanges: RotationalFlanges,
     across: w,
     through: t,
     effort_unit: "N*m",

@@ -9,12 +9,12 @@
 //! s/rad (the manual prints rad/s).
 
 use crate::foundation::domains::Rotational;
-use crate::foundation::mechanical::templates::friction;
+use crate::foundation::mechanical::templates::{RotationalFlanges, friction};
 
 friction!(
     doc: "Rotational Friction: Coulomb, breakaway (Stribeck) and viscous friction in rotation.",
     name: RotationalFriction,
-    domain: Rotational,
+    flanges: RotationalFlanges,
     across: w,
     through: t,
     effort_unit: "N*m",

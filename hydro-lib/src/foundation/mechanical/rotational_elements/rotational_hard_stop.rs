@@ -11,12 +11,12 @@
 //! Positive direction R → C (clockwise).
 
 use crate::foundation::domains::Rotational;
-use crate::foundation::mechanical::templates::hard_stop;
+use crate::foundation::mechanical::templates::{RotationalFlanges, hard_stop};
 
 hard_stop!(
     doc: "Rotational Hard Stop: double-sided angular stop with stiffness and damping.",
     name: RotationalHardStop,
-    domain: Rotational,
+    flanges: RotationalFlanges,
     across: w,
     through: t,
     effort_unit: "N*m",

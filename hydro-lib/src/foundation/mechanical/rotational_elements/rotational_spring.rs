@@ -6,12 +6,12 @@
 //! Positive direction R → C: the torque is positive when it acts from R to C.
 
 use crate::foundation::domains::Rotational;
-use crate::foundation::mechanical::templates::spring;
+use crate::foundation::mechanical::templates::{RotationalFlanges, spring};
 
 spring!(
     doc: "Rotational Spring: ideal torsional spring.",
     name: RotationalSpring,
-    domain: Rotational,
+    flanges: RotationalFlanges,
     across: w,
     through: t,
     effort_unit: "N*m",

@@ -6,12 +6,12 @@
 //! Positive direction R → C; the torque through the source adapts.
 
 use crate::foundation::domains::Rotational;
-use crate::foundation::mechanical::templates::velocity_source;
+use crate::foundation::mechanical::templates::{RotationalFlanges, velocity_source};
 
 velocity_source!(
     doc: "Ideal Angular Velocity Source: relative angular velocity set by the signal S.",
     name: IdealAngularVelocitySource,
-    domain: Rotational,
+    flanges: RotationalFlanges,
     across: w,
     through: t,
     effort_unit: "N*m",

@@ -6,12 +6,12 @@
 //! Positive direction C → R: a positive signal is a force acting from C to R.
 
 use crate::foundation::domains::Translational;
-use crate::foundation::mechanical::templates::effort_source;
+use crate::foundation::mechanical::templates::{TranslationalFlanges, effort_source};
 
 effort_source!(
     doc: "Ideal Force Source: force set by the signal S.",
     name: IdealForceSource,
-    domain: Translational,
+    flanges: TranslationalFlanges,
     through: f,
     effort_unit: "N"
 );

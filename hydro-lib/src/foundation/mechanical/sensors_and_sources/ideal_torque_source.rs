@@ -6,12 +6,12 @@
 //! Positive direction C → R.
 
 use crate::foundation::domains::Rotational;
-use crate::foundation::mechanical::templates::effort_source;
+use crate::foundation::mechanical::templates::{RotationalFlanges, effort_source};
 
 effort_source!(
     doc: "Ideal Torque Source: torque set by the signal S.",
     name: IdealTorqueSource,
-    domain: Rotational,
+    flanges: RotationalFlanges,
     through: t,
     effort_unit: "N*m"
 );

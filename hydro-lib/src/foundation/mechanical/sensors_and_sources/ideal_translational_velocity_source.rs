@@ -6,12 +6,12 @@
 //! Positive direction R → C; the force through the source adapts.
 
 use crate::foundation::domains::Translational;
-use crate::foundation::mechanical::templates::velocity_source;
+use crate::foundation::mechanical::templates::{TranslationalFlanges, velocity_source};
 
 velocity_source!(
     doc: "Ideal Translational Velocity Source: relative velocity set by the signal S.",
     name: IdealTranslationalVelocitySource,
-    domain: Translational,
+    flanges: TranslationalFlanges,
     across: v,
     through: f,
     effort_unit: "N",

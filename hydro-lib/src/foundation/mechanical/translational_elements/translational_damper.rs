@@ -6,12 +6,12 @@
 //! Positive direction R → C.
 
 use crate::foundation::domains::Translational;
-use crate::foundation::mechanical::templates::damper;
+use crate::foundation::mechanical::templates::{TranslationalFlanges, damper};
 
 damper!(
     doc: "Translational Damper: ideal viscous damper.",
     name: TranslationalDamper,
-    domain: Translational,
+    flanges: TranslationalFlanges,
     across: v,
     through: f,
     effort_unit: "N",

@@ -10,12 +10,12 @@
 //! 0 < F_C ≤ F_brk, f ≥ 0, c_v > 0, v_th > 0. The switch is an event.
 
 use crate::foundation::domains::Translational;
-use crate::foundation::mechanical::templates::friction;
+use crate::foundation::mechanical::templates::{TranslationalFlanges, friction};
 
 friction!(
     doc: "Translational Friction: Coulomb, breakaway (Stribeck) and viscous friction.",
     name: TranslationalFriction,
-    domain: Translational,
+    flanges: TranslationalFlanges,
     across: v,
     through: f,
     effort_unit: "N",

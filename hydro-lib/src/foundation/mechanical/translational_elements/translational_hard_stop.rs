@@ -15,12 +15,12 @@
 //! Positive direction R → C.
 
 use crate::foundation::domains::Translational;
-use crate::foundation::mechanical::templates::hard_stop;
+use crate::foundation::mechanical::templates::{TranslationalFlanges, hard_stop};
 
 hard_stop!(
     doc: "Translational Hard Stop: double-sided stop with stiffness and damping.",
     name: TranslationalHardStop,
-    domain: Translational,
+    flanges: TranslationalFlanges,
     across: v,
     through: f,
     effort_unit: "N",

@@ -7,12 +7,12 @@
 //! (transmitted through the spring). The deformation x is the state.
 
 use crate::foundation::domains::Translational;
-use crate::foundation::mechanical::templates::spring;
+use crate::foundation::mechanical::templates::{TranslationalFlanges, spring};
 
 spring!(
     doc: "Translational Spring: ideal linear spring.",
     name: TranslationalSpring,
-    domain: Translational,
+    flanges: TranslationalFlanges,
     across: v,
     through: f,
     effort_unit: "N",
