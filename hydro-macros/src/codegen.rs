@@ -899,15 +899,7 @@ fn kind_items(
                 quote!(f64),
                 quote!(#l),
                 quote!(::hydro_core::component::ParamDefault::Scalar(#l)),
-                quote! {
-                    pub fn #pn(mut self, value: impl Into<::hydro_core::param::Quantity>) -> Self {
-                        match value.into().to_si(#unit_str) {
-                            Ok(v) => self.#pn = v,
-                            Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
-                        }
-                        self
-                    }
-                },
+                unit_setter(pn, &ps, quote!(Quantity), unit_str),
                 format!("{}{suffix}", number_text(*value)),
             )
         }
@@ -947,23 +939,8 @@ fn kind_items(
                 quote!(::std::vec::Vec<f64>),
                 quote!(vec![#(#vs),*]),
                 quote!(::hydro_core::component::ParamDefault::Vector(&[#(#vs),*])),
-                quote! {
-                    pub fn #pn(mut self, value: impl Into<::hydro_core::param::Values>) -> Self {
-                        match value.into().to_si(#unit_str) {
-                            Ok(v) => self.#pn = v,
-                            Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
-                        }
-                        self
-                    }
-                },
-                format!(
-                    "[{}]{suffix}",
-                    values
-                        .iter()
-                        .map(|v| number_text(*v))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
+                unit_setter(pn, &ps, quote!(Values), unit_str),
+                format!("[{}]{suffix}", list_text(values)),
             )
         }
         ParamKind::Matrix { rows, .. } => {
@@ -977,25 +954,11 @@ fn kind_items(
                 quote!(::std::vec::Vec<::std::vec::Vec<f64>>),
                 quote!(vec![#(#rows_vec),*]),
                 quote!(::hydro_core::component::ParamDefault::Matrix(&[#(#rows_ref),*])),
-                quote! {
-                    pub fn #pn(mut self, value: impl Into<::hydro_core::param::Rows>) -> Self {
-                        match value.into().to_si(#unit_str) {
-                            Ok(v) => self.#pn = v,
-                            Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
-                        }
-                        self
-                    }
-                },
+                unit_setter(pn, &ps, quote!(Rows), unit_str),
                 format!(
                     "[{}]{suffix}",
                     rows.iter()
-                        .map(|r| format!(
-                            "[{}]",
-                            r.iter()
-                                .map(|v| number_text(*v))
-                                .collect::<Vec<_>>()
-                                .join(", ")
-                        ))
+                        .map(|r| format!("[{}]", list_text(r)))
                         .collect::<Vec<_>>()
                         .join(", ")
                 ),
@@ -1009,6 +972,30 @@ fn kind_items(
         setter,
         shown,
     }
+}
+
+/// The setter of a parameter with a unit: takes `Into<hydro_core::param::#arg>`
+/// (a quantity, values or rows with their unit), stores it in SI or
+/// records the error for `prepare`.
+fn unit_setter(pn: &Ident, ps: &str, arg: TokenStream, unit_str: &str) -> TokenStream {
+    quote! {
+        pub fn #pn(mut self, value: impl Into<::hydro_core::param::#arg>) -> Self {
+            match value.into().to_si(#unit_str) {
+                Ok(v) => self.#pn = v,
+                Err(message) => self.errors.push(::hydro_core::component::ParamError { param: #ps.into(), message }),
+            }
+            self
+        }
+    }
+}
+
+/// Numbers as an engineer writes them, comma-separated.
+fn list_text(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| number_text(*v))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// What [`kind_items`] gives.
