@@ -140,8 +140,21 @@ pub(crate) fn expand(input: TokenStream) -> syn::Result<TokenStream> {
         }
     );
     let hidden = format_ident!("__hydro_domain_{}", label, span = Span::call_site());
-    let export = matches!(vis, Visibility::Public(_)).then(|| quote!(#[macro_export]));
     let handed = def.handed();
+    let exported = crate::inherit::hidden_macro(
+        &vis,
+        label,
+        &hidden,
+        TokenStream::new(),
+        quote! {
+            (@domain [$($declaration:tt)*]) => {
+                ::hydro_macros::component! {
+                    #handed
+                    $($declaration)*
+                }
+            };
+        },
+    );
     Ok(quote! {
         #(#[doc = #docs])*
         #[doc = ""]
@@ -158,18 +171,7 @@ pub(crate) fn expand(input: TokenStream) -> syn::Result<TokenStream> {
             };
         }
 
-        #[doc(hidden)]
-        #export
-        macro_rules! #hidden {
-            (@domain [$($declaration:tt)*]) => {
-                ::hydro_macros::component! {
-                    #handed
-                    $($declaration)*
-                }
-            };
-        }
-        #[allow(unused_imports)]
-        #vis use #hidden as #label;
+        #exported
     })
 }
 

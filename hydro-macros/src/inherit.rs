@@ -133,10 +133,8 @@ pub(crate) fn partial(def: &ComponentDef, input: TokenStream) -> syn::Result<Tok
 /// The `macro_rules!` through which a partial or a function reaches the
 /// declarations that name it: asked `@extend asker [declaration]`, it
 /// re-invokes `asker` with `handed` (its `@base`/`@function` groups) ahead
-/// of the declaration; re-exported with `vis`. A `pub` one is exported
-/// under a hidden name at the crate's root and re-exported under its own
-/// (a macro-expanded `#[macro_export]` cannot be named by path in its own
-/// crate, but a `use` of it can), as `domain!` does.
+/// of the declaration; re-exported with `vis` (a `pub` one through
+/// [`hidden_macro`], as every domain's).
 fn answering_macro(
     name: &Ident,
     docs: &[String],
@@ -155,15 +153,13 @@ fn answering_macro(
     match vis {
         syn::Visibility::Public(_) => {
             let hidden = quote::format_ident!("__hydro_{}", name);
-            quote! {
-                #[doc(hidden)]
-                #[macro_export]
-                macro_rules! #hidden { #rules }
-                #(#[doc = #docs])*
-                #[doc = ""]
-                #[doc = #what]
-                pub use #hidden as #name;
-            }
+            hidden_macro(
+                vis,
+                name,
+                &hidden,
+                quote!(#(#[doc = #docs])* #[doc = ""] #[doc = #what]),
+                rules,
+            )
         }
         syn::Visibility::Inherited => quote! {
             #(#[doc = #docs])*
@@ -179,6 +175,30 @@ fn answering_macro(
             #[allow(unused_imports)]
             #vis use #name;
         },
+    }
+}
+
+/// A macro the DSL generates, defined as `hidden` and re-exported under
+/// `name` with `vis` (`docs` on the re-export); `#[macro_export]`ed when
+/// `vis` is `pub`, since a macro-expanded exported macro cannot be named by
+/// path in its own crate, but a `use` of it can, and other crates name it
+/// by path. Domains always take this form (their name is also the marker
+/// type's), partials and functions when they are `pub`.
+pub(crate) fn hidden_macro(
+    vis: &syn::Visibility,
+    name: &Ident,
+    hidden: &Ident,
+    docs: TokenStream,
+    rules: TokenStream,
+) -> TokenStream {
+    let export = matches!(vis, syn::Visibility::Public(_)).then(|| quote!(#[macro_export]));
+    quote! {
+        #[doc(hidden)]
+        #export
+        macro_rules! #hidden { #rules }
+        #docs
+        #[allow(unused_imports)]
+        #vis use #hidden as #name;
     }
 }
 
