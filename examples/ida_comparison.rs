@@ -1,17 +1,20 @@
-//! Steps and accuracy side by side: SUNDIALS IDA's local error test
-//! ([`ErrorTest::All`]) and the circuits' default
-//! ([`ErrorTest::EquationScaled`]), on a few circuits and tolerances.
+//! Steps and accuracy side by side: SUNDIALS IDA's controller (its local
+//! error test [`ErrorTest::All`] and its first step [`FirstStep::Ida`]),
+//! the circuits' error test with IDA's first step, and the circuits'
+//! default ([`ErrorTest::EquationScaled`], [`FirstStep::Searched`]), on a
+//! few circuits and tolerances.
 //!
 //! For each circuit a reference run (IDA's test, rtol 1e-8) gives the
-//! "exact" outputs; each run is then measured by its worst error over the
+//! "exact" outputs (IDA's controller at rtol 1e-8); each run is then measured by its worst error over the
 //! outputs of the listed signals, relative to each signal's range (a
 //! strict measure: an event a little earlier or later counts fully). Run
 //! with `cargo run --release --example ida_comparison`; the table in
 //! README.md ("Speed") comes from it.
 
+use std::collections::HashMap;
 use std::error::Error;
 
-use hydro::core::dae::ErrorTest;
+use hydro::core::dae::{ErrorTest, FirstStep};
 use hydro::core::results::Results;
 use hydro::prelude::*;
 
@@ -21,6 +24,9 @@ mod closed_loop_actuator;
 #[allow(dead_code)]
 #[path = "hydraulic_flapper_nozzle_amplifier.rs"]
 mod flapper;
+#[allow(dead_code)]
+#[path = "translational_hardstop.rs"]
+mod hardstop;
 #[allow(dead_code)]
 #[path = "long_pipeline.rs"]
 mod long_pipeline;
@@ -70,6 +76,12 @@ fn cases() -> Vec<Case> {
             signals: &["spool_sensor.P", "chamber1.p"],
         },
         Case {
+            name: "translational_hardstop (1.2 s)",
+            circuit: hardstop::circuit,
+            options: hardstop::options(1.2),
+            signals: &["sensor2.P", "stop.f"],
+        },
+        Case {
             name: "simple_mechanical_system (1 s, smooth)",
             circuit: simple_mechanical::circuit,
             options: simple_mechanical::options(1.0),
@@ -78,8 +90,28 @@ fn cases() -> Vec<Case> {
     ]
 }
 
-/// Worst error over `signals` relative to each signal's range in `reference`.
+/// Worst error over `signals` relative to each signal's range in
+/// `reference`, over the output times both runs recorded once (a row that
+/// an event added, or the two rows of a time an event split, are left out:
+/// rows are paired by time, not by position).
 fn error(run: &Results, reference: &Results, signals: &[&str]) -> Result<f64, Box<dyn Error>> {
+    let once = |r: &Results| {
+        let mut rows: HashMap<u64, Option<usize>> = HashMap::new();
+        for (i, t) in r.time.iter().enumerate() {
+            rows.entry(t.to_bits())
+                .and_modify(|row| *row = None)
+                .or_insert(Some(i));
+        }
+        rows
+    };
+    let (ours, theirs) = (once(run), once(reference));
+    let pairs: Vec<(usize, usize)> = ours
+        .iter()
+        .filter_map(|(t, i)| Some(((*i)?, theirs.get(t).copied().flatten()?)))
+        .collect();
+    if pairs.is_empty() {
+        return Err("the runs share no output time".into());
+    }
     let mut worst: f64 = 0.0;
     for s in signals {
         let (a, b) = (
@@ -92,20 +124,26 @@ fn error(run: &Results, reference: &Results, signals: &[&str]) -> Result<f64, Bo
                 (l.min(*v), h.max(*v))
             });
         let range = (hi - lo).max(f64::MIN_POSITIVE);
-        let e = a
+        let e = pairs
             .iter()
-            .zip(&b)
-            .map(|(x, y)| (x - y).abs())
+            .map(|&(i, j)| (a[i] - b[j]).abs())
             .fold(0.0, f64::max);
         worst = worst.max(e / range);
     }
     Ok(worst)
 }
 
+/// The three controllers compared: error test and first step.
+const CONTROLLERS: [(ErrorTest, FirstStep); 3] = [
+    (ErrorTest::All, FirstStep::Ida),
+    (ErrorTest::EquationScaled, FirstStep::Ida),
+    (ErrorTest::EquationScaled, FirstStep::Searched),
+];
+
 fn main() -> Result<(), Box<dyn Error>> {
     println!(
-        "{:<42} {:>6}  {:>18}  {:>18}",
-        "circuit", "rtol", "IDA: steps / error", "default"
+        "{:<42} {:>6}  {:>18}  {:>18}  {:>18}",
+        "circuit", "rtol", "IDA: steps / error", "scaled test", "default"
     );
     for case in cases() {
         let reference = simulate(
@@ -114,16 +152,18 @@ fn main() -> Result<(), Box<dyn Error>> {
                 rtol: 1e-8,
                 atol: case.options.atol * 1e-8 / case.options.rtol,
                 error_test: ErrorTest::All,
+                first_step: FirstStep::Ida,
                 ..case.options.clone()
             },
         )?;
         for rtol in [1e-3, 1e-4, 1e-5, 1e-6] {
             let mut row = format!("{:<42} {:>6.0e}", case.name, rtol);
-            for test in [ErrorTest::All, ErrorTest::EquationScaled] {
+            for (error_test, first_step) in CONTROLLERS {
                 let opts = SimOptions {
                     rtol,
                     atol: case.options.atol * rtol / case.options.rtol,
-                    error_test: test,
+                    error_test,
+                    first_step,
                     ..case.options.clone()
                 };
                 let cell = match simulate((case.circuit)().build()?, &opts) {

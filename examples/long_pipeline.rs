@@ -108,12 +108,14 @@ fn main() -> Result<(), Box<dyn Error>> {
     let elapsed = start.elapsed();
     let s = r.stats;
     println!(
-        "N = {n}: {} unknowns, {} steps, {} events, {} Jacobians, {} error-test failures, \
-         {:.3} s ({:.3} ms a step)",
+        "N = {n}: {} unknowns, {} steps, {} events, {} Jacobians, {} Newton iterations, \
+         {} residual evaluations, {} error-test failures, {:.3} s ({:.3} ms a step)",
         r.names().len(),
         s.steps,
         s.roots,
         s.jacobian_evals,
+        s.newton_iters,
+        s.residual_evals,
         s.error_test_fails,
         elapsed.as_secs_f64(),
         1e3 * elapsed.as_secs_f64() / s.steps.max(1) as f64

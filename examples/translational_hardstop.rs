@@ -18,8 +18,8 @@ use hydro::core::plot::{Panel, Series, plot};
 use hydro::core::results::Results;
 use hydro::prelude::*;
 
-/// Builds and runs the demo over `t1` seconds.
-pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+/// The demo's circuit.
+pub fn circuit() -> Circuit {
     let mut c = Circuit::new();
     let drive = c.add(
         "drive",
@@ -52,14 +52,23 @@ pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
     c.connect(s1.C, frame.R);
     c.connect(s2.R, m2.M);
     c.connect(s2.C, frame.R);
-    let opts = SimOptions {
+    c
+}
+
+/// The demo's run options over `t1` seconds.
+pub fn options(t1: f64) -> SimOptions {
+    SimOptions {
         t1,
         output_step: Some(2e-3),
         rtol: 1e-6,
         atol: 1e-8,
         ..SimOptions::default()
-    };
-    Ok(simulate(c.build()?, &opts)?)
+    }
+}
+
+/// Builds and runs the demo over `t1` seconds.
+pub fn run(t1: f64) -> Result<Results, Box<dyn Error>> {
+    Ok(simulate(circuit().build()?, &options(t1))?)
 }
 
 fn main() -> Result<(), Box<dyn Error>> {

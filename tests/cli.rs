@@ -198,7 +198,7 @@ fn exit_codes_say_what_failed() {
         "run",
         "models/first_circuit.toml",
         "--set",
-        "simulation.max_steps=5",
+        "simulation.max_steps=1",
     ]);
     assert_eq!(failed.status.code(), Some(1), "{}", text(&failed.stderr));
     assert!(text(&failed.stdout).starts_with("time [s],orifice.q"));

@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use hydro::core::dae::{ErrorTest, FirstStep};
 use hydro::model::ModelFile;
 use hydro::prelude::*;
 
@@ -170,6 +171,34 @@ fn options_match_in_any_case_and_a_wrong_one_gets_the_nearest() {
         .to_string();
     assert!(
         e.contains("bad.toml:3:8: block `c`: `spec`: `By lenght and diameter` is not an option (did you mean \"By length and diameter\"?)"),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_solver_options_are_read_from_the_simulation_table() {
+    let file = |first: &str| {
+        format!(
+            "[simulation]\nerror_test = \"all\"\nfirst_step = \"{first}\"\n\
+             [blocks.f]\nblock = \"Hydraulic Fluid\"\n[blocks.g]\nblock = \"Hydraulic Reference\"\n\
+             [blocks.r]\nblock = \"Linear Hydraulic Resistance\"\n\
+             [connections]\n\"r.A\" = \"f.A\"\n\"r.B\" = \"g.A\"\n"
+        )
+    };
+    let defaults = SimOptions::default();
+    assert_eq!(defaults.first_step, FirstStep::Searched);
+    for (name, first) in [("IDA", FirstStep::Ida), ("searched", FirstStep::Searched)] {
+        let model = ModelFile::parse("ok.toml", &file(name)).unwrap();
+        assert_eq!(model.options.first_step, first);
+        assert_eq!(model.options.error_test, ErrorTest::All);
+    }
+    let e = ModelFile::parse("bad.toml", &file("seached"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains(
+            "bad.toml:3:14: `first_step`: `seached` is not an option (did you mean \"searched\"?)"
+        ),
         "{e}"
     );
 }

@@ -49,7 +49,8 @@
 //!   the same. A signal output goes to a signal input.
 //! - `[simulation]`: `t0`, `t1`, `rtol`, `atol`, `max_step`, `output_step`,
 //!   `max_steps`, `linear_solver` (`auto`, `dense`, `sparse`), `error_test`
-//!   (`equation scaled`, `all`, `differential`), and `record`, the signals
+//!   (`equation scaled`, `all`, `differential`), `first_step` (`searched`,
+//!   `ida`), and `record`, the signals
 //!   a run writes (all when omitted).
 //!
 //! Every mistake is reported at once, with its line, column and, for a
@@ -60,8 +61,8 @@ mod signal;
 
 use std::ops::Range;
 
-use hydro_core::dae::ErrorTest;
 use hydro_core::dae::linalg::Choice;
+use hydro_core::dae::{ErrorTest, FirstStep};
 use hydro_core::network::{AnyPort, BuildError, Circuit, Item, Network, SimOptions};
 use hydro_core::param::{Quantity, Rows, Value, Values, nearest};
 use hydro_core::signal::Source;
@@ -390,6 +391,7 @@ impl ModelFile {
             "max_steps",
             "linear_solver",
             "error_test",
+            "first_step",
             "record",
         ];
         let DeValue::Table(t) = v.get_ref() else {
@@ -454,6 +456,10 @@ impl ModelFile {
                     ErrorTest::All,
                     ErrorTest::Differential,
                 ][value.option(&["equation scaled", "all", "differential"])?]
+            }
+            "first_step" => {
+                o.first_step =
+                    [FirstStep::Searched, FirstStep::Ida][value.option(&["searched", "ida"])?]
             }
             _ => return Err(format!("no simulation option `{key}`")),
         }

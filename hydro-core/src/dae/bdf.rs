@@ -10,7 +10,10 @@
 //! project notes, so that our counters can be compared with IDA's.
 
 use super::linalg::{self, LinearSolver};
-use super::{DaeSystem, ErrorTest, Options, SolveError, Stats, wrms};
+use super::{
+    DaeSystem, ErrorTest, FIRST_STEP_GROWTH, FIRST_STEP_TRIES, FirstStep, Options, SolveError,
+    Stats, wrms,
+};
 
 /// How many times a step is corrected again after its continuous switches
 /// changed sides at its end.
@@ -145,6 +148,48 @@ pub enum StepOutcome {
     Step(f64),
     /// Root functions changed sign: time of the root and, per function, the direction (+1, -1) or 0.
     Root(f64, Vec<i32>),
+}
+
+/// The state of [`FirstStep::Searched`] within one first step.
+struct FirstStepSearch {
+    /// Tries left.
+    tries: usize,
+    /// The last h whose step passed its error test.
+    passed: Option<f64>,
+}
+
+impl FirstStepSearch {
+    /// After the first step passed with error `err` (order 1): the ratio
+    /// to try it again with, if the estimate asks for a step at least four
+    /// times longer (as long as hmax and `tstop` allow). The ratio aims at a
+    /// quarter of the error test's bound (the error of backward Euler
+    /// grows as h²), at most [`FIRST_STEP_GROWTH`] a try: at a step of
+    /// 1e-11 s the estimate is mostly round-off, and a try too long costs
+    /// one corrector solve before the search goes back.
+    fn grow<S: DaeSystem>(
+        &mut self,
+        ida: &Ida<S>,
+        err: f64,
+        t: f64,
+        tstop: Option<f64>,
+    ) -> Option<f64> {
+        if self.tries == 0 {
+            return None;
+        }
+        self.tries -= 1;
+        let mut longest = ida.opts.hmax;
+        if let Some(ts) = tstop {
+            longest = longest.min((ts - t).abs() * (1.0 - 4.0 * U));
+        }
+        let wanted = (4.0 * err).sqrt().recip().min(FIRST_STEP_GROWTH);
+        let eta = wanted.min(longest / ida.h.abs());
+        if wanted < 4.0 || eta <= 1.0 {
+            self.tries = 0;
+            return None;
+        }
+        self.passed = Some(ida.h);
+        Some(eta)
+    }
 }
 
 /// The integrator: owns the system and its history.
@@ -577,7 +622,7 @@ impl<S: DaeSystem> Ida<S> {
         if self.stats.steps >= self.opts.max_steps {
             return Err(SolveError::TooManySteps(self.opts.max_steps, self.tn));
         }
-        self.take_step()?;
+        self.take_step(tstop)?;
         self.first_step_done = true;
         if let Some(root) = self.check_roots_after_step()? {
             return Ok(root);
@@ -666,10 +711,18 @@ impl<S: DaeSystem> Ida<S> {
         Ok(())
     }
 
-    fn take_step(&mut self) -> Result<(), SolveError> {
+    fn take_step(&mut self, tstop: Option<f64>) -> Result<(), SolveError> {
         let saved_t = self.tn;
         let mut ncf = 0;
         let mut nef = 0;
+        // the first step's search: tries left, and the last h that passed
+        let mut search = FirstStepSearch {
+            tries: match self.opts.first_step {
+                FirstStep::Searched if !self.first_step_done => FIRST_STEP_TRIES,
+                _ => 0,
+            },
+            passed: None,
+        };
         if !self.first_step_done {
             self.cjold = 1.0 / self.h;
             self.force_setup = true;
@@ -683,11 +736,21 @@ impl<S: DaeSystem> Ida<S> {
                 Ok(()) => {
                     let t = self.error_test();
                     if t.0 {
+                        if let Some(eta) = search.grow(self, t.2, saved_t, tstop) {
+                            self.restore(saved_t);
+                            self.rescale_first_step(eta);
+                            continue;
+                        }
                         self.resumed = false;
                         self.complete_step(t.1, t.2, t.3);
                         return Ok(());
                     }
                     (t.1, t.2, t.3)
+                }
+                Err(_) if search.passed.is_some() => {
+                    self.restore(saved_t);
+                    self.back_to_passed(&mut search);
+                    continue;
                 }
                 Err(e) => {
                     self.restore(saved_t);
@@ -698,17 +761,17 @@ impl<S: DaeSystem> Ida<S> {
                         return Err(e);
                     }
                     let eta = self.constraint_rr.take().unwrap_or(0.25);
-                    self.h *= eta;
-                    if !self.first_step_done {
-                        self.psi[0] = self.h;
-                        self.phi[1].iter_mut().for_each(|v| *v *= eta);
-                    }
+                    self.rescale_first_step(eta);
                     continue;
                 }
             };
             let _ = errs;
             // Error-test failure.
             self.restore(saved_t);
+            if search.passed.is_some() {
+                self.back_to_passed(&mut search);
+                continue;
+            }
             self.stats.error_test_fails += 1;
             nef += 1;
             self.phase = 1;
@@ -746,12 +809,24 @@ impl<S: DaeSystem> Ida<S> {
                     0.25
                 }
             };
-            self.h *= eta;
-            if !self.first_step_done {
-                self.psi[0] = self.h;
-                self.phi[1].iter_mut().for_each(|v| *v *= eta);
-            }
+            self.rescale_first_step(eta);
         }
+    }
+
+    /// Multiplies h by `eta` before a retry (the first step's φ₁ = h·y'₀ with it).
+    fn rescale_first_step(&mut self, eta: f64) {
+        self.h *= eta;
+        if !self.first_step_done {
+            self.psi[0] = self.h;
+            self.phi[1].iter_mut().for_each(|v| *v *= eta);
+        }
+    }
+
+    /// A try of the first step's search failed: back to the last h that passed, search over.
+    fn back_to_passed(&mut self, search: &mut FirstStepSearch) {
+        let h = search.passed.take().unwrap_or(self.h);
+        search.tries = 0;
+        self.rescale_first_step(h / self.h);
     }
 
     /// The local error test. Returns (passed, knew, err_knew, [err_{k-2}, err_{k-1}, err_k]).

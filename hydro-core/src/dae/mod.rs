@@ -105,6 +105,8 @@ pub struct Options {
     pub max_order: usize,
     /// How the local error test measures the unknowns.
     pub error_test: ErrorTest,
+    /// How the first step after the start or a restart is sized.
+    pub first_step: FirstStep,
     /// The initialisation's Newton (YA_YDP_INIT) first tries its exact
     /// Jacobian, dF/dy' on the columns of the differential unknowns, then
     /// IDA's matrix dF/dy + dF/dy'/h_ic (h_ic = 1e-3 of the first output
@@ -140,6 +142,7 @@ impl Default for Options {
             hmax: f64::INFINITY,
             max_order: 5,
             error_test: ErrorTest::All,
+            first_step: FirstStep::Ida,
             exact_ic_jacobian: false,
             max_steps: 500_000,
             constraint_tol: 1e-9,
@@ -173,6 +176,37 @@ pub enum ErrorTest {
     /// accuracy). An unknown as large as its terms keeps IDA's weight.
     EquationScaled,
 }
+
+/// How the first step after the start or a restart is sized.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum FirstStep {
+    /// IDA's: h = 0.001·|tout − t|, cut to 0.5/‖y'‖ (weighted RMS norm),
+    /// then doubled every step while the order rises. The rule is of first
+    /// order: it keeps y' · h within the tolerance, though backward Euler
+    /// follows a linear change exactly. Where one unknown changes fast
+    /// against its own size (a contact force rising at 5e5 N/s from 8 N
+    /// with atol 1e-8), it starts a step of 1e-11 s that takes 17 doublings
+    /// to reach the 2 µs the error test allows.
+    #[default]
+    Ida,
+    /// IDA's first step, then searched: while the first step passes its
+    /// error test with room to spare, it is taken again with h grown by
+    /// the ratio its order-1 error estimate asks for, (4·err)^(−1/2) (a
+    /// quarter of the test's bound), at most [`FIRST_STEP_GROWTH`] a try
+    /// and [`FIRST_STEP_TRIES`] tries; a try that fails its corrector or
+    /// its error test goes back to the last step that passed, and tries
+    /// count as no failures. Backward Euler's error estimate,
+    /// h·(y'(t+h) − y'(t)), is of second order in h, so the step is sized
+    /// by y'' as CVODE's first-step estimate sizes it, at the cost of one
+    /// corrector solve a try; then IDA's start-up doubling goes on.
+    Searched,
+}
+
+/// Most tries of [`FirstStep::Searched`] beyond IDA's first step.
+pub const FIRST_STEP_TRIES: usize = 4;
+
+/// Largest growth of h in one try of [`FirstStep::Searched`].
+pub const FIRST_STEP_GROWTH: f64 = 1e4;
 
 /// Work counters, named as IDA names them.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

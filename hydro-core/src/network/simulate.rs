@@ -21,7 +21,9 @@
 //!   at order 1 ([`Stats::restarts`](crate::dae::Stats::restarts) counts them).
 
 use crate::dae::linalg::Choice;
-use crate::dae::{DaeSystem, ErrorTest, Ida, InitMode, Options, SolveError, Stats, StepOutcome};
+use crate::dae::{
+    DaeSystem, ErrorTest, FirstStep, Ida, InitMode, Options, SolveError, Stats, StepOutcome,
+};
 use crate::results::Results;
 
 use super::Network;
@@ -55,6 +57,10 @@ pub struct SimOptions {
     /// against the size of the equations that determine it);
     /// [`ErrorTest::All`] is IDA's own test.
     pub error_test: ErrorTest,
+    /// How the first step after the start or a restart is sized:
+    /// [`FirstStep::Searched`] by default (grown by its own error
+    /// estimate); [`FirstStep::Ida`] is IDA's own rule.
+    pub first_step: FirstStep,
 }
 
 impl Default for SimOptions {
@@ -71,6 +77,7 @@ impl Default for SimOptions {
             linear_solver: Choice::Auto,
             max_steps: 500_000,
             error_test: ErrorTest::EquationScaled,
+            first_step: FirstStep::Searched,
         }
     }
 }
@@ -204,6 +211,7 @@ pub fn simulate_observed(
         function_scaling: net.settings().function_scaling,
         linear_solver: opts.linear_solver,
         error_test: opts.error_test,
+        first_step: opts.first_step,
         max_steps: opts.max_steps,
         exact_ic_jacobian: true,
         ..Options::default()
