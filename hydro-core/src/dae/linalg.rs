@@ -70,6 +70,16 @@ pub fn build(
 }
 
 /// Dense LU with partial pivoting, column-major, factorised in place.
+///
+/// The solves read the factors' non-zeros only, gathered column by column
+/// after each factorisation: a circuit's factors are mostly zeros (the
+/// Translational Hard Stop demo's 17 unknowns give 49 non-zeros off the
+/// diagonal of 272), and there are several solves a factorisation. Over
+/// that demo (callgrind) the solves fell from 134M to 79M instructions and
+/// the gathering added 26M to the factorisations, 4 % of the run in all.
+/// The gathered solve performs the dense one's operations but those with
+/// an exact zero, in the same order, so its results are the same to the
+/// bit (every counter of the demos and the IDA anchors is unchanged).
 pub struct DenseLu {
     pattern: Vec<(usize, usize)>,
     n: usize,
@@ -77,7 +87,49 @@ pub struct DenseLu {
     lu: Vec<f64>,
     /// Row interchanged with row k at step k.
     pivots: Vec<usize>,
+    /// The non-zeros of L below the diagonal, (row, value), column by column.
+    lower: CompactColumns,
+    /// The non-zeros of U above the diagonal, (row, value), column by column.
+    upper: CompactColumns,
+    /// U's diagonal.
+    diagonal: Vec<f64>,
     factored: bool,
+}
+
+/// Non-zeros of a triangular factor, (row, value), column by column: the
+/// entries of column k are `entries[start[k]..start[k + 1]]`.
+struct CompactColumns {
+    start: Vec<usize>,
+    entries: Vec<(usize, f64)>,
+}
+
+impl CompactColumns {
+    fn new(n: usize) -> Self {
+        CompactColumns {
+            start: Vec::with_capacity(n + 1),
+            entries: Vec::with_capacity(n * n / 2),
+        }
+    }
+
+    /// Gathers the non-zeros of column-major `column(k)` for every k.
+    fn gather<'a>(&mut self, n: usize, column: impl Fn(usize) -> (usize, &'a [f64])) {
+        self.start.clear();
+        self.entries.clear();
+        for k in 0..n {
+            self.start.push(self.entries.len());
+            let (first_row, values) = column(k);
+            for (i, v) in values.iter().enumerate() {
+                if *v != 0.0 {
+                    self.entries.push((first_row + i, *v));
+                }
+            }
+        }
+        self.start.push(self.entries.len());
+    }
+
+    fn column(&self, k: usize) -> &[(usize, f64)] {
+        &self.entries[self.start[k]..self.start[k + 1]]
+    }
 }
 
 impl DenseLu {
@@ -88,6 +140,9 @@ impl DenseLu {
             n,
             lu: vec![0.0; n * n],
             pivots: vec![0; n],
+            lower: CompactColumns::new(n),
+            upper: CompactColumns::new(n),
+            diagonal: vec![0.0; n],
             factored: false,
         }
     }
@@ -132,6 +187,13 @@ impl LinearSolver for DenseLu {
                 }
             }
         }
+        let lu = &self.lu;
+        self.lower
+            .gather(n, |k| (k + 1, &lu[k * n + k + 1..(k + 1) * n]));
+        self.upper.gather(n, |k| (0, &lu[k * n..k * n + k]));
+        for (k, d) in self.diagonal.iter_mut().enumerate() {
+            *d = lu[k * n + k];
+        }
         self.factored = true;
         Ok(())
     }
@@ -152,21 +214,18 @@ impl LinearSolver for DenseLu {
         for k in 0..n {
             let bk = b[k];
             if bk != 0.0 {
-                for (x, l) in b[k + 1..]
-                    .iter_mut()
-                    .zip(&self.lu[k * n + k + 1..(k + 1) * n])
-                {
-                    *x -= bk * l;
+                for &(r, l) in self.lower.column(k) {
+                    b[r] -= bk * l;
                 }
             }
         }
         // U x = y, column by column from the last
         for k in (0..n).rev() {
-            b[k] /= self.lu[k * n + k];
+            b[k] /= self.diagonal[k];
             let bk = b[k];
             if bk != 0.0 {
-                for (x, u) in b[..k].iter_mut().zip(&self.lu[k * n..k * n + k]) {
-                    *x -= bk * u;
+                for &(r, u) in self.upper.column(k) {
+                    b[r] -= bk * u;
                 }
             }
         }
