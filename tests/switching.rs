@@ -4,7 +4,8 @@
 //! one that makes the residual jump restarts, and the answers stay those of
 //! the laws. (The dead zone into an
 //! integrator, exact through two switches without a restart, is in
-//! `physical_signals.rs`.)
+//! `physical_signals.rs`.) A run whose events chatter stops and names the
+//! relation.
 
 #[allow(dead_code)]
 #[path = "../examples/translational_hardstop.rs"]
@@ -88,4 +89,30 @@ fn a_line_of_tube_switches_converges_as_the_tolerance_tightens() {
             worst / range
         );
     }
+}
+
+#[test]
+fn a_chattering_run_stops_naming_the_relation() {
+    // more events within the window than allowed: the run stops, returns
+    // what it computed, and names the relation that crossed last
+    let opts = hydro::prelude::SimOptions {
+        chatter_events: 3,
+        chatter_window: 10.0,
+        ..hardstop::options(6.0)
+    };
+    let err = hydro::prelude::simulate(hardstop::circuit().build().unwrap(), &opts).unwrap_err();
+    assert!(
+        err.reason
+            .starts_with("chattering: 4 events within 1e1 s, the last of `mode")
+            && err.reason.ends_with("` of `stop` (TranslationalHardStop)"),
+        "{}",
+        err.reason
+    );
+    assert_eq!(err.partial.stats.roots, 4);
+    assert!(
+        err.partial
+            .time
+            .last()
+            .is_some_and(|t| *t > 0.1 && *t <= err.t)
+    );
 }

@@ -514,6 +514,26 @@ impl Network {
         ran
     }
 
+    /// Relation `rel` of the network for messages: its block, the block's
+    /// type and the relation's name in the block's equations
+    /// (`hydro block NAME --equations`).
+    pub(crate) fn relation_name(&self, rel: usize) -> String {
+        self.entries
+            .iter()
+            .find(|e| (e.relation_offset..e.relation_offset + e.relations).contains(&rel))
+            .map_or_else(
+                || format!("relation {rel}"),
+                |e| {
+                    format!(
+                        "`mode{}` of `{}` ({})",
+                        rel - e.relation_offset,
+                        self.blocks[e.block].0,
+                        e.info.name
+                    )
+                },
+            )
+    }
+
     /// The current modes (for event actions).
     pub(crate) fn modes(&self) -> Vec<bool> {
         self.modes.clone()

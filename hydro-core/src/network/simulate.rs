@@ -344,14 +344,20 @@ pub fn simulate_observed(
                 recent_events.retain(|e| t - e <= opts.chatter_window);
                 recent_events.push(t);
                 if recent_events.len() > opts.chatter_events {
+                    let net = ida.system();
+                    let crossed: Vec<String> = (0..dirs.len())
+                        .filter(|&k| dirs[k] != 0)
+                        .map(|k| net.relation_name(k))
+                        .collect();
                     return Err(fail(
                         results,
                         ida.stats,
                         t,
                         format!(
-                            "chattering: {} events within {:e} s",
+                            "chattering: {} events within {:e} s, the last of {}",
                             recent_events.len(),
-                            opts.chatter_window
+                            opts.chatter_window,
+                            crossed.join(", ")
                         ),
                     ));
                 }
