@@ -116,3 +116,69 @@ fn a_chattering_run_stops_naming_the_relation() {
             .is_some_and(|t| *t > 0.1 && *t <= err.t)
     );
 }
+
+#[test]
+fn a_continuous_switch_that_keeps_crossing_is_followed_without_events() {
+    use hydro::prelude::*;
+    // a fixed orifice whose pressure drop swings about its critical
+    // pressure, crossing its laminar-turbulent switch 40 times in 1 s;
+    // with the chatter window stretched to the whole run, the crossings
+    // count as at one instant: after ten the switch is followed without
+    // events, and the flow keeps the law of the side it is on
+    let (rho, nu, cd, re_cr, area) = (850.0, 1.8e-5, 0.7, 12.0, 1e-4);
+    let d_h = (4.0 * area / std::f64::consts::PI).sqrt();
+    let p_cr = (re_cr * nu / (cd * d_h)).powi(2) * rho / 2.0;
+    let mut c = Circuit::new();
+    let sine = c.add(
+        "sine",
+        Source::new(Signal::Sine {
+            amplitude: 0.5 * p_cr,
+            frequency: 20.0,
+            phase: 0.0,
+            bias: p_cr,
+        }),
+    );
+    let src = c.add("source", IdealHydraulicPressureSource::default());
+    let orifice = c.add("orifice", FixedOrifice::default());
+    let tank = c.add("tank", HydraulicReference);
+    let fluid = c.add("fluid", CustomHydraulicFluid::default());
+    c.connect_signal(sine.Y, src.S);
+    c.connect(src.P, orifice.A);
+    c.connect(orifice.B, tank.A);
+    c.connect(src.T, tank.A);
+    c.connect(fluid.A, orifice.A);
+    // every step recorded: a step end obeys the law of the side it ends on
+    // (an output inside a step that spans the kink would interpolate
+    // across it, as for any `no_event` switch)
+    let opts = SimOptions {
+        t1: 1.0,
+        output_step: None,
+        chatter_window: 1.0,
+        // flows of 2e-6 m^3/s: the default atol (1e-6) would be half of them
+        atol: 1e-12,
+        ..SimOptions::default()
+    };
+    let r = simulate(c.build().unwrap(), &opts).unwrap();
+    assert_eq!(r.stats.roots, 10, "{:?}", r.stats);
+    assert!(
+        r.warnings.iter().any(|w| w.contains(
+            "`mode0` of `orifice` (FixedOrifice) kept crossing at one instant and is followed"
+        )),
+        "{:?}",
+        r.warnings
+    );
+    let (p, q) = (r.get("orifice.A.p").unwrap(), r.get("orifice.q").unwrap());
+    let mut sides = [0, 0];
+    for ((p, q), t) in p.iter().zip(&q).zip(&r.time) {
+        let law = if *p >= p_cr {
+            sides[0] += 1;
+            cd * area * (2.0 * p / rho).sqrt()
+        } else {
+            sides[1] += 1;
+            2.0 * cd * cd * area * d_h / (re_cr * rho * nu) * p
+        };
+        // to the corrector's tolerance (rtol 1e-4)
+        assert!((q / law - 1.0).abs() < 1e-4, "t {t}: p {p}: q {q} vs {law}");
+    }
+    assert!(sides[0] > 100 && sides[1] > 100, "{sides:?}");
+}

@@ -534,6 +534,24 @@ impl Network {
             )
     }
 
+    /// From now on relation `rel`, a located switch whose laws agree on
+    /// its surface, is followed as the `no_event` ones are: no root
+    /// function, its mode set from its sign at every evaluation and at each
+    /// step's end (what `simulate` does to one that keeps crossing at one
+    /// instant, its state on the surface).
+    pub(crate) fn follow_instead(&mut self, rel: usize) {
+        self.continuous[rel] = true;
+        self.any_continuous = true;
+        let continuous = &self.continuous;
+        for e in &mut self.entries {
+            let rels = e.relation_offset..e.relation_offset + e.relations;
+            if rels.contains(&rel) {
+                e.continuous = true;
+                e.events = rels.clone().any(|j| !continuous[j]);
+            }
+        }
+    }
+
     /// The current modes (for event actions).
     pub(crate) fn modes(&self) -> Vec<bool> {
         self.modes.clone()

@@ -275,6 +275,7 @@ pub fn simulate_observed(
     stops.push(opts.t1);
     let mut next_out = opts.output_step.map(|dt| opts.t0 + dt);
     let mut recent_events: Vec<f64> = Vec::new();
+    let mut crossings = Crossings::default();
     // the switch a step goes on from without restart, until that step succeeds
     let mut resumed: Option<Switch> = None;
     // the last point a failed step was recovered from by a restart
@@ -376,7 +377,24 @@ pub fn simulate_observed(
                         .is_ok();
                 ida.system_mut().set_modes_at_event(t, &yy, &yyp, &dirs);
                 let acted = ida.system_mut().run_event_actions(t, &yy, &yyp, &before);
-                if evaluated && !acted && switch_without_restart(&mut ida, t, &yy, &yyp, r_before) {
+                let switch = if evaluated && !acted {
+                    switch_without_restart(&mut ida, t, &yy, &yyp, r_before)
+                } else {
+                    Kind::Jump
+                };
+                if switch != Kind::Jump
+                    && crossings.record(t, &dirs, opts.chatter_window, |r| {
+                        ida.system_mut().follow_instead(r)
+                    })
+                {
+                    ida.init_roots();
+                    results.warnings.push(format!(
+                        "at t = {t:e} s {} kept crossing at one instant and is followed \
+                         without events from there",
+                        ida.system().relation_name(crossings.last_followed)
+                    ));
+                }
+                if switch == Kind::Resumed {
                     resumed = Some(Switch {
                         t,
                         y: yy,
@@ -408,6 +426,45 @@ pub fn simulate_observed(
     Ok(results)
 }
 
+/// Crossings of one located relation within the chatter window after
+/// which, its switches having all been continuous, it is followed without
+/// events ([`Network::follow_instead`]). Both laws agree on the surface, so
+/// following it is as accurate as locating it: the error test guards the
+/// kink, as for the `no_event` switches. (Seen with a step-size rule
+/// tried on the closed-loop actuator: a valve orifice at its critical
+/// pressure crossed its regime 100 times in 1e-13 s, each crossing a
+/// restart at the start of a step, and the run stopped as chattering.)
+const FOLLOW_AFTER: usize = 10;
+
+/// The continuous switches of the located relations, by time, within the
+/// chatter window.
+#[derive(Default)]
+struct Crossings {
+    recent: Vec<(f64, usize)>,
+    /// The relation [`Crossings::record`] last took off the events.
+    last_followed: usize,
+}
+
+impl Crossings {
+    /// Records the continuous switch of the relations that crossed at `t`
+    /// (`dirs`); hands `follow` each one that crossed [`FOLLOW_AFTER`]
+    /// times within `window`. Whether any was handed.
+    fn record(&mut self, t: f64, dirs: &[i32], window: f64, mut follow: impl FnMut(usize)) -> bool {
+        self.recent.retain(|(s, _)| t - s <= window);
+        let mut followed = false;
+        for r in (0..dirs.len()).filter(|&r| dirs[r] != 0) {
+            self.recent.push((t, r));
+            if self.recent.iter().filter(|(_, q)| *q == r).count() >= FOLLOW_AFTER {
+                follow(r);
+                self.recent.retain(|(_, q)| *q != r);
+                self.last_followed = r;
+                followed = true;
+            }
+        }
+        followed
+    }
+}
+
 /// A switch the integrator went on from without restart: where, the
 /// state there, and the relations that crossed.
 struct Switch {
@@ -427,24 +484,43 @@ const CONTINUOUS_SWITCH: f64 = 1e-3;
 /// by less than [`CONTINUOUS_SWITCH`] of the error tolerance. Then the
 /// integrator goes on from the root with its history, at order 1
 /// ([`Ida::resume_at`]); the laws are those of the new modes from there.
-/// Returns false (nothing changed but the modes) when a restart is needed.
+/// Returns what it found; nothing changed but the modes unless
+/// [`Kind::Resumed`].
 fn switch_without_restart(
     ida: &mut Ida<Network>,
     t: f64,
     y: &[f64],
     yp: &[f64],
     mut r_before: Vec<f64>,
-) -> bool {
+) -> Kind {
     let mut r_after = vec![0.0; y.len()];
     ida.system_mut().begin_correction();
     if ida.system_mut().residual(t, y, yp, &mut r_after).is_err() {
-        return false;
+        return Kind::Jump;
     }
     for (b, a) in r_before.iter_mut().zip(&r_after) {
         *b = a - *b;
     }
     let jump = ida.correction_norm_at(y, yp, &mut r_before);
-    jump.is_some_and(|j| j <= CONTINUOUS_SWITCH) && ida.resume_at(t)
+    if !jump.is_some_and(|j| j <= CONTINUOUS_SWITCH) {
+        Kind::Jump
+    } else if ida.resume_at(t) {
+        Kind::Resumed
+    } else {
+        Kind::ContinuousAtStepStart
+    }
+}
+
+/// What a located switch is, seen at its root.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    /// The residual stays continuous; the integrator went on with its history.
+    Resumed,
+    /// The residual stays continuous, but the root is at the start of the
+    /// last step (no step to keep): a restart.
+    ContinuousAtStepStart,
+    /// The residual jumps (or an event action ran): a restart.
+    Jump,
 }
 
 /// The restart after a located event (modes set, event actions run): the
