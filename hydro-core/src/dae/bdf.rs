@@ -826,6 +826,8 @@ impl<S: DaeSystem> Ida<S> {
     fn back_to_passed(&mut self, search: &mut FirstStepSearch) {
         let h = search.passed.take().unwrap_or(self.h);
         search.tries = 0;
+        // a ratio a constraint failure of the try asked for is the try's
+        self.constraint_rr = None;
         self.rescale_first_step(h / self.h);
     }
 

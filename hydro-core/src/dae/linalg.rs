@@ -326,3 +326,59 @@ impl LinearSolver for SparseLu {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{Choice, Singular, build};
+
+    /// A·x for the matrix whose non-zeros are `values` over `pattern`.
+    fn times(n: usize, pattern: &[(usize, usize)], values: &[f64], x: &[f64]) -> Vec<f64> {
+        let mut b = vec![0.0; n];
+        for (&(r, c), v) in pattern.iter().zip(values) {
+            b[r] += v * x[c];
+        }
+        b
+    }
+
+    #[test]
+    fn both_solvers_solve_a_sparse_system_that_needs_pivoting() {
+        // a zero on the diagonal (row 0), a duplicate entry that adds
+        // ((2, 2) twice), and a second factorisation with another set of
+        // zeros in the same pattern: the solve reads only what the last
+        // factorisation left
+        let n = 4;
+        let pattern = [
+            (0, 1),
+            (1, 0),
+            (1, 1),
+            (2, 2),
+            (2, 2),
+            (2, 3),
+            (3, 0),
+            (3, 3),
+        ];
+        let first = [2.0, 1.0, 3.0, 1.5, 2.5, -1.0, 4.0, 5.0];
+        let second = [1.0, 0.5, 2.0, 3.0, 0.0, 0.0, 1.0, -2.0];
+        let x = [1.0, -2.0, 0.5, 3.0];
+        for choice in [Choice::Dense, Choice::Sparse] {
+            let mut lin = build(choice, n, &pattern).unwrap();
+            for values in [&first, &second] {
+                lin.factor(values).unwrap();
+                let mut b = times(n, &pattern, values, &x);
+                lin.solve(&mut b).unwrap();
+                for (got, want) in b.iter().zip(&x) {
+                    assert!((got - want).abs() < 1e-12, "{choice:?}: {b:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_singular_matrix_is_refused() {
+        let pattern = [(0, 0), (0, 1), (1, 0), (1, 1)];
+        let mut dense = build(Choice::Dense, 2, &pattern).unwrap();
+        assert_eq!(dense.factor(&[1.0, 2.0, 2.0, 4.0]), Err(Singular));
+        assert!(!dense.is_factored());
+        assert_eq!(dense.solve(&mut [1.0, 1.0]), Err(Singular));
+    }
+}

@@ -515,8 +515,8 @@ impl Network {
     }
 
     /// Relation `rel` of the network for messages: its block, the block's
-    /// type and the relation's name in the block's equations
-    /// (`hydro block NAME --equations`).
+    /// type and the relation's name in the block's equations (`modeK`, as
+    /// `hydro block NAME` lists them).
     pub(crate) fn relation_name(&self, rel: usize) -> String {
         self.entries
             .iter()
