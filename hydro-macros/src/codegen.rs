@@ -36,7 +36,7 @@ fn number_text(v: f64) -> String {
     }
 }
 
-fn doc_text(docs: &[String]) -> String {
+pub(crate) fn doc_text(docs: &[String]) -> String {
     docs.join("\n")
 }
 
@@ -1280,8 +1280,25 @@ fn pattern(jac: &[Entry], prime: bool) -> Vec<TokenStream> {
         .collect()
 }
 
+/// The `SignalInfo`s of the declared inputs and outputs; an output's `var`
+/// is the variable it reads where `read` (a leaf block), else 0 (a
+/// composite's outputs are its parts': `var` is never read).
+pub(crate) fn signal_infos(decl: &Declared, read: bool) -> (Vec<TokenStream>, Vec<TokenStream>) {
+    let inputs = decl
+        .inputs
+        .iter()
+        .map(|s| signal_info(&s.name, &s.unit, &s.docs, 0))
+        .collect();
+    let outputs = decl
+        .outputs
+        .iter()
+        .map(|s| signal_info(&s.name, &s.unit, &s.docs, if read { s.var } else { 0 }))
+        .collect();
+    (inputs, outputs)
+}
+
 /// A signal's metadata (`var`: the variable an output reads, 0 for an input).
-pub(crate) fn signal_info(
+fn signal_info(
     name: &Ident,
     unit: &Option<syn::LitStr>,
     docs: &[String],
@@ -1306,14 +1323,7 @@ fn info(m: &Model, d: &Derivatives, text: &str, params: &[TokenStream]) -> Token
     let name_str = decl.name.to_string();
     let doc = doc_text(&decl.docs);
     let nodes = node_infos(decl);
-    let inputs = decl
-        .inputs
-        .iter()
-        .map(|s| signal_info(&s.name, &s.unit, &s.docs, 0));
-    let outputs = decl
-        .outputs
-        .iter()
-        .map(|s| signal_info(&s.name, &s.unit, &s.docs, s.var));
+    let (inputs, outputs) = signal_infos(decl, true);
     let vars = decl.variables.iter().map(var_info);
     let discrete = decl.discrete.iter().map(var_info);
     let branches = m.branches.iter().map(|(v, f, t)| {

@@ -16,7 +16,7 @@ use quote::{format_ident, quote};
 use syn::Ident;
 
 use crate::ast::{BinOp, ConnEnd, Connection, Expr, IndexRange, ParamKind};
-use crate::codegen::{Params, check_tokens, node_infos, params, port_type, signal_info};
+use crate::codegen::{Params, check_tokens, doc_text, node_infos, params, port_type, signal_infos};
 use crate::declared::Declared;
 use crate::lower::Model;
 
@@ -643,7 +643,7 @@ fn items(
         }
     });
     let name_str = name.to_string();
-    let doc = def.docs.join("\n");
+    let doc = doc_text(&def.docs);
     let ports_doc = format!("Port handles of a [`{name}`] in a circuit.");
     let by_name = crate::codegen::by_name(
         name,
@@ -653,15 +653,7 @@ fn items(
         quote!(Self::info().parameters),
     );
     let nodes = node_infos(def);
-    // a composite's outputs are its parts' (`var` is never read)
-    let inputs = def
-        .inputs
-        .iter()
-        .map(|s| signal_info(&s.name, &s.unit, &s.docs, 0));
-    let outputs = def
-        .outputs
-        .iter()
-        .map(|s| signal_info(&s.name, &s.unit, &s.docs, 0));
+    let (inputs, outputs) = signal_infos(def, false);
     let part_list: Vec<String> = def
         .components
         .iter()

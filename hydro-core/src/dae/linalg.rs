@@ -91,8 +91,6 @@ pub struct DenseLu {
     lower: CompactColumns,
     /// The non-zeros of U above the diagonal, (row, value), column by column.
     upper: CompactColumns,
-    /// U's diagonal.
-    diagonal: Vec<f64>,
     factored: bool,
 }
 
@@ -142,7 +140,6 @@ impl DenseLu {
             pivots: vec![0; n],
             lower: CompactColumns::new(n),
             upper: CompactColumns::new(n),
-            diagonal: vec![0.0; n],
             factored: false,
         }
     }
@@ -191,9 +188,6 @@ impl LinearSolver for DenseLu {
         self.lower
             .gather(n, |k| (k + 1, &lu[k * n + k + 1..(k + 1) * n]));
         self.upper.gather(n, |k| (0, &lu[k * n..k * n + k]));
-        for (k, d) in self.diagonal.iter_mut().enumerate() {
-            *d = lu[k * n + k];
-        }
         self.factored = true;
         Ok(())
     }
@@ -221,7 +215,7 @@ impl LinearSolver for DenseLu {
         }
         // U x = y, column by column from the last
         for k in (0..n).rev() {
-            b[k] /= self.diagonal[k];
+            b[k] /= self.lu[k * n + k];
             let bk = b[k];
             if bk != 0.0 {
                 for &(r, u) in self.upper.column(k) {

@@ -382,16 +382,19 @@ pub fn simulate_observed(
                 } else {
                     Kind::Jump
                 };
-                if switch != Kind::Jump
-                    && crossings.record(t, &dirs, opts.chatter_window, |r| {
-                        ida.system_mut().follow_instead(r)
-                    })
-                {
+                let followed = match switch {
+                    Kind::Jump => Vec::new(),
+                    _ => crossings.record(t, &dirs, opts.chatter_window),
+                };
+                for &r in &followed {
+                    ida.system_mut().follow_instead(r);
+                }
+                if let Some(&r) = followed.last() {
                     ida.init_roots();
                     results.warnings.push(format!(
                         "at t = {t:e} s {} kept crossing at one instant and is followed \
                          without events from there",
-                        ida.system().relation_name(crossings.last_followed)
+                        ida.system().relation_name(r)
                     ));
                 }
                 if switch == Kind::Resumed {
@@ -441,27 +444,23 @@ const FOLLOW_AFTER: usize = 10;
 #[derive(Default)]
 struct Crossings {
     recent: Vec<(f64, usize)>,
-    /// The relation [`Crossings::record`] last took off the events.
-    last_followed: usize,
 }
 
 impl Crossings {
     /// Records the continuous switch of the relations that crossed at `t`
-    /// (`dirs`); hands `follow` each one that crossed [`FOLLOW_AFTER`]
-    /// times within `window`. Whether any was handed.
-    fn record(&mut self, t: f64, dirs: &[i32], window: f64, mut follow: impl FnMut(usize)) -> bool {
+    /// (`dirs`); returns those that crossed [`FOLLOW_AFTER`] times within
+    /// `window`, to be followed from now on.
+    fn record(&mut self, t: f64, dirs: &[i32], window: f64) -> Vec<usize> {
         self.recent.retain(|(s, _)| t - s <= window);
-        let mut followed = false;
+        let mut follow = Vec::new();
         for r in (0..dirs.len()).filter(|&r| dirs[r] != 0) {
             self.recent.push((t, r));
             if self.recent.iter().filter(|(_, q)| *q == r).count() >= FOLLOW_AFTER {
-                follow(r);
                 self.recent.retain(|(_, q)| *q != r);
-                self.last_followed = r;
-                followed = true;
+                follow.push(r);
             }
         }
-        followed
+        follow
     }
 }
 
