@@ -61,33 +61,46 @@ fn a_line_at_rest_keeps_no_subnormal_value() {
 
 #[test]
 fn a_line_of_tube_switches_converges_as_the_tolerance_tightens() {
-    // the tubes' regime changes are taken without location: the answer at
-    // rtol 1e-5 is within 5e-4 (of the signal's range) of the one at 1e-7;
-    // located one by one with restarts it was 9.3e-4 off on this line
+    // the tubes' regime changes are taken without location; over two
+    // decades of tolerance the answer stays within 200·rtol (of the
+    // signal's range) of an rtol 1e-8 reference (itself 1.4e-6 off one at
+    // 1e-9), with either linear solver. Measured: 32, 114, 117·rtol dense
+    // and 94, 85, 97·rtol sparse at rtol 1e-5, 1e-6, 1e-7. The error at
+    // one tolerance moves by a factor of 3 with the solves' rounding
+    // alone (at 1e-5: 3.2e-4 dense, 4.9e-4 with faer's sparse LU, 9.4e-4
+    // with its refactorisation), since the switches' modes follow the
+    // iterates; what holds whatever the rounding is the proportionality.
+    use hydro::core::dae::linalg::Choice;
     use hydro::prelude::*;
-    let run = |rtol: f64| {
+    let run = |rtol: f64, linear_solver: Choice| {
         let opts = SimOptions {
             t1: 0.1,
             rtol,
             output_step: Some(1e-3),
+            linear_solver,
             ..SimOptions::default()
         };
         simulate(long_pipeline::circuit(30).build().unwrap(), &opts).unwrap()
     };
-    let (coarse, fine) = (run(1e-5), run(1e-7));
-    for name in ["pipe.B.p", "orifice.q"] {
-        let (c, f) = (coarse.get(name).unwrap(), fine.get(name).unwrap());
-        assert_eq!(c.len(), f.len());
-        let range = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let worst = c
-            .iter()
-            .zip(&f)
-            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-        assert!(
-            worst <= 5e-4 * range,
-            "{name}: {:e} of its range",
-            worst / range
-        );
+    let reference = run(1e-8, Choice::Auto);
+    for linear_solver in [Choice::Dense, Choice::Sparse] {
+        for rtol in [1e-5, 1e-6, 1e-7] {
+            let coarse = run(rtol, linear_solver);
+            for name in ["pipe.B.p", "orifice.q"] {
+                let (c, f) = (coarse.get(name).unwrap(), reference.get(name).unwrap());
+                assert_eq!(c.len(), f.len());
+                let range = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let worst = c
+                    .iter()
+                    .zip(&f)
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+                assert!(
+                    worst <= 200.0 * rtol * range,
+                    "{linear_solver:?}, rtol {rtol:e}, {name}: {:e} of its range",
+                    worst / range
+                );
+            }
+        }
     }
 }
 

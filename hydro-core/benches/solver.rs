@@ -74,7 +74,7 @@ fn factor_and_solve(solver: &mut dyn linalg::LinearSolver, values: &[f64], b: &m
 
 fn linear_solvers(c: &mut Criterion) {
     let mut g = c.benchmark_group("linalg");
-    for n in [8, 16, 24, 32, 48, 64, 96] {
+    for n in [3, 4, 6, 8, 16, 24, 32, 48, 64, 96] {
         let (pattern, values) = circuit_matrix(n);
         let mut b = vec![0.0; n];
         for (name, choice) in [("dense", Choice::Dense), ("sparse", Choice::Sparse)] {

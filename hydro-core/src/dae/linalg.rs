@@ -2,24 +2,22 @@
 //!
 //! The matrix arrives as values over a fixed (row, column) pattern. A dense
 //! LU with partial pivoting (in place, in storage kept for the run) serves
-//! small systems; faer's sparse LU serves large ones, with the symbolic
-//! analysis (COLAMD ordering, elimination tree) done once and only the
-//! numeric factorisation per Jacobian update, into storage and workspace
-//! kept for the run. Neither allocates after construction. The switch
-//! point, [`DENSE_LIMIT`] unknowns, is the break-even measured on this
-//! machine (`cargo bench -p hydro-core --bench solver -- linalg`, one
-//! factorisation and one solve of a circuit-like matrix: dense 1.7 µs
-//! against sparse 2.3 µs at 32 unknowns, 3.5 against 4.2 at 48, 9.7
-//! against 4.4 at 64; the dense elimination skips zero multipliers, which
-//! is what moved the break-even up from about 24 with nalgebra's LU) and
-//! can be overridden with [`Choice`] (`SimOptions::linear_solver`). Solutions are checked
-//! for NaN and infinity, since faer's sparse LU does not report numerical
-//! singularity.
+//! small systems; a sparse LU serves large ones: faer's COLAMD ordering
+//! once, faer's pivoting factorisation the first time, and from then on a
+//! refactorisation with the same pivots and patterns (KLU's refactor),
+//! which chooses pivots again only when a kept one gets too small
+//! ([`SparseLu`]). Neither allocates after its first factorisation. The
+//! switch point, [`DENSE_LIMIT`] unknowns, can be overridden with
+//! [`Choice`] (`SimOptions::linear_solver`); `cargo bench -p hydro-core
+//! --bench solver -- linalg` times one factorisation and one solve of a
+//! circuit-like matrix with each. Solutions are checked for NaN and
+//! infinity.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::sparse::linalg::lu::{LuRef, NumericLu, SymbolicLu, factorize_symbolic_lu};
+use faer::perm::PermRef;
+use faer::sparse::linalg::lu::factorize_symbolic_lu;
+use faer::sparse::linalg::lu::simplicial::{self, SimplicialLu};
 use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
-use faer::{Conj, MatMut, Par};
 
 /// Which linear solver a run uses.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -111,22 +109,65 @@ impl CompactColumns {
 
     /// Gathers the non-zeros of column-major `column(k)` for every k.
     fn gather<'a>(&mut self, n: usize, column: impl Fn(usize) -> (usize, &'a [f64])) {
-        self.start.clear();
-        self.entries.clear();
+        self.clear();
         for k in 0..n {
-            self.start.push(self.entries.len());
             let (first_row, values) = column(k);
-            for (i, v) in values.iter().enumerate() {
-                if *v != 0.0 {
-                    self.entries.push((first_row + i, *v));
-                }
-            }
+            self.push_column(
+                values
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, v)| **v != 0.0)
+                    .map(|(i, v)| (first_row + i, *v)),
+            );
         }
+    }
+
+    fn clear(&mut self) {
+        self.start.clear();
+        self.start.push(0);
+        self.entries.clear();
+    }
+
+    /// Appends the next column's entries.
+    fn push_column(&mut self, entries: impl Iterator<Item = (usize, f64)>) {
+        self.entries.extend(entries);
         self.start.push(self.entries.len());
     }
 
     fn column(&self, k: usize) -> &[(usize, f64)] {
         &self.entries[self.start[k]..self.start[k + 1]]
+    }
+
+    fn column_mut(&mut self, k: usize) -> &mut [(usize, f64)] {
+        &mut self.entries[self.start[k]..self.start[k + 1]]
+    }
+
+    /// Solves L·x = b in place, L unit lower triangular with these
+    /// columns below its diagonal.
+    fn solve_unit_lower(&self, b: &mut [f64]) {
+        for k in 0..b.len() {
+            let bk = b[k];
+            if bk != 0.0 {
+                for &(r, l) in self.column(k) {
+                    b[r] -= bk * l;
+                }
+            }
+        }
+    }
+
+    /// Solves U·x = b in place, U upper triangular with these columns
+    /// above its diagonal; `divide(k, v)` divides v by U's k-th diagonal
+    /// entry.
+    fn solve_upper(&self, divide: impl Fn(usize, f64) -> f64, b: &mut [f64]) {
+        for k in (0..b.len()).rev() {
+            b[k] = divide(k, b[k]);
+            let bk = b[k];
+            if bk != 0.0 {
+                for &(r, u) in self.column(k) {
+                    b[r] -= bk * u;
+                }
+            }
+        }
     }
 }
 
@@ -204,46 +245,65 @@ impl LinearSolver for DenseLu {
         for k in 0..n {
             b.swap(k, self.pivots[k]);
         }
-        // L y = b (unit diagonal), column by column
-        for k in 0..n {
-            let bk = b[k];
-            if bk != 0.0 {
-                for &(r, l) in self.lower.column(k) {
-                    b[r] -= bk * l;
-                }
-            }
-        }
-        // U x = y, column by column from the last
-        for k in (0..n).rev() {
-            b[k] /= self.lu[k * n + k];
-            let bk = b[k];
-            if bk != 0.0 {
-                for &(r, u) in self.upper.column(k) {
-                    b[r] -= bk * u;
-                }
-            }
-        }
-        if b.iter().any(|x| !x.is_finite()) {
-            return Err(Singular);
-        }
-        Ok(())
+        self.lower.solve_unit_lower(b);
+        self.upper.solve_upper(|k, v| v / self.lu[k * n + k], b);
+        finite(b)
     }
 }
 
-/// faer sparse LU: one symbolic analysis, numeric refactorisation per
-/// update into storage kept for the run.
+/// A sparse LU: faer's COLAMD column order, computed once, and faer's
+/// left-looking factorisation with partial pivoting (Gilbert–Peierls),
+/// whose pivot rows and fill pattern are then kept. Later factorisations
+/// are refactorisations (KLU's `klu_refactor`): the same pivot rows, the
+/// same patterns of L and U, only the arithmetic, column by column (the
+/// structural patterns of a pivoting factorisation hold every fill that
+/// any values on the matrix's pattern can produce with those pivots). A
+/// refactorisation whose pivot falls below [`REFACTOR_PIVOT`] times the
+/// largest entry left in its column (a multiplier above 1/REFACTOR_PIVOT)
+/// is abandoned for a pivoting factorisation, which chooses new pivots.
+/// The solves run over the factors' compact columns. Nothing is allocated
+/// after the first factorisation but when a pivoting one's fill grows.
 pub struct SparseLu {
+    n: usize,
+    /// The matrix's pattern, column by column, rows sorted.
     symbolic: SymbolicSparseColMat<usize>,
     /// For each pattern entry, the index of its value in column storage.
     position: Vec<usize>,
     values: Vec<f64>,
-    lu_symbolic: SymbolicLu<usize>,
-    numeric: NumericLu<usize, f64>,
+    /// Step j eliminates column `col_perm[j]` (COLAMD's order).
+    col_perm: Vec<usize>,
+    col_perm_inv: Vec<usize>,
+    /// Step j's pivot is row `row_perm[j]`; `row_perm_inv` is the inverse.
+    row_perm: Vec<usize>,
+    row_perm_inv: Vec<usize>,
+    /// Each matrix entry's row in pivot order, for refactorisations.
+    pivot_row: Vec<usize>,
+    /// The last pivoting factorisation, faer's storage kept for the next.
+    pivoted: SimplicialLu<usize, f64>,
     factor_mem: MemBuffer,
-    solve_mem: MemBuffer,
+    /// L below its unit diagonal and U above its diagonal, by columns in
+    /// pivot order; U's rows ascending, the order a refactorisation needs.
+    lower: CompactColumns,
+    upper: CompactColumns,
+    /// The reciprocals of U's diagonal: the back substitution's chain of
+    /// dependent operations multiplies (a division's latency is three to
+    /// four times a multiplication's; one line's solves: 5 % of its run).
+    inverse_diagonal: Vec<f64>,
+    /// A refactorisation's dense column, all zero between columns.
+    column: Vec<f64>,
+    /// The solve's right-hand side in pivot order.
+    permuted: Vec<f64>,
+    /// Whether pivots and patterns are in place for a refactorisation.
+    pivots: bool,
     factored: bool,
-    n: usize,
+    /// Factorisations that chose pivots, and that reused them.
+    counts: (usize, usize),
 }
+
+/// A refactorisation keeps its pivot while it is at least this fraction
+/// of the largest entry below it in its column (UMFPACK's and MA48's
+/// default threshold): multipliers stay within 10 in magnitude.
+pub const REFACTOR_PIVOT: f64 = 0.1;
 
 impl SparseLu {
     /// Analyses the pattern of an n×n matrix.
@@ -262,23 +322,139 @@ impl SparseLu {
                     .map_err(|_| Singular)
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let lu_symbolic =
+        let ordering =
             factorize_symbolic_lu(symbolic.as_ref(), Default::default()).map_err(|_| Singular)?;
-        let factor_mem = MemBuffer::new(
-            lu_symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()),
-        );
-        let solve_mem = MemBuffer::new(lu_symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
+        let (col_perm, col_perm_inv) = ordering.col_perm().arrays();
+        let factor_mem = MemBuffer::new(simplicial::factorize_simplicial_numeric_lu_scratch::<
+            usize,
+            f64,
+        >(n, n));
+        let nnz = symbolic.row_idx().len();
         Ok(SparseLu {
-            values: vec![0.0; symbolic.row_idx().len()],
+            n,
+            values: vec![0.0; nnz],
+            pivot_row: vec![0; nnz],
             symbolic,
             position,
-            lu_symbolic,
-            numeric: NumericLu::new(),
+            col_perm: col_perm.to_vec(),
+            col_perm_inv: col_perm_inv.to_vec(),
+            row_perm: vec![0; n],
+            row_perm_inv: vec![0; n],
+            pivoted: SimplicialLu::new(),
             factor_mem,
-            solve_mem,
+            lower: CompactColumns::new(0),
+            upper: CompactColumns::new(0),
+            inverse_diagonal: vec![0.0; n],
+            column: vec![0.0; n],
+            permuted: vec![0.0; n],
+            pivots: false,
             factored: false,
-            n,
+            counts: (0, 0),
         })
+    }
+
+    /// How many factorisations chose pivots, and how many reused them.
+    pub fn counts(&self) -> (usize, usize) {
+        self.counts
+    }
+
+    /// Factorises `values` with partial pivoting and keeps the pivots and
+    /// the patterns of the factors.
+    fn factor_pivoting(&mut self) -> Result<(), Singular> {
+        self.pivots = false;
+        self.counts.0 += 1;
+        let n = self.n;
+        let a = SparseColMatRef::new(self.symbolic.as_ref(), &self.values);
+        simplicial::factorize_simplicial_numeric_lu(
+            &mut self.row_perm,
+            &mut self.row_perm_inv,
+            &mut self.pivoted,
+            a,
+            PermRef::new_checked(&self.col_perm, &self.col_perm_inv, n),
+            MemStack::new(&mut self.factor_mem),
+        )
+        .map_err(|_| Singular)?;
+        // faer's columns: L's starts with its unit diagonal, U's ends with
+        // the pivot, both in an unsorted order; rows are in pivot order
+        let (l, u) = (
+            self.pivoted.l_factor_unsorted(),
+            self.pivoted.u_factor_unsorted(),
+        );
+        self.lower.clear();
+        self.upper.clear();
+        for j in 0..n {
+            let rows = l.row_idx_of_col_raw(j).iter();
+            self.lower.push_column(
+                rows.zip(l.val_of_col(j))
+                    .filter(|(r, _)| **r != j)
+                    .map(|(r, v)| (*r, *v)),
+            );
+            let rows = u.row_idx_of_col_raw(j).iter();
+            let mut pivot = 0.0;
+            self.upper.push_column(
+                rows.zip(u.val_of_col(j))
+                    .filter(|(r, v)| {
+                        if **r == j {
+                            pivot = **v;
+                        }
+                        **r != j
+                    })
+                    .map(|(r, v)| (*r, *v)),
+            );
+            self.upper.column_mut(j).sort_unstable_by_key(|e| e.0);
+            if pivot == 0.0 || !pivot.is_finite() {
+                return Err(Singular);
+            }
+            self.inverse_diagonal[j] = 1.0 / pivot;
+        }
+        for (p, &r) in self.pivot_row.iter_mut().zip(self.symbolic.row_idx()) {
+            *p = self.row_perm_inv[r];
+        }
+        self.pivots = true;
+        Ok(())
+    }
+
+    /// Refactorises `values` with the kept pivots and patterns (left-looking:
+    /// column j of U is L⁻¹ times the matrix's column, then L's column is
+    /// what is left below the pivot over the pivot). False, with nothing
+    /// usable left, when a pivot falls below [`REFACTOR_PIVOT`].
+    fn refactor(&mut self) -> bool {
+        let x = &mut self.column;
+        let (col_ptr, values) = (self.symbolic.col_ptr(), &self.values);
+        for j in 0..self.n {
+            let c = self.col_perm[j];
+            for p in col_ptr[c]..col_ptr[c + 1] {
+                x[self.pivot_row[p]] = values[p];
+            }
+            for e in self.upper.column_mut(j) {
+                let ukj = x[e.0];
+                x[e.0] = 0.0;
+                e.1 = ukj;
+                if ukj != 0.0 {
+                    for &(i, l) in self.lower.column(e.0) {
+                        x[i] -= l * ukj;
+                    }
+                }
+            }
+            let pivot = x[j];
+            x[j] = 0.0;
+            let largest = self
+                .lower
+                .column(j)
+                .iter()
+                .fold(0.0f64, |m, e| m.max(x[e.0].abs()));
+            if !(pivot.abs() >= REFACTOR_PIVOT * largest) || pivot == 0.0 || !pivot.is_finite() {
+                x.iter_mut().for_each(|v| *v = 0.0);
+                return false;
+            }
+            self.inverse_diagonal[j] = 1.0 / pivot;
+            for e in self.lower.column_mut(j) {
+                e.1 = x[e.0] / pivot;
+                x[e.0] = 0.0;
+            }
+        }
+        self.counts.1 += 1;
+        true
     }
 }
 
@@ -289,16 +465,9 @@ impl LinearSolver for SparseLu {
         for (&p, v) in self.position.iter().zip(values) {
             self.values[p] += v;
         }
-        let a = SparseColMatRef::new(self.symbolic.as_ref(), &self.values);
-        self.lu_symbolic
-            .factorize_numeric_lu(
-                &mut self.numeric,
-                a,
-                Par::Seq,
-                MemStack::new(&mut self.factor_mem),
-                Default::default(),
-            )
-            .map_err(|_| Singular)?;
+        if !(self.pivots && self.refactor()) {
+            self.factor_pivoting()?;
+        }
         self.factored = true;
         Ok(())
     }
@@ -311,19 +480,32 @@ impl LinearSolver for SparseLu {
         if !self.factored {
             return Err(Singular);
         }
-        let lu = LuRef::new_unchecked(&self.lu_symbolic, &self.numeric);
-        let rhs = MatMut::from_column_major_slice_mut(b, self.n, 1);
-        lu.solve_in_place_with_conj(Conj::No, rhs, Par::Seq, MemStack::new(&mut self.solve_mem));
-        if b.iter().any(|x| !x.is_finite()) {
-            return Err(Singular);
+        let c = &mut self.permuted;
+        for (cj, &r) in c.iter_mut().zip(&self.row_perm) {
+            *cj = b[r];
         }
+        self.lower.solve_unit_lower(c);
+        self.upper
+            .solve_upper(|k, v| v * self.inverse_diagonal[k], c);
+        for (cj, &col) in c.iter().zip(&self.col_perm) {
+            b[col] = *cj;
+        }
+        finite(b)
+    }
+}
+
+/// A solution with a NaN or an infinity is refused.
+fn finite(x: &[f64]) -> Result<(), Singular> {
+    if x.iter().all(|v| v.is_finite()) {
         Ok(())
+    } else {
+        Err(Singular)
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::{Choice, Singular, build};
+    use super::{Choice, LinearSolver, Singular, SparseLu, build};
 
     /// A·x for the matrix whose non-zeros are `values` over `pattern`.
     fn times(n: usize, pattern: &[(usize, usize)], values: &[f64], x: &[f64]) -> Vec<f64> {
@@ -374,5 +556,69 @@ mod tests {
         assert_eq!(dense.factor(&[1.0, 2.0, 2.0, 4.0]), Err(Singular));
         assert!(!dense.is_factored());
         assert_eq!(dense.solve(&mut [1.0, 1.0]), Err(Singular));
+    }
+
+    /// A line-like matrix (a band with a few long-range couplings), its
+    /// values from a deterministic sequence.
+    fn line_matrix(n: usize, seed: u64) -> (Vec<(usize, usize)>, Vec<f64>) {
+        let mut state = seed;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let mut pattern = Vec::new();
+        for i in 0..n {
+            for j in [i.wrapping_sub(1), i, i + 1, (i * 7 + 3) % n] {
+                if j < n && !pattern.contains(&(i, j)) {
+                    pattern.push((i, j));
+                }
+            }
+        }
+        let values = pattern
+            .iter()
+            .map(|&(i, j)| if i == j { 0.5 * next() } else { next() })
+            .collect();
+        (pattern, values)
+    }
+
+    #[test]
+    fn refactorisations_solve_like_a_fresh_dense_factorisation() {
+        // the sparse solver's later factorisations reuse the first one's
+        // pivots and patterns, or choose new pivots when a kept one gets
+        // too small: on values that drift by a few per cent (as an
+        // iteration matrix's do) and on fresh ones with weak diagonals,
+        // each solution matches the dense LU's
+        let n = 120;
+        let (pattern, base) = line_matrix(n, 0);
+        let mut sparse = SparseLu::new(n, &pattern).unwrap();
+        let mut dense = build(Choice::Dense, n, &pattern).unwrap();
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+        for seed in 1..20 {
+            let (_, fresh) = line_matrix(n, seed);
+            let values: Vec<f64> = if seed % 4 == 0 {
+                fresh
+            } else {
+                base.iter()
+                    .zip(&fresh)
+                    .map(|(b, e)| b * (1.0 + 0.05 * e))
+                    .collect()
+            };
+            sparse.factor(&values).unwrap();
+            dense.factor(&values).unwrap();
+            let b = times(n, &pattern, &values, &x);
+            let (mut xs, mut xd) = (b.clone(), b);
+            sparse.solve(&mut xs).unwrap();
+            dense.solve(&mut xd).unwrap();
+            for ((s, d), want) in xs.iter().zip(&xd).zip(&x) {
+                assert!(
+                    (s - want).abs() < 1e-8 && (s - d).abs() < 1e-8,
+                    "seed {seed}: {s} {d} {want}"
+                );
+            }
+        }
+        let (pivoting, reusing) = sparse.counts();
+        assert!(pivoting >= 5 && reusing >= 5, "{pivoting} {reusing}");
     }
 }
