@@ -443,7 +443,9 @@ impl SparseLu {
                 .column(j)
                 .iter()
                 .fold(0.0f64, |m, e| m.max(x[e.0].abs()));
-            if !(pivot.abs() >= REFACTOR_PIVOT * largest) || pivot == 0.0 || !pivot.is_finite() {
+            // false too when the column holds a NaN
+            let kept = pivot != 0.0 && pivot.is_finite() && pivot.abs() >= REFACTOR_PIVOT * largest;
+            if !kept {
                 x.iter_mut().for_each(|v| *v = 0.0);
                 return false;
             }
