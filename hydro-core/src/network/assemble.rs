@@ -557,6 +557,11 @@ impl Network {
         self.modes.clone()
     }
 
+    /// Sets the modes to `modes` (as [`Network::modes`] gave them).
+    pub(crate) fn set_mode_values(&mut self, modes: &[bool]) {
+        self.modes.copy_from_slice(modes);
+    }
+
     /// Sets every mode from the sign of its zero-crossing function at (t, y, y').
     pub(crate) fn set_modes(&mut self, t: f64, y: &[f64], yp: &[f64]) -> bool {
         self.update_modes(t, y, yp, false)

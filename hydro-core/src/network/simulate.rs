@@ -378,7 +378,7 @@ pub fn simulate_observed(
                 ida.system_mut().set_modes_at_event(t, &yy, &yyp, &dirs);
                 let acted = ida.system_mut().run_event_actions(t, &yy, &yyp, &before);
                 let switch = if evaluated && !acted {
-                    switch_without_restart(&mut ida, t, &yy, &yyp, r_before)
+                    switch_without_restart(&mut ida, t, &yy, &yyp, (&before, r_before), &dirs)
                 } else {
                     Kind::Jump
                 };
@@ -478,29 +478,57 @@ struct Switch {
 const CONTINUOUS_SWITCH: f64 = 1e-3;
 
 /// A switch at a located root whose residual stays continuous: the change
-/// of the residual the new modes make at the root, `r_before` (with the
-/// old modes) against the residual with the new ones, moves the solution
-/// by less than [`CONTINUOUS_SWITCH`] of the error tolerance. Then the
-/// integrator goes on from the root with its history, at order 1
+/// of the residual the new modes make on the switching surface moves the
+/// solution by less than [`CONTINUOUS_SWITCH`] of the error tolerance.
+/// Then the integrator goes on from the root with its history, at order 1
 /// ([`Ida::resume_at`]); the laws are those of the new modes from there.
 /// Returns what it found; nothing changed but the modes unless
 /// [`Kind::Resumed`].
+///
+/// The root is located to a time tolerance, not on the surface: there the
+/// two laws of a continuous switch differ by their slope times the
+/// distance, which against a tight absolute tolerance (1e-12 on a dead
+/// zone's output, the root 1e-13 s past its surface) looks like a jump.
+/// So the change is taken at a second point of the step, [`SECOND_POINT`]
+/// before the root, too, and both are extrapolated along the trajectory
+/// to where the crossing relation's function is zero: ΔR* = ΔR₁ − (ΔR₂ −
+/// ΔR₁)·g₁/(g₂ − g₁). A continuous switch's change vanishes there, a
+/// jump's is what it is. (Several relations crossing at once: the change
+/// at the root, as is.)
 fn switch_without_restart(
     ida: &mut Ida<Network>,
     t: f64,
     y: &[f64],
     yp: &[f64],
-    mut r_before: Vec<f64>,
+    (before, r_before): (&[bool], Vec<f64>),
+    dirs: &[i32],
 ) -> Kind {
-    let mut r_after = vec![0.0; y.len()];
-    ida.system_mut().begin_correction();
-    if ida.system_mut().residual(t, y, yp, &mut r_after).is_err() {
+    let after = ida.system().modes();
+    let Some(mut change) = mode_change(ida, t, y, yp, before, &after, Some(r_before)) else {
         return Kind::Jump;
+    };
+    let crossed: Vec<usize> = (0..dirs.len()).filter(|&k| dirs[k] != 0).collect();
+    let step_start = ida.time() - ida.last_step();
+    let ttol = 100.0 * f64::EPSILON * (t.abs() + ida.last_step().abs());
+    let t2 = t - (SECOND_POINT * ttol).min(0.5 * (t - step_start));
+    if let ([j], true) = (crossed.as_slice(), t - t2 > 10.0 * ttol) {
+        let n = y.len();
+        let (mut y2, mut yp2) = (vec![0.0; n], vec![0.0; n]);
+        ida.solution_at(t2, &mut y2, &mut yp2);
+        let mut g1 = vec![0.0; dirs.len()];
+        let mut g2 = g1.clone();
+        ida.system_mut().roots(t, y, yp, &mut g1);
+        ida.system_mut().roots(t2, &y2, &yp2, &mut g2);
+        let change2 = mode_change(ida, t2, &y2, &yp2, before, &after, None);
+        if let (Some(change2), true) = (change2, g2[*j] != g1[*j]) {
+            let s = g1[*j] / (g2[*j] - g1[*j]);
+            for (c1, c2) in change.iter_mut().zip(&change2) {
+                *c1 -= (c2 - *c1) * s;
+            }
+        }
     }
-    for (b, a) in r_before.iter_mut().zip(&r_after) {
-        *b = a - *b;
-    }
-    let jump = ida.correction_norm_at(y, yp, &mut r_before);
+    ida.system_mut().set_mode_values(&after);
+    let jump = ida.correction_norm_at(y, yp, &mut change);
     if !jump.is_some_and(|j| j <= CONTINUOUS_SWITCH) {
         Kind::Jump
     } else if ida.resume_at(t) {
@@ -508,6 +536,42 @@ fn switch_without_restart(
     } else {
         Kind::ContinuousAtStepStart
     }
+}
+
+/// How far before a located root, in root-location tolerances, the second
+/// evaluation of a switch's change is made (at most half the way back to
+/// the step's start): far enough that the root's distance to its surface
+/// is a ten-thousandth of it, near enough that the laws are linear there.
+const SECOND_POINT: f64 = 1e4;
+
+/// The residual with the modes `after` less the one with `before` at
+/// (t, y, y'), the latter given if known; None if either fails. The modes
+/// are left as `after`.
+fn mode_change(
+    ida: &mut Ida<Network>,
+    t: f64,
+    y: &[f64],
+    yp: &[f64],
+    before: &[bool],
+    after: &[bool],
+    r_before: Option<Vec<f64>>,
+) -> Option<Vec<f64>> {
+    let net = ida.system_mut();
+    let mut evaluate = |modes: &[bool]| {
+        let mut r = vec![0.0; y.len()];
+        net.set_mode_values(modes);
+        net.begin_correction();
+        net.residual(t, y, yp, &mut r).ok().map(|()| r)
+    };
+    let mut change = match r_before {
+        Some(r) => r,
+        None => evaluate(before)?,
+    };
+    let r_after = evaluate(after)?;
+    for (c, a) in change.iter_mut().zip(&r_after) {
+        *c = a - *c;
+    }
+    Some(change)
 }
 
 /// What a located switch is, seen at its root.
