@@ -14,6 +14,7 @@ fn roberts() {
     let opts = Options {
         rtol: 1e-4,
         atol: vec![1e-8, 1e-6, 1e-6],
+        linear_solver: Choice::Dense,
         ..Options::default()
     };
     let mut ida = Ida::new(Roberts, 0.0, &y0, &yp0, opts).expect("valid problem");

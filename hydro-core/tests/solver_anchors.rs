@@ -7,9 +7,12 @@ use hydro_core::test_models::{Heat2d, Roberts};
 #[test]
 fn roberts_matches_ida_anchor() {
     let (y0, yp0) = Roberts::initial();
+    // IDA's idaRoberts_dns, with its dense linear solver (the sparse LU's
+    // other rounding moves the second root by 3e-8 of its time)
     let opts = Options {
         rtol: 1e-4,
         atol: vec![1e-8, 1e-6, 1e-6],
+        linear_solver: Choice::Dense,
         ..Options::default()
     };
     let mut ida = Ida::new(Roberts, 0.0, &y0, &yp0, opts).unwrap();

@@ -1,17 +1,20 @@
 //! Linear solvers for the Newton iteration matrix, behind one interface.
 //!
-//! The matrix arrives as values over a fixed (row, column) pattern. A dense
-//! LU with partial pivoting (in place, in storage kept for the run) serves
-//! small systems; a sparse LU serves large ones: faer's COLAMD ordering
-//! once, faer's pivoting factorisation the first time, and from then on a
-//! refactorisation with the same pivots and patterns (KLU's refactor),
-//! which chooses pivots again only when a kept one gets too small
-//! ([`SparseLu`]). Neither allocates after its first factorisation. The
-//! switch point, [`DENSE_LIMIT`] unknowns, can be overridden with
-//! [`Choice`] (`SimOptions::linear_solver`); `cargo bench -p hydro-core
-//! --bench solver -- linalg` times one factorisation and one solve of a
-//! circuit-like matrix with each. Solutions are checked for NaN and
-//! infinity.
+//! The matrix arrives as values over a fixed (row, column) pattern. A sparse
+//! LU serves every circuit: faer's COLAMD ordering once, faer's pivoting
+//! factorisation the first time, and from then on a refactorisation with
+//! the same pivots and patterns (KLU's refactor), which chooses pivots
+//! again only when a kept one gets too small ([`SparseLu`]). A dense LU
+//! with partial pivoting (in place, in storage kept for the run) is there
+//! for IDA's dense configurations (the ROBER anchor) and by choice
+//! ([`Choice`], `SimOptions::linear_solver`). Neither allocates after its
+//! first factorisation. Measured (`cargo bench -p hydro-core --bench
+//! solver -- linalg`, one factorisation and one solve of a circuit-like
+//! matrix): sparse 76 ns against dense 99 ns at 3 unknowns, 225 against
+//! 339 at 8, 966 against 3,229 at 32, 2,037 against 12,502 at 64; over
+//! the demos (17 to 37 unknowns, callgrind) 11 to 19 % fewer instructions
+//! than with the dense LU, which served up to 48 unknowns before the
+//! refactorisation. Solutions are checked for NaN and infinity.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::perm::PermRef;
@@ -22,7 +25,8 @@ use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
 /// Which linear solver a run uses.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Choice {
-    /// Dense up to [`DENSE_LIMIT`] unknowns, sparse above.
+    /// The solver's choice: the sparse LU, faster than the dense one at
+    /// every size measured (3 unknowns up).
     #[default]
     Auto,
     /// Dense LU whatever the size.
@@ -30,9 +34,6 @@ pub enum Choice {
     /// Sparse LU whatever the size.
     Sparse,
 }
-
-/// Largest system that [`Choice::Auto`] solves densely.
-pub const DENSE_LIMIT: usize = 48;
 
 /// The matrix could not be factorised or the solution is not finite.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -55,12 +56,7 @@ pub fn build(
     n: usize,
     pattern: &[(usize, usize)],
 ) -> Result<Box<dyn LinearSolver>, Singular> {
-    let sparse = match choice {
-        Choice::Auto => n > DENSE_LIMIT,
-        Choice::Dense => false,
-        Choice::Sparse => true,
-    };
-    Ok(if sparse {
+    Ok(if choice != Choice::Dense {
         Box::new(SparseLu::new(n, pattern)?)
     } else {
         Box::new(DenseLu::new(n, pattern))

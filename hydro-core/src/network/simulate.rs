@@ -47,8 +47,7 @@ pub struct SimOptions {
     pub chatter_events: usize,
     /// Window for chattering detection \[s\].
     pub chatter_window: f64,
-    /// Linear solver of the Newton iteration (dense up to
-    /// [`DENSE_LIMIT`](crate::dae::linalg::DENSE_LIMIT) unknowns, sparse above, by default).
+    /// Linear solver of the Newton iteration (the sparse LU by default).
     pub linear_solver: Choice,
     /// Most steps a run may take before it stops with an error.
     pub max_steps: usize,
