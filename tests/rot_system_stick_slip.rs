@@ -55,4 +55,11 @@ fn load_sticks_breaks_loose_at_the_breakaway_torque_and_slips() {
         "stuck {stuck} of {}",
         r.time.len()
     );
+    // the friction law is continuous at ±ω_th (the linear region meets
+    // the curve there), so its located switches go on without restarts:
+    // the residual's change, judged on the switching surface rather than
+    // at the root next to it, is 1e-10 of the tolerance (at the root it
+    // reached 0.4, and 25 of these switches restarted)
+    assert!(r.stats.roots >= 2 * slips, "{:?}", r.stats);
+    assert_eq!(r.stats.restarts, 0, "{:?}", r.stats);
 }
