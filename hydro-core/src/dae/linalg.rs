@@ -439,7 +439,8 @@ impl SparseLu {
                 .column(j)
                 .iter()
                 .fold(0.0f64, |m, e| m.max(x[e.0].abs()));
-            // false too when the column holds a NaN
+            // a non-finite pivot is refused here; a NaN below it reaches
+            // the solution, which the solve refuses
             let kept = pivot != 0.0 && pivot.is_finite() && pivot.abs() >= REFACTOR_PIVOT * largest;
             if !kept {
                 x.iter_mut().for_each(|v| *v = 0.0);

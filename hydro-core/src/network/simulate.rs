@@ -545,7 +545,8 @@ const SECOND_POINT: f64 = 1e4;
 
 /// The residual with the modes `after` less the one with `before` at
 /// (t, y, y'), the latter given if known; None if either fails. The modes
-/// are left as `after`.
+/// are left as the last evaluation set them (`after` unless `before`
+/// failed).
 fn mode_change(
     ida: &mut Ida<Network>,
     t: f64,
