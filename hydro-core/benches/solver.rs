@@ -1,8 +1,9 @@
 //! Solver benchmarks on the shared test models: ROBER (dense, 3 unknowns)
 //! and the 2D heat equation at 10×10 (dense) and 100×100 (sparse LU,
 //! 10,000 unknowns), and the linear solvers alone on circuit-like
-//! matrices (a chain with local cross-links) around the dense/sparse
-//! break-even. Run with `cargo bench -p hydro-core`.
+//! matrices (a chain with local cross-links) from 3 to 96 unknowns, one
+//! factorisation (a refactorisation, for the sparse LU) and one solve.
+//! Run with `cargo bench -p hydro-core`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hydro_core::dae::linalg::{self, Choice};
