@@ -17,9 +17,9 @@ mod long_pipeline;
 #[test]
 fn tube_regime_switches_along_a_line_are_no_events() {
     let r = long_pipeline::run(10, 0.1, None).unwrap();
-    // the tubes' regime laws make no crossing; the one located is the end
-    // orifice's laminar-turbulent switch (an event, without a restart)
-    assert_eq!(r.stats.roots, 1, "{} crossings", r.stats.roots);
+    // the tubes' regime laws make no crossing, nor does the end orifice's
+    // laminar-turbulent switch
+    assert_eq!(r.stats.roots, 0, "{} crossings", r.stats.roots);
     assert_eq!(r.stats.restarts, 0);
     // the orifice at the end obeys its law at every output: q = Cd·A·√(2p/ρ)
     // in the turbulent regime (the whole run past the first wave)
@@ -133,11 +133,13 @@ fn a_chattering_run_stops_naming_the_relation() {
 #[test]
 fn a_continuous_switch_that_keeps_crossing_is_followed_without_events() {
     use hydro::prelude::*;
-    // a fixed orifice whose pressure drop swings about its critical
-    // pressure, crossing its laminar-turbulent switch 40 times in 1 s;
-    // with the chatter window stretched to the whole run, the crossings
-    // count as at one instant: after ten the switch is followed without
-    // events, and the flow keeps the law of the side it is on
+    // a fully open pressure compensator (its control ports at tank, so
+    // its area is the maximum) whose pressure drop swings about its
+    // critical pressure, crossing its located laminar-turbulent switch 40
+    // times in 1 s; with the chatter window stretched to the whole run,
+    // the crossings count as at one instant: after ten the switch is
+    // followed without events, and the flow keeps the law of the side it
+    // is on
     let (rho, nu, cd, re_cr, area) = (850.0, 1.8e-5, 0.7, 12.0, 1e-4);
     let d_h = (4.0 * area / std::f64::consts::PI).sqrt();
     let p_cr = (re_cr * nu / (cd * d_h)).powi(2) * rho / 2.0;
@@ -152,12 +154,14 @@ fn a_continuous_switch_that_keeps_crossing_is_followed_without_events() {
         }),
     );
     let src = c.add("source", IdealHydraulicPressureSource::default());
-    let orifice = c.add("orifice", FixedOrifice::default());
+    let orifice = c.add("orifice", PressureCompensator::default());
     let tank = c.add("tank", HydraulicReference);
     let fluid = c.add("fluid", CustomHydraulicFluid::default());
     c.connect_signal(sine.Y, src.S);
     c.connect(src.P, orifice.A);
     c.connect(orifice.B, tank.A);
+    c.connect(orifice.X, tank.A);
+    c.connect(orifice.Y, tank.A);
     c.connect(src.T, tank.A);
     c.connect(fluid.A, orifice.A);
     // every step recorded: a step end obeys the law of the side it ends on
@@ -175,7 +179,7 @@ fn a_continuous_switch_that_keeps_crossing_is_followed_without_events() {
     assert_eq!(r.stats.roots, 10, "{:?}", r.stats);
     assert!(
         r.warnings.iter().any(|w| w.contains(
-            "`mode0` of `orifice` (FixedOrifice) kept crossing at one instant and is followed"
+            "`mode2` of `orifice` (PressureCompensator) kept crossing at one instant and is followed"
         )),
         "{:?}",
         r.warnings

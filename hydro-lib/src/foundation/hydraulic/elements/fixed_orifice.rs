@@ -8,9 +8,10 @@
 //! Positive direction A → B. Interpretation (errata §0): the manual tests
 //! the regime on Re = q·D_H/(A·ν) with the signed, unknown q; the intended
 //! test is on the pressure drop against p_cr, which is |Re| ≥ Re_cr on the
-//! turbulent branch and keeps q continuous. The switch is a zero-crossing
-//! event (sharp transition, as the manual assumes). The law is the DSL's
-//! shared `orifice_flow`. Fluid inertia is not taken into account.
+//! turbulent branch and keeps q continuous. The transition stays sharp, as
+//! the manual assumes; both laws meet at ±p_cr, so the switch is followed
+//! from the state without a zero crossing (`no_event`). The law is the
+//! DSL's shared `orifice_flow`. Fluid inertia is not taken into account.
 //! See also: Variable Orifice, Annular Orifice.
 
 use crate::foundation::domains::Hydraulic;

@@ -11,8 +11,8 @@
 //! (errata): the fully open area is z·π·d₀²/4 (the manual prints one hole's
 //! area, which would jump at h = d₀); the partly open branch keeps the
 //! manual's + A_leak, so A(h) is continuous. Both ends of the opening are
-//! therefore `no_event` conditions (no zero crossing); the regime is an
-//! event. Defaults as the manual (Re_cr 10).
+//! therefore `no_event` conditions (no zero crossing), as is the orifice
+//! law's regime. Defaults as the manual (Re_cr 10).
 
 use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;

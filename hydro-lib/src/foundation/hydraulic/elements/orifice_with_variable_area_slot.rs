@@ -7,7 +7,7 @@
 //! A rectangular slot of width b uncovered by a spool. Interpretations
 //! (errata): sign(p) stands outside the square root; the area has no upper
 //! limit; the leakage is additive, as the manual prints. The opening's edge
-//! is continuous, a `no_event` condition; the regime is an event.
+//! is continuous, a `no_event` condition, as is the orifice law's regime.
 
 use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;

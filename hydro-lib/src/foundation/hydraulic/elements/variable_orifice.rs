@@ -18,7 +18,7 @@
 //! ones are meant; the minus signs are restored here (errata: proposed,
 //! unverified; our choice). The saturation and the leakage floor are
 //! continuous, so `no_event` conditions (taken where the state is, with no
-//! zero crossing); the regime switch of the orifice law is an event; table
+//! zero crossing), as is the orifice law's regime switch; table
 //! breakpoints are not. Only the tables of the chosen parameterization are
 //! built and checked (the manual lists the others' parameters as unused),
 //! so an area table of any length goes with the 4x4 default flow table.

@@ -9,7 +9,8 @@
 //! Flow A → B when the pressure differential exceeds the cracking
 //! pressure; the area is continuous (errata). The area law is the DSL's
 //! `ramp`, whose thresholds are continuous and no zero crossings; the
-//! regime is an event.
+//! regime is located as an event (`orifice_flow_located`, a
+//! pressure-operated valve).
 
 use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
@@ -18,7 +19,7 @@ use crate::foundation::hydraulic::elements::partials::{
     FlowPath, MaximumPassage, VariableOrificeCoefficients,
 };
 
-use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
+use crate::foundation::hydraulic::laws::{orifice_flow_located, ramp};
 
 component! {
     /// Check Valve: flow in one direction, blocked in the other.
@@ -36,7 +37,7 @@ component! {
             p = A.p - B.p;
         }
         equations {
-            q == orifice_flow(ramp(p, p_crack, p_max, area_leak, area_max), p, cd, re_cr);
+            q == orifice_flow_located(ramp(p, p_crack, p_max, area_leak, area_max), p, cd, re_cr);
         }
     }
 }

@@ -6,7 +6,8 @@
 //! q = orifice law on p = p_A − p_B (errata §0)
 //! ```
 //! The pilot port X draws no flow (errata). The thresholds are the `ramp`'s
-//! (no zero crossing); the regime is an event.
+//! (no zero crossing); the regime is located as an event
+//! (`orifice_flow_located`, a pressure-operated valve).
 
 use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
@@ -15,7 +16,7 @@ use crate::foundation::hydraulic::elements::partials::{
     FlowPath, MaximumPassage, VariableOrificeCoefficients,
 };
 
-use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
+use crate::foundation::hydraulic::laws::{orifice_flow_located, ramp};
 
 component! {
     /// Pilot-Operated Check Valve: a check valve that a pilot pressure opens for reverse flow.
@@ -41,7 +42,7 @@ component! {
             p_e = p + pilot_ratio * X.p;
         }
         equations {
-            q == orifice_flow(ramp(p_e, p_crack, p_max, area_leak, area_max), p, cd, re_cr);
+            q == orifice_flow_located(ramp(p_e, p_crack, p_max, area_leak, area_max), p, cd, re_cr);
         }
     }
 }

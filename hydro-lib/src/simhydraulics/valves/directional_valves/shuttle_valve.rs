@@ -8,12 +8,14 @@
 //! ```
 //! Interpretation (errata): both areas are functions of the control
 //! differential p_c (the manual prints them against each path's own
-//! pressure); no flow between A and A1; p_cr ≤ 0 is checked.
+//! pressure); no flow between A and A1; p_cr ≤ 0 is checked. The areas'
+//! thresholds are continuous switches (`ramp`); the regimes are located
+//! as events (`orifice_flow_located`, a pressure-operated valve).
 
 use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
 
-use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
+use crate::foundation::hydraulic::laws::{orifice_flow_located, ramp};
 
 component! {
     /// Shuttle Valve: connects B to whichever of A and A1 has the higher pressure.
@@ -62,8 +64,8 @@ component! {
             p_c = A.p - A1.p;
         }
         equations {
-            q_ab == orifice_flow(ramp(p_c, p_crack, p_crack + p_open, area_leak, area_max), A.p - B.p, cd, re_cr);
-            q_a1b == orifice_flow(ramp(p_c, p_crack, p_crack + p_open, area_max, area_leak), A1.p - B.p, cd, re_cr);
+            q_ab == orifice_flow_located(ramp(p_c, p_crack, p_crack + p_open, area_leak, area_max), A.p - B.p, cd, re_cr);
+            q_a1b == orifice_flow_located(ramp(p_c, p_crack, p_crack + p_open, area_max, area_leak), A1.p - B.p, cd, re_cr);
         }
     }
 }

@@ -7,7 +7,8 @@
 //! Interpretation (errata): the slope is (A_max − A_leak)/p_reg, so the area
 //! is continuous at p_max (the manual prints A_max/p_reg). The default
 //! setting "50e5" is 5 MPa. The thresholds are the `ramp`'s, continuous
-//! and with no zero crossing; the regime is an event.
+//! and with no zero crossing; the regime is located as an event
+//! (`orifice_flow_located`, a pressure-operated valve).
 
 use crate::foundation::domains::Hydraulic;
 use hydro_macros::component;
@@ -16,7 +17,7 @@ use crate::foundation::hydraulic::elements::partials::{
     FlowPath, MaximumPassage, PressureSetting, VariableOrificeCoefficients,
 };
 
-use crate::foundation::hydraulic::laws::{orifice_flow, ramp};
+use crate::foundation::hydraulic::laws::{orifice_flow_located, ramp};
 
 component! {
     /// Pressure Relief Valve: opens to limit the pressure differential.
@@ -30,7 +31,7 @@ component! {
             p = A.p - B.p;
         }
         equations {
-            q == orifice_flow(ramp(p, p_set, p_set + p_reg, area_leak, area_max), p, cd, re_cr);
+            q == orifice_flow_located(ramp(p, p_set, p_set + p_reg, area_leak, area_max), p, cd, re_cr);
         }
     }
 }
