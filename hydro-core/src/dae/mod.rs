@@ -20,6 +20,7 @@ mod targets;
 
 pub use bdf::{Ida, StepOutcome};
 pub use init::InitMode;
+pub(crate) use roots::root_time_tolerance;
 
 /// A residual evaluation that could not be completed (a variable left its domain).
 ///

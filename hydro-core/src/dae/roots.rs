@@ -38,6 +38,12 @@ impl RootState {
     }
 }
 
+/// How closely a root is located near time `t` with steps of size `h`:
+/// 100·U·(|t| + |h|), IDA's `ttol`.
+pub(crate) fn root_time_tolerance(t: f64, h: f64) -> f64 {
+    100.0 * f64::EPSILON * (t.abs() + h.abs())
+}
+
 fn changed(lo: f64, hi: f64) -> bool {
     lo != 0.0 && (hi == 0.0 || (lo < 0.0) != (hi < 0.0))
 }
@@ -172,7 +178,7 @@ impl<S: DaeSystem> Ida<S> {
         mut thi: f64,
         mut ghi: Vec<f64>,
     ) -> (f64, Vec<f64>) {
-        let ttol = 100.0 * f64::EPSILON * (self.tn.abs() + self.h.abs());
+        let ttol = root_time_tolerance(self.tn, self.h);
         let mut alpha = 1.0;
         let mut side = 0;
         let mut sideprev = -1;

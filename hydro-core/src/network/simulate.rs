@@ -21,6 +21,7 @@
 //!   at order 1 ([`Stats::restarts`](crate::dae::Stats::restarts) counts them).
 
 use crate::dae::linalg::Choice;
+use crate::dae::root_time_tolerance;
 use crate::dae::{
     DaeSystem, ErrorTest, FirstStep, Ida, InitMode, Options, SolveError, Stats, StepOutcome,
 };
@@ -508,7 +509,7 @@ fn switch_without_restart(
     };
     let crossed: Vec<usize> = (0..dirs.len()).filter(|&k| dirs[k] != 0).collect();
     let step_start = ida.time() - ida.last_step();
-    let ttol = 100.0 * f64::EPSILON * (t.abs() + ida.last_step().abs());
+    let ttol = root_time_tolerance(t, ida.last_step());
     let t2 = t - (SECOND_POINT * ttol).min(0.5 * (t - step_start));
     if let ([j], true) = (crossed.as_slice(), t - t2 > 10.0 * ttol) {
         let n = y.len();
