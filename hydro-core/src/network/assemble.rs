@@ -42,6 +42,14 @@ struct Entry {
     /// and [`Network::row_at`].
     slot_start: usize,
     row_start: usize,
+    /// The block's slots that an unknown stands behind, as a range of
+    /// [`Network::live_slots`] (a grounded slot stays zero in the scratch).
+    live_start: usize,
+    live_end: usize,
+    /// The block's first network row when every one of its equations has
+    /// one (its rows are then consecutive and its residual is written in
+    /// place); None when alias elimination dropped one of them.
+    rows_in_place: Option<usize>,
     /// The block's slot, relation and discrete-value counts (from `info`).
     slots: usize,
     relations: usize,
@@ -58,6 +66,9 @@ pub struct Network {
     /// Every block's slots, flattened: the unknown behind each, [`NONE`]
     /// for the across variable of a grounded node set ([`Network::slot`]).
     gather_at: Vec<u32>,
+    /// The slots of `gather_at` that an unknown stands behind, as (slot,
+    /// unknown): what a gather copies into [`Network::scratch_y`].
+    live_slots: Vec<(u32, u32)>,
     /// Every block equation's network row, flattened likewise ([`NONE`]:
     /// solved by alias elimination; [`Network::row`]).
     row_at: Vec<u32>,
@@ -96,6 +107,9 @@ pub struct Network {
     pub(crate) held: Vec<bool>,
     /// Discrete values of all blocks (changed only by event actions).
     discrete: Vec<f64>,
+    /// Every block's slot values and derivatives, each block at its
+    /// `slot_start` (the grounded slots are zero, never written), so that
+    /// one pass gathers the whole network.
     scratch_y: Vec<f64>,
     scratch_yp: Vec<f64>,
     /// A block's residuals before they are placed in their rows.
@@ -184,6 +198,7 @@ impl Network {
         let mut entries = Vec::new();
         let mut row_owner = Vec::new();
         let (mut gather_at, mut row_at) = (Vec::new(), Vec::new());
+        let mut live_slots = Vec::new();
         let mut rel = 0;
         let mut disc = Vec::new();
         for (bi, (_, b)) in blocks.iter().enumerate() {
@@ -200,12 +215,24 @@ impl Network {
                 Slot::Zero => NONE,
                 Slot::Unknown(u) => *u as u32,
             }));
+            let live_start = live_slots.len();
+            live_slots.extend(slots[bi].iter().enumerate().filter_map(|(i, s)| match s {
+                Slot::Zero => None,
+                Slot::Unknown(u) => Some(((slot_start + i) as u32, *u as u32)),
+            }));
             row_at.extend(rows.iter().map(|r| r.map_or(NONE, |r| r as u32)));
             entries.push(Entry {
                 block: bi,
                 info: b.info(),
                 slot_start,
                 row_start,
+                live_start,
+                live_end: live_slots.len(),
+                rows_in_place: rows
+                    .first()
+                    .copied()
+                    .flatten()
+                    .filter(|&first| rows.iter().enumerate().all(|(i, r)| *r == Some(first + i))),
                 relation_offset: rel,
                 discrete_offset: disc.len(),
                 slots: b.info().slots(),
@@ -242,9 +269,11 @@ impl Network {
             .map(|(_, b)| b.info().slots())
             .max()
             .unwrap_or(0);
+        let all_slots = gather_at.len();
         let mut net = Network {
             blocks,
             gather_at,
+            live_slots,
             row_at,
             entries,
             row_owner,
@@ -267,8 +296,8 @@ impl Network {
             held: vec![false; rel],
             semi_smooth: false,
             discrete: disc,
-            scratch_y: vec![0.0; max_slots],
-            scratch_yp: vec![0.0; max_slots],
+            scratch_y: vec![0.0; all_slots],
+            scratch_yp: vec![0.0; all_slots],
             scratch_r: vec![0.0; max_slots],
             pattern: Vec::new(),
             base_pattern: Vec::new(),
@@ -436,17 +465,29 @@ impl Network {
         v
     }
 
+    /// Copies the slots of block `bi` from (y, y') into its scratch.
     #[inline]
     fn gather(&mut self, bi: usize, y: &[f64], yp: &[f64]) {
         let e = &self.entries[bi];
-        let at = &self.gather_at[e.slot_start..e.slot_start + e.slots];
-        for ((&u, v), vp) in at.iter().zip(&mut self.scratch_y).zip(&mut self.scratch_yp) {
-            (*v, *vp) = if u == NONE {
-                (0.0, 0.0)
-            } else {
-                (y[u as usize], yp[u as usize])
-            };
-        }
+        copy_slots(
+            &self.live_slots[e.live_start..e.live_end],
+            y,
+            yp,
+            &mut self.scratch_y,
+            &mut self.scratch_yp,
+        );
+    }
+
+    /// Copies every block's slots from (y, y') into the scratch: one pass
+    /// before an evaluation of the whole network.
+    fn gather_all(&mut self, y: &[f64], yp: &[f64]) {
+        copy_slots(
+            &self.live_slots,
+            y,
+            yp,
+            &mut self.scratch_y,
+            &mut self.scratch_yp,
+        );
     }
 
     /// Sets the modes at a located event: a relation whose function crossed
@@ -495,14 +536,14 @@ impl Network {
             let yhat = self.take_velocities(y, yp);
             self.gather(bi, y, velocities(&yhat, yp));
             self.yhat = yhat;
-            let ns = info.slots();
+            let slots = self.entries[k].slot_start..self.entries[k].slot_start + info.slots();
             let nd = info.discrete.len();
             let old: Vec<f64> = self.discrete[doff..doff + nd].to_vec();
             let mut new = old.clone();
             let e = Eval {
                 t,
-                y: &self.scratch_y[..ns],
-                yp: &self.scratch_yp[..ns],
+                y: &self.scratch_y[slots.clone()],
+                yp: &self.scratch_yp[slots],
                 modes: &self.modes[roff..roff + nr],
                 discrete: &old,
                 fluid: &self.fluids[bi],
@@ -934,10 +975,11 @@ impl Network {
     #[inline(always)]
     fn eval_of(&self, k: usize, t: f64) -> Eval<'_> {
         let e = &self.entries[k];
+        let slots = e.slot_start..e.slot_start + e.slots;
         Eval {
             t,
-            y: &self.scratch_y[..e.slots],
-            yp: &self.scratch_yp[..e.slots],
+            y: &self.scratch_y[slots.clone()],
+            yp: &self.scratch_yp[slots],
             modes: &self.modes[e.relation_offset..e.relation_offset + e.relations],
             discrete: &self.discrete[e.discrete_offset..e.discrete_offset + e.discrete],
             fluid: &self.fluids[e.block],
@@ -1024,6 +1066,17 @@ impl Network {
 /// the index was reduced (`yhat`), else y' itself.
 fn velocities<'a>(yhat: &'a [f64], yp: &'a [f64]) -> &'a [f64] {
     if yhat.is_empty() { yp } else { yhat }
+}
+
+/// The gather of `live` (slot, unknown) pairs from (y, y') into the slot
+/// scratch (`sy`, `syp`).
+#[inline(always)]
+fn copy_slots(live: &[(u32, u32)], y: &[f64], yp: &[f64], sy: &mut [f64], syp: &mut [f64]) {
+    for &(s, u) in live {
+        let (s, u) = (s as usize, u as usize);
+        sy[s] = y[u];
+        syp[s] = yp[u];
+    }
 }
 
 /// Where a Jacobian value comes from.
@@ -1117,12 +1170,18 @@ impl DaeSystem for Network {
     ) -> Result<(), ResidualError> {
         let yhat = self.take_velocities(y, yp);
         let mut rb = std::mem::take(&mut self.scratch_r);
+        self.gather_all(y, velocities(&yhat, yp));
         for k in 0..self.entries.len() {
             let bi = self.entries[k].block;
-            self.gather(bi, y, velocities(&yhat, yp));
             self.follow(k, t);
             let e = &self.entries[k];
             let nv = e.info.variables.len();
+            if let Some(first) = e.rows_in_place {
+                self.blocks[bi]
+                    .1
+                    .residual(&self.eval_of(k, t), &mut r[first..first + nv]);
+                continue;
+            }
             let rows = e.row_start..e.row_start + nv;
             self.blocks[bi]
                 .1
@@ -1140,7 +1199,6 @@ impl DaeSystem for Network {
         }
         if let Some(mut red) = self.reduction.take() {
             for (bi, rows) in &red.blocks {
-                self.gather(*bi, y, velocities(&yhat, yp));
                 self.blocks[*bi]
                     .1
                     .time_derivative(&self.eval_of(*bi, t), &mut red.r);
@@ -1163,9 +1221,9 @@ impl DaeSystem for Network {
 
     fn jacobian(&mut self, t: f64, y: &[f64], yp: &[f64], cj: f64, values: &mut [f64]) {
         let yhat = self.take_velocities(y, yp);
+        self.gather_all(y, velocities(&yhat, yp));
         for k in 0..self.entries.len() {
             let bi = self.entries[k].block;
-            self.gather(bi, y, velocities(&yhat, yp));
             self.follow(k, t);
             let (mut jy, mut jyp) = (
                 std::mem::take(&mut self.jy[bi]),
@@ -1179,7 +1237,6 @@ impl DaeSystem for Network {
         let mut red = self.reduction.take();
         if let Some(red) = &mut red {
             for (bi, _) in &red.blocks {
-                self.gather(*bi, y, velocities(&yhat, yp));
                 let e = self.eval_of(*bi, t);
                 self.blocks[*bi].1.time_derivative_jacobian(
                     &e,
