@@ -508,11 +508,14 @@ impl<S: DaeSystem> Ida<S> {
 
     /// Solution and derivative at `t` by the interpolating polynomial (IDAGetSolution).
     pub fn solution_at(&self, t: f64, y: &mut [f64], yp: &mut [f64]) {
-        self.solution_y_at(t, y);
+        y.copy_from_slice(&self.phi[0]);
         yp.iter_mut().for_each(|v| *v = 0.0);
-        let (_, d, k) = self.interpolation(t);
+        let (c, d, k) = self.interpolation(t);
+        // one pass over each difference for both sums (the same
+        // arithmetic, in the same order, as two passes)
         for j in 1..=k {
-            for (ypi, p) in yp.iter_mut().zip(&self.phi[j]) {
+            for ((yi, ypi), p) in y.iter_mut().zip(yp.iter_mut()).zip(&self.phi[j]) {
+                *yi += c[j] * p;
                 *ypi += d[j] * p;
             }
         }
