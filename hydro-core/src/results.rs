@@ -52,6 +52,36 @@ impl Results {
         self.rows.column(i)
     }
 
+    /// For each unknown of `columns`, the first output point where its
+    /// magnitude exceeds `limit` and the value there, in one pass over the
+    /// rows (a run that records every step of a large circuit holds
+    /// millions of values).
+    pub(crate) fn first_exceeding(
+        &self,
+        columns: &[usize],
+        limit: f64,
+    ) -> Vec<Option<(usize, f64)>> {
+        let mut first = vec![None; columns.len()];
+        let mut left = columns.len();
+        for (k, row) in self
+            .rows
+            .values
+            .chunks_exact(self.rows.width.max(1))
+            .enumerate()
+        {
+            if left == 0 {
+                break;
+            }
+            for (f, &i) in first.iter_mut().zip(columns) {
+                if f.is_none() && row[i].abs() > limit {
+                    *f = Some((k, row[i]));
+                    left -= 1;
+                }
+            }
+        }
+        first
+    }
+
     /// Names of the recorded unknowns.
     pub fn names(&self) -> &[String] {
         &self.names

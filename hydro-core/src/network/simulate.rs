@@ -742,21 +742,22 @@ pub const RUNAWAY_PRESSURE: f64 = 1e9;
 /// a blocked pump), named with where and when the pressure first passed
 /// [`RUNAWAY_PRESSURE`].
 fn runaway(r: &Results) -> Vec<String> {
-    let mut out = Vec::new();
-    for (name, unit) in r.names().iter().zip(r.units()) {
-        if unit != "Pa" {
-            continue;
-        }
-        let Some(v) = r.get(name) else { continue };
-        if let Some(k) = v.iter().position(|p| p.abs() > RUNAWAY_PRESSURE) {
-            out.push(format!(
-                "`{name}` reached {:.3e} Pa at t = {:e} s, beyond any hydraulic component's \
+    let pressures: Vec<usize> = (0..r.units().len())
+        .filter(|&i| r.units()[i] == "Pa")
+        .collect();
+    r.first_exceeding(&pressures, RUNAWAY_PRESSURE)
+        .into_iter()
+        .zip(&pressures)
+        .filter_map(|(first, &i)| {
+            let (k, v) = first?;
+            Some(format!(
+                "`{}` reached {v:.3e} Pa at t = {:e} s, beyond any hydraulic component's \
                  range: check volumes, flow sources and relief paths",
-                v[k], r.time[k]
-            ));
-        }
-    }
-    out
+                r.names()[i],
+                r.time[k]
+            ))
+        })
+        .collect()
 }
 
 /// Largest circuit whose singular matrix is analysed (a dense SVD).
