@@ -6,6 +6,7 @@
 //! An optional argument runs only the demos whose name contains it.
 
 use std::error::Error;
+use std::io::Write;
 use std::time::Instant;
 
 use hydro::core::results::Results;
@@ -121,17 +122,33 @@ pub const DEMOS: &[(&str, f64, Run)] = &[
 ];
 
 fn main() -> Result<(), Box<dyn Error>> {
+    match table(&mut std::io::stdout().lock()) {
+        // a closed pipe (`demo_speed | head`) ends the table quietly
+        Err(e)
+            if e.downcast_ref::<std::io::Error>()
+                .is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe) =>
+        {
+            Ok(())
+        }
+        other => other,
+    }
+}
+
+/// Runs the demos that match the first argument and writes the table to `out`.
+fn table(out: &mut impl Write) -> Result<(), Box<dyn Error>> {
     let filter = std::env::args().nth(1).unwrap_or_default();
-    println!(
+    writeln!(
+        out,
         "{:<42} {:>5} {:>9} {:>9} {:>7} {:>6} {:>6} {:>6} {:>5} {:>5}",
         "demo", "t1", "wall [s]", "x real", "steps", "etf", "ncf", "jac", "roots", "rest"
-    );
+    )?;
     for (name, t1, run) in DEMOS.iter().filter(|d| d.0.contains(&filter)) {
         let start = Instant::now();
         let r = run()?;
         let wall = start.elapsed().as_secs_f64();
         let s = &r.stats;
-        println!(
+        writeln!(
+            out,
             "{:<42} {:>5} {:>9.4} {:>9.0} {:>7} {:>6} {:>6} {:>6} {:>5} {:>5}",
             name,
             t1,
@@ -143,7 +160,7 @@ fn main() -> Result<(), Box<dyn Error>> {
             s.jacobian_evals,
             s.roots,
             s.restarts
-        );
+        )?;
     }
     Ok(())
 }
