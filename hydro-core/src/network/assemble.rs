@@ -1072,6 +1072,11 @@ fn velocities<'a>(yhat: &'a [f64], yp: &'a [f64]) -> &'a [f64] {
 /// scratch (`sy`, `syp`).
 #[inline(always)]
 fn copy_slots(live: &[(u32, u32)], y: &[f64], yp: &[f64], sy: &mut [f64], syp: &mut [f64]) {
+    // slices of one length each: one bounds check covers both of a pair
+    let m = y.len().min(yp.len());
+    let (y, yp) = (&y[..m], &yp[..m]);
+    let k = sy.len().min(syp.len());
+    let (sy, syp) = (&mut sy[..k], &mut syp[..k]);
     for &(s, u) in live {
         let (s, u) = (s as usize, u as usize);
         sy[s] = y[u];
