@@ -470,7 +470,7 @@ impl<S: DaeSystem> Ida<S> {
                 e.0
             )));
         }
-        match r.iter().position(|v| !v.is_finite()) {
+        match super::first_not_finite(r) {
             Some(i) => Err(SolveError::Initialization(format!(
                 "{} is {} at the initial values (a NaN or infinite input, a division by \
                  zero, a logarithm or root of a negative number)",

@@ -495,7 +495,7 @@ impl LinearSolver for SparseLu {
 
 /// A solution with a NaN or an infinity is refused.
 fn finite(x: &[f64]) -> Result<(), Singular> {
-    if x.iter().all(|v| v.is_finite()) {
+    if super::all_finite(x) {
         Ok(())
     } else {
         Err(Singular)

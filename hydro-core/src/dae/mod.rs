@@ -288,6 +288,22 @@ pub(crate) fn violates(c: f64, y: f64) -> bool {
     }
 }
 
+/// Whether every entry of `x` is finite, in one pass without an early exit
+/// (which vectorises: a residual or a solution is checked after every
+/// evaluation, and is almost always finite).
+pub(crate) fn all_finite(x: &[f64]) -> bool {
+    x.iter().fold(true, |ok, v| ok & v.is_finite())
+}
+
+/// The first entry of `x` that is not finite, if any.
+pub(crate) fn first_not_finite(x: &[f64]) -> Option<usize> {
+    if all_finite(x) {
+        None
+    } else {
+        x.iter().position(|v| !v.is_finite())
+    }
+}
+
 /// Weighted root-mean-square norm with weights `w`, optionally masked.
 pub(crate) fn wrms(v: &[f64], w: &[f64], mask: Option<&[bool]>) -> f64 {
     let n = v.len().max(1) as f64;

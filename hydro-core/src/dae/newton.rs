@@ -145,9 +145,7 @@ impl<S: DaeSystem> Ida<S> {
             self.stats.residual_evals += 1;
             let failed = match self.sys.residual(self.tn, &self.yy, &self.yp, r) {
                 Err(e) => Some(e.0),
-                Ok(()) => r
-                    .iter()
-                    .position(|v| !v.is_finite())
+                Ok(()) => super::first_not_finite(r)
                     .map(|i| format!("{} is {} at the iterate", self.sys.equation_name(i), r[i])),
             };
             if let Some(detail) = failed {

@@ -174,7 +174,7 @@ impl<S: DaeSystem> Ida<S> {
     fn eval_target_residual(&mut self, y: &[f64], yp: &[f64], r: &mut [f64]) -> Result<(), ()> {
         self.stats.residual_evals += 1;
         match self.sys.residual(self.tn, y, yp, r) {
-            Ok(()) if r.iter().all(|v| v.is_finite()) => Ok(()),
+            Ok(()) if super::all_finite(r) => Ok(()),
             _ => Err(()),
         }
     }
