@@ -616,6 +616,23 @@ fn a_runaway_pressure_is_reported() {
 }
 
 #[test]
+fn a_runaway_warning_gives_the_first_value_past_the_limit_and_its_time() {
+    // p = E·q·t/V passes 1e9 Pa at t = 1e9·V/(E·q) = 0.075 s; the warning
+    // names the first recorded point beyond it, within one step of that
+    let r = fed_chamber((1.0, "cm^3"));
+    let (p, t) = (r.get("chamber.p").unwrap(), &r.time);
+    let k = p.iter().position(|v| v.abs() > 1e9).unwrap();
+    assert!((t[k] - 0.075).abs() <= t[k] - t[k - 1], "{} vs 0.075", t[k]);
+    let w = r
+        .warnings
+        .iter()
+        .find(|w| w.contains("`chamber.p`"))
+        .unwrap();
+    assert!(w.contains(&format!("{:.3e} Pa", p[k])), "{w}");
+    assert!(w.contains(&format!("t = {:e} s", t[k])), "{w}");
+}
+
+#[test]
 fn a_signal_source_whose_output_goes_nowhere_is_a_warning() {
     // a source wired to nothing: the run goes on, and says so; a block
     // fed by the circuit (a gain, a sensor) may be read from the results

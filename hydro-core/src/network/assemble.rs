@@ -60,6 +60,13 @@ struct Entry {
     events: bool,
 }
 
+impl Entry {
+    /// The block's slots in [`Network::gather_at`] and the slot scratch.
+    fn slot_range(&self) -> std::ops::Range<usize> {
+        self.slot_start..self.slot_start + self.slots
+    }
+}
+
 /// The assembled network, ready to simulate.
 pub struct Network {
     blocks: Vec<(String, Box<dyn Block>)>,
@@ -536,7 +543,7 @@ impl Network {
             let yhat = self.take_velocities(y, yp);
             self.gather(bi, y, velocities(&yhat, yp));
             self.yhat = yhat;
-            let slots = self.entries[k].slot_start..self.entries[k].slot_start + info.slots();
+            let slots = self.entries[k].slot_range();
             let nd = info.discrete.len();
             let old: Vec<f64> = self.discrete[doff..doff + nd].to_vec();
             let mut new = old.clone();
@@ -975,7 +982,7 @@ impl Network {
     #[inline(always)]
     fn eval_of(&self, k: usize, t: f64) -> Eval<'_> {
         let e = &self.entries[k];
-        let slots = e.slot_start..e.slot_start + e.slots;
+        let slots = e.slot_range();
         Eval {
             t,
             y: &self.scratch_y[slots.clone()],
@@ -1290,7 +1297,7 @@ impl DaeSystem for Network {
             .entries
             .iter()
             .filter(|e| e.events)
-            .flat_map(|e| &self.gather_at[e.slot_start..e.slot_start + e.slots])
+            .flat_map(|e| &self.gather_at[e.slot_range()])
             .filter(|&&u| u != NONE)
             .map(|&u| u as usize)
             .collect();
