@@ -67,3 +67,54 @@ fn a_tolerance_below_round_off_fails_naming_the_equation() {
         "{err}"
     );
 }
+
+/// y0' = −y0 with the constraint |y1| + 1000 = 0, which no y1 meets: Newton's
+/// steps cross y1 = 0 and the line search brings the norm of the step
+/// down towards 1000 ever more slowly.
+struct NoSolution;
+
+impl DaeSystem for NoSolution {
+    fn len(&self) -> usize {
+        2
+    }
+    fn residual(
+        &mut self,
+        _t: f64,
+        y: &[f64],
+        yp: &[f64],
+        r: &mut [f64],
+    ) -> Result<(), ResidualError> {
+        r[0] = yp[0] + y[0];
+        r[1] = y[1].abs() + 1e3;
+        Ok(())
+    }
+    fn pattern(&self) -> Vec<(usize, usize)> {
+        vec![(0, 0), (1, 1)]
+    }
+    fn jacobian(&mut self, _t: f64, y: &[f64], _yp: &[f64], cj: f64, v: &mut [f64]) {
+        v[0] = 1.0 + cj;
+        v[1] = if y[1] < 0.0 { -1.0 } else { 1.0 };
+    }
+    fn differential(&self) -> Vec<bool> {
+        vec![true, false]
+    }
+}
+
+#[test]
+fn an_initialisation_without_a_solution_gives_up_after_a_few_matrices() {
+    let mut ida = Ida::new(
+        NoSolution,
+        0.0,
+        &[1.0, 0.5],
+        &[0.0, 0.0],
+        Options::default(),
+    )
+    .unwrap();
+    let err = ida.calc_ic(InitMode::Derivatives, 0.1).unwrap_err();
+    assert!(err.to_string().contains("equation 1"), "{err}");
+    // a matrix that no longer moves the step's norm is not formed again and
+    // again: the six Newton solves (the derivatives at five lengths of
+    // h_ic, then every unknown) each stop before half their twenty matrices
+    let jacobians = ida.stats.jacobian_evals;
+    assert!(jacobians < 6 * 10, "{jacobians} Jacobians");
+}

@@ -23,6 +23,18 @@ pub enum InitMode {
 
 const EPICCON: f64 = 0.01 * 0.33;
 
+/// The least relative decrease of the Newton step's norm over one matrix
+/// of the initialisation's Newton below which that matrix counts as
+/// stalled ([`Ida::ic_newton`] gives up after two in a row). Measured: the
+/// restart of the single-acting cylinder demo at its pulse's edges, whose
+/// plain Newton cannot meet the 2-Position Valve Actuator's equation (the
+/// semi-smooth pass then does, in eight iterations), moved the norm by
+/// 1e-8 … 1e-10 a matrix over fifteen matrices, at each of five lengths
+/// of h_ic: 47 % of the demo's instructions. The slowest progress seen
+/// that still converges (a Pressure-Compensated Flow Control Valve started
+/// cold at full pressure) moves it by 6e-5 a matrix at the least.
+const STALL: f64 = 1e-8;
+
 impl<S: DaeSystem> Ida<S> {
     /// Makes (y0, y'0) consistent; `tout1` is the first output time (sizes h_ic).
     pub fn calc_ic(&mut self, mode: InitMode, tout1: f64) -> Result<(), SolveError> {
@@ -210,6 +222,7 @@ impl<S: DaeSystem> Ida<S> {
         self.eval_res(y, yp, &mut r)?;
         let r_start = max_abs(&r);
         // more matrix refreshes than IDA's 4: a far start (a quadratic loss from q ≈ 0) needs full Newton
+        let mut stalled = 0;
         for _jac in 0..20 {
             // the exact matrix is singular where a differential unknown is
             // held by an algebraic equation in this mode (a rigid chamber's
@@ -227,6 +240,9 @@ impl<S: DaeSystem> Ida<S> {
                 .map_err(|_| SolveError::Singular { t: self.tn })?;
             let mut delta = r.clone();
             let mut fnorm = self.ic_norm(&delta, cj, all_diff);
+            // the norm at this matrix and after its last iteration (a
+            // mode that followed the iterate counts as progress)
+            let (round_start, mut round_end) = (fnorm, fnorm);
             // IDA (ida_ic.c, IDANewtonIC): a start point whose Newton step is
             // within the tolerance is accepted as it is
             if fnorm <= EPICCON {
@@ -285,6 +301,7 @@ impl<S: DaeSystem> Ida<S> {
                 // Newton), so a valve whose opening depends on the pressure it
                 // sets finds its region instead of flipping between solves
                 if self.sys.refresh_modes(self.tn, y, yp) {
+                    round_end = 0.0;
                     break;
                 }
                 let newnorm = self.ic_norm(&r, cj, all_diff);
@@ -292,10 +309,23 @@ impl<S: DaeSystem> Ida<S> {
                 if newnorm <= EPICCON {
                     return Ok(());
                 }
+                round_end = newnorm;
                 if newnorm > 0.9 * fnorm {
                     break; // slow: a fresh matrix
                 }
                 fnorm = newnorm;
+            }
+            // a fresh matrix that moves the norm by less than STALL twice
+            // in a row: the line search only finds steps too short to move
+            // the point, where the next matrix is the same one (a law whose
+            // mode the iterate should leave: semi-smooth Newton's case)
+            stalled = if round_end > (1.0 - STALL) * round_start {
+                stalled + 1
+            } else {
+                0
+            };
+            if stalled == 2 {
+                break;
             }
         }
         if self.residual_negligible(y, yp, r_start) {
