@@ -179,7 +179,7 @@ impl FirstStepSearch {
         self.tries -= 1;
         let mut longest = ida.opts.hmax;
         if let Some(ts) = tstop {
-            longest = longest.min((ts - t).abs() * (1.0 - 4.0 * U));
+            longest = longest.min(step_short_of(t, ts).abs());
         }
         let wanted = (4.0 * err).sqrt().recip().min(FIRST_STEP_GROWTH);
         let eta = wanted.min(longest / ida.h.abs());
@@ -190,6 +190,31 @@ impl FirstStepSearch {
         self.passed = Some(ida.h);
         Some(eta)
     }
+}
+
+/// The longest step from `t` towards the stop time `ts` that ends before
+/// it: IDA's (ts − t)·(1 − 4U), shortened by ulps of `ts` while t + h still
+/// rounds onto `ts` (it does whenever ts − t is short against ts). A stop
+/// time is where a source's value or slope jumps (a pulse's edge); the
+/// value at the stop is the one after it (the restart there starts from
+/// it), so the step up to the stop must end short of it: ending on it, the
+/// step saw the jump, failed its error test and was cut fourfold, again
+/// and again down to 1e-11 s (fifteen failures at each of a 2-Position
+/// Valve Actuator's pulse edges).
+fn step_short_of(t: f64, ts: f64) -> f64 {
+    let mut h = (ts - t) * (1.0 - 4.0 * U);
+    if ts > t {
+        let ulp = ts - ts.next_down();
+        while t + h >= ts && h > ulp {
+            h -= ulp;
+        }
+    } else if ts < t {
+        let ulp = ts.next_up() - ts;
+        while t + h <= ts && h < -ulp {
+            h += ulp;
+        }
+    }
+    h
 }
 
 /// The integrator: owns the system and its history.
@@ -585,7 +610,7 @@ impl<S: DaeSystem> Ida<S> {
         h = h.max(100.0 * U * self.tn.abs());
         h = h.min(self.opts.hmax);
         if let Some(ts) = tstop {
-            let left = (ts - self.tn) * (1.0 - 4.0 * U);
+            let left = step_short_of(self.tn, ts);
             if left > 0.0 && h > left {
                 h = left;
             }
@@ -616,7 +641,7 @@ impl<S: DaeSystem> Ida<S> {
             if let Some(ts) = tstop
                 && (self.tn + self.h - ts) * self.h > 0.0
             {
-                self.h = (ts - self.tn) * (1.0 - 4.0 * U);
+                self.h = step_short_of(self.tn, ts);
             }
         }
         if let Some(ts) = &mut self.term_scale {
