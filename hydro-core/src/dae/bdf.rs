@@ -200,9 +200,10 @@ impl FirstStepSearch {
 /// it), so the step up to the stop must end short of it: ending on it, the
 /// step saw the jump, failed its error test and was cut fourfold, again
 /// and again down to 1e-11 s (fifteen failures at each of a 2-Position
-/// Valve Actuator's pulse edges). Kept out of line: called only for a step
-/// that would reach a stop time, inlined it made the step's hot path 65 instructions a step
-/// dearer (callgrind, the hard stop demo: 446.8M → 448.7M).
+/// Valve Actuator's pulse edges). Kept out of line: called only for a
+/// step that would reach a stop time, inlined it made the step's hot path
+/// 65 instructions a step dearer (callgrind, the hard stop demo: 446.8M →
+/// 448.7M).
 #[inline(never)]
 fn step_short_of(t: f64, ts: f64) -> f64 {
     let mut h = (ts - t) * (1.0 - 4.0 * U);
