@@ -642,8 +642,9 @@ impl<S: DaeSystem> Ida<S> {
             self.initial_step(tout, tstop);
         } else {
             weights(&self.opts, &self.phi[0], None, &mut self.ewt)?;
+            // a step that would pass the stop time, or land on it exactly
             if let Some(ts) = tstop
-                && (self.tn + self.h - ts) * self.h > 0.0
+                && (self.tn + self.h - ts) * self.h >= 0.0
             {
                 self.h = step_short_of(self.tn, ts);
             }
