@@ -68,10 +68,12 @@ fn a_tolerance_below_round_off_fails_naming_the_equation() {
     );
 }
 
-/// y0' = −y0 with the constraint |y1| + 1000 = 0, which no y1 meets: Newton's
-/// steps cross y1 = 0 and the line search brings the norm of the step
-/// down towards 1000 ever more slowly.
-struct NoSolution;
+/// y0' = −y0 (with `states`; else y0 = 1) with the constraint |y1| + 1000
+/// = 0, which no y1 meets: Newton's steps cross y1 = 0 and the line search
+/// brings the norm of the step down towards 1000 ever more slowly.
+struct NoSolution {
+    states: bool,
+}
 
 impl DaeSystem for NoSolution {
     fn len(&self) -> usize {
@@ -84,7 +86,11 @@ impl DaeSystem for NoSolution {
         yp: &[f64],
         r: &mut [f64],
     ) -> Result<(), ResidualError> {
-        r[0] = yp[0] + y[0];
+        r[0] = if self.states {
+            yp[0] + y[0]
+        } else {
+            y[0] - 1.0
+        };
         r[1] = y[1].abs() + 1e3;
         Ok(())
     }
@@ -92,18 +98,18 @@ impl DaeSystem for NoSolution {
         vec![(0, 0), (1, 1)]
     }
     fn jacobian(&mut self, _t: f64, y: &[f64], _yp: &[f64], cj: f64, v: &mut [f64]) {
-        v[0] = 1.0 + cj;
+        v[0] = if self.states { 1.0 + cj } else { 1.0 };
         v[1] = if y[1] < 0.0 { -1.0 } else { 1.0 };
     }
     fn differential(&self) -> Vec<bool> {
-        vec![true, false]
+        vec![self.states, false]
     }
 }
 
-#[test]
-fn an_initialisation_without_a_solution_gives_up_after_a_few_matrices() {
+/// The Jacobians [`Ida::calc_ic`] forms before it gives up on [`NoSolution`].
+fn jacobians_to_give_up(states: bool) -> usize {
     let mut ida = Ida::new(
-        NoSolution,
+        NoSolution { states },
         0.0,
         &[1.0, 0.5],
         &[0.0, 0.0],
@@ -112,9 +118,27 @@ fn an_initialisation_without_a_solution_gives_up_after_a_few_matrices() {
     .unwrap();
     let err = ida.calc_ic(InitMode::Derivatives, 0.1).unwrap_err();
     assert!(err.to_string().contains("equation 1"), "{err}");
+    ida.stats.jacobian_evals
+}
+
+#[test]
+fn an_initialisation_without_a_solution_gives_up_after_a_few_matrices() {
     // a matrix that no longer moves the step's norm is not formed again and
     // again: the six Newton solves (the derivatives at five lengths of
     // h_ic, then every unknown) each stop before half their twenty matrices
-    let jacobians = ida.stats.jacobian_evals;
+    let jacobians = jacobians_to_give_up(true);
     assert!(jacobians < 6 * 10, "{jacobians} Jacobians");
+}
+
+#[test]
+fn an_initialisation_without_states_solves_once() {
+    // h_ic enters only through the states' derivatives: without states
+    // the five lengths and IDA's solve for every unknown are one solve
+    // (the six of the test above formed 36 matrices)
+    let with = jacobians_to_give_up(true);
+    let without = jacobians_to_give_up(false);
+    assert!(
+        without * 4 < with,
+        "{without} Jacobians without states, {with} with"
+    );
 }

@@ -43,7 +43,12 @@ impl<S: DaeSystem> Ida<S> {
         match mode {
             InitMode::Derivatives => {
                 let (y0, yp0) = (y.clone(), yp.clone());
-                if self.ic_two_passes(&mut y, &mut yp, tout1).is_err() {
+                if let Err(e) = self.ic_two_passes(&mut y, &mut yp, tout1) {
+                    // without states that solve was over every unknown
+                    // already, and IDA's Y_INIT below would repeat it
+                    if !self.differential.iter().any(|d| *d) {
+                        return Err(e);
+                    }
                     // A differential unknown may be fixed by a constraint (a flow
                     // source through a fluid inertia, a velocity source on a mass:
                     // index 2): its start value cannot be kept. Solve for every
@@ -185,8 +190,17 @@ impl<S: DaeSystem> Ida<S> {
         // up with the derivatives unsolved); then IDA's matrix, h_ic ten
         // times shorter after each failure
         self.ic_exact = self.opts.exact_ic_jacobian;
+        // h_ic enters the equations only through the derivatives of the
+        // states: without states every length is the same solve (the
+        // Graetz bridge's restart at 4 s repeated one failing Newton over
+        // fourteen matrices at each of five lengths, 71 matrices in all)
+        let lengths = if self.differential.iter().any(|d| *d) {
+            5
+        } else {
+            1
+        };
         let mut attempts = 0;
-        while attempts < 5 {
+        while attempts < lengths {
             let solved = self.ic_newton(y, yp, 1.0 / hic, &alg, 10);
             match solved {
                 Ok(()) => {
