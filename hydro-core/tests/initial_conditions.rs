@@ -124,21 +124,20 @@ fn jacobians_to_give_up(states: bool) -> usize {
 #[test]
 fn an_initialisation_without_a_solution_gives_up_after_a_few_matrices() {
     // a matrix that no longer moves the step's norm is not formed again and
-    // again: the six Newton solves (the derivatives at five lengths of
-    // h_ic, then every unknown) each stop before half their twenty matrices
+    // again, and a shorter h_ic is not tried after it: three Newton solves
+    // (the derivatives, every unknown, the derivatives again) each stop
+    // after a few of their twenty matrices (the derivatives at five
+    // lengths of h_ic, then every unknown, formed 120 matrices, then 36)
     let jacobians = jacobians_to_give_up(true);
-    assert!(jacobians < 6 * 10, "{jacobians} Jacobians");
+    assert!(jacobians < 20, "{jacobians} Jacobians");
 }
 
 #[test]
 fn an_initialisation_without_states_solves_once() {
     // h_ic enters only through the states' derivatives: without states
-    // the five lengths and IDA's solve for every unknown are one solve
-    // (the six of the test above formed 36 matrices)
-    let with = jacobians_to_give_up(true);
-    let without = jacobians_to_give_up(false);
-    assert!(
-        without * 4 < with,
-        "{without} Jacobians without states, {with} with"
-    );
+    // the derivatives' solve is over every unknown, and IDA's solve for
+    // every unknown after it would repeat it (with it, 12 matrices; with
+    // five lengths of h_ic as well, 36)
+    let jacobians = jacobians_to_give_up(false);
+    assert!(jacobians < 10, "{jacobians} Jacobians");
 }

@@ -267,6 +267,9 @@ pub struct Ida<S: DaeSystem> {
     resumed: bool,
     /// The initialisation's Newton uses the exact matrix (a retry).
     pub(crate) ic_exact: bool,
+    /// The initialisation's last Newton gave up on stalled matrices
+    /// (`init::STALL`), not on a count.
+    pub(crate) ic_stalled: bool,
     /// The predictor of the current step (y, y'), kept for Newton retries.
     pub(crate) ypred: Vec<f64>,
     pub(crate) yppred: Vec<f64>,
@@ -385,6 +388,7 @@ impl<S: DaeSystem> Ida<S> {
             constraint_rr: None,
             resumed: false,
             ic_exact: false,
+            ic_stalled: false,
             ypred: vec![0.0; n],
             yppred: vec![0.0; n],
             work: vec![0.0; n],

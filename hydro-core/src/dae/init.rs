@@ -25,7 +25,8 @@ const EPICCON: f64 = 0.01 * 0.33;
 
 /// The least relative decrease of the Newton step's norm over one matrix
 /// of the initialisation's Newton below which that matrix counts as
-/// stalled ([`Ida::ic_newton`] gives up after two in a row). Measured: the
+/// stalled ([`Ida::ic_newton`] gives up after two in a row, and no
+/// shorter h_ic is tried after such a stall). Measured: the
 /// restart of the single-acting cylinder demo at its pulse's edges, whose
 /// plain Newton cannot meet the 2-Position Valve Actuator's equation (the
 /// semi-smooth pass then does, in eight iterations), moved the norm by
@@ -211,6 +212,13 @@ impl<S: DaeSystem> Ida<S> {
                     last = Some(e);
                     y.copy_from_slice(&y0);
                     yp.copy_from_slice(&yp0);
+                    // a stall is the law, not the length: the modes must
+                    // follow the iterate (the semi-smooth pass), and a
+                    // shorter h_ic stalls again (the single-acting
+                    // cylinder's restarts at its pulse edges, five times)
+                    if self.ic_stalled {
+                        break;
+                    }
                     if !std::mem::take(&mut self.ic_exact) {
                         hic *= 0.1;
                         attempts += 1;
@@ -237,6 +245,7 @@ impl<S: DaeSystem> Ida<S> {
         let r_start = max_abs(&r);
         // more matrix refreshes than IDA's 4: a far start (a quadratic loss from q ≈ 0) needs full Newton
         let mut stalled = 0;
+        self.ic_stalled = false;
         for _jac in 0..20 {
             // the exact matrix is singular where a differential unknown is
             // held by an algebraic equation in this mode (a rigid chamber's
@@ -339,6 +348,7 @@ impl<S: DaeSystem> Ida<S> {
                 0
             };
             if stalled == 2 {
+                self.ic_stalled = true;
                 break;
             }
         }
