@@ -32,31 +32,24 @@ fn weights(
     ewt: &mut [f64],
 ) -> Result<(), SolveError> {
     let rtol = opts.rtol;
-    let atol = |i: usize| opts.atol.get(i).copied().unwrap_or(opts.atol[0]);
-    let ok = if let Some(scale) = scale {
-        ewt.iter_mut()
-            .zip(y.iter().zip(scale))
-            .enumerate()
-            .fold(true, |ok, (i, (w, (y, s)))| {
-                let d = rtol * y.abs().max(*s) + atol(i);
-                *w = 1.0 / d;
-                ok & (d > 0.0)
-            })
-    } else if let [atol] = opts.atol[..] {
-        ewt.iter_mut().zip(y).fold(true, |ok, (w, y)| {
-            let d = rtol * y.abs() + atol;
-            *w = 1.0 / d;
-            ok & (d > 0.0)
-        })
-    } else {
-        ewt.iter_mut()
-            .zip(y)
-            .zip(&opts.atol)
-            .fold(true, |ok, ((w, y), atol)| {
-                let d = rtol * y.abs() + atol;
-                *w = 1.0 / d;
-                ok & (d > 0.0)
-            })
+    // one loop for each case, none choosing per entry (`Ida::new` allows
+    // one atol or one per unknown)
+    let ok = match (scale, &opts.atol[..]) {
+        (Some(scale), &[atol]) => fill(
+            ewt,
+            rtol,
+            y.iter().zip(scale).map(|(y, s)| (y.abs().max(*s), atol)),
+        ),
+        (Some(scale), atol) => fill(
+            ewt,
+            rtol,
+            y.iter()
+                .zip(scale)
+                .zip(atol)
+                .map(|((y, s), a)| (y.abs().max(*s), *a)),
+        ),
+        (None, &[atol]) => fill(ewt, rtol, y.iter().map(|y| (y.abs(), atol))),
+        (None, atol) => fill(ewt, rtol, y.iter().zip(atol).map(|(y, a)| (y.abs(), *a))),
     };
     if ok {
         return Ok(());
@@ -69,6 +62,17 @@ fn weights(
     )))
 }
 
+/// 1/(rtol·m + a) of each (magnitude m, absolute tolerance a) into `ewt`;
+/// whether every one is positive.
+#[inline(always)]
+fn fill(ewt: &mut [f64], rtol: f64, terms: impl Iterator<Item = (f64, f64)>) -> bool {
+    ewt.iter_mut().zip(terms).fold(true, |ok, (w, (m, a))| {
+        let d = rtol * m + a;
+        *w = 1.0 / d;
+        ok & (d > 0.0)
+    })
+}
+
 /// What [`ErrorTest::EquationScaled`] keeps: the pattern entries that lie
 /// in equations without a derivative (found from dF/dy and dF/dy' at the
 /// start), and the scale each algebraic unknown is measured against,
@@ -76,8 +80,9 @@ fn weights(
 pub(crate) struct TermScale {
     /// (pattern index, row, column) of each entry in an equation free of y'.
     entries: Vec<(usize, usize, usize)>,
-    /// Per unknown: differential (never rescaled).
-    differential: Vec<bool>,
+    /// Those of `entries` in an algebraic unknown's column (a differential
+    /// unknown is never rescaled).
+    algebraic: Vec<(usize, usize, usize)>,
     /// Per equation: its largest term |∂F/∂y_j · y_j| (scratch).
     row_max: Vec<f64>,
     /// Per unknown: the scale in its error weight (0 until the first matrix).
@@ -104,14 +109,26 @@ impl TermScale {
         for (i, &(r, _)) in pattern.iter().enumerate() {
             with_yp[r] |= j1[i] != j0[i];
         }
+        let entries = pattern
+            .iter()
+            .enumerate()
+            .filter(|(_, (r, _))| !with_yp[*r])
+            .map(|(i, &(r, c))| (i, r, c))
+            .collect();
+        TermScale::of(entries, differential)
+    }
+
+    /// Over `entries` (pattern index, row, column), all in equations free
+    /// of y', for unknowns `differential` or not.
+    fn of(entries: Vec<(usize, usize, usize)>, differential: &[bool]) -> Self {
+        let n = differential.len();
         TermScale {
-            entries: pattern
+            algebraic: entries
                 .iter()
-                .enumerate()
-                .filter(|(_, (r, _))| !with_yp[*r])
-                .map(|(i, &(r, c))| (i, r, c))
+                .copied()
+                .filter(|&(_, _, c)| !differential[c])
                 .collect(),
-            differential: differential.to_vec(),
+            entries,
             row_max: vec![0.0; n],
             scale: vec![0.0; n],
             ewt: vec![0.0; n],
@@ -128,8 +145,8 @@ impl TermScale {
             self.row_max[r] = self.row_max[r].max((jvals[i] * y[c]).abs());
         }
         self.scale.iter_mut().for_each(|v| *v = f64::INFINITY);
-        for &(i, r, c) in &self.entries {
-            if !self.differential[c] && jvals[i] != 0.0 {
+        for &(i, r, c) in &self.algebraic {
+            if jvals[i] != 0.0 {
                 self.scale[c] = self.scale[c].min(self.row_max[r] / jvals[i].abs());
             }
         }
@@ -544,6 +561,16 @@ impl<S: DaeSystem> Ida<S> {
         y.copy_from_slice(&self.phi[0]);
         yp.iter_mut().for_each(|v| *v = 0.0);
         let (c, d, k) = self.interpolation(t);
+        if t == self.tn {
+            // the newest node, where the root functions are checked after
+            // every step: each c_j is zero, and y is φ₀
+            for j in 1..=k {
+                for (ypi, p) in yp.iter_mut().zip(&self.phi[j]) {
+                    *ypi += d[j] * p;
+                }
+            }
+            return;
+        }
         // one pass over each difference for both sums (the same
         // arithmetic, in the same order, as two passes)
         for j in 1..=k {
@@ -1014,19 +1041,15 @@ mod tests {
     fn an_algebraic_unknown_is_scaled_by_its_equations_largest_term() {
         // row 0: f + k·x − A·p = 0 (a force balance: 2 mN between 700 N
         // terms); row 1: 2·f − g = 0 with g = 10 (terms 4 mN and 10)
-        let mut ts = TermScale {
-            entries: vec![(0, 0, 0), (1, 0, 1), (2, 0, 2), (3, 1, 0), (4, 1, 3)],
-            differential: vec![false, true, true, false],
-            row_max: vec![0.0; 4],
-            scale: vec![0.0; 4],
-            ewt: vec![0.0; 4],
-        };
+        let entries = vec![(0, 0, 0), (1, 0, 1), (2, 0, 2), (3, 1, 0), (4, 1, 3)];
+        let differential = [false, true, true, false];
+        let mut ts = TermScale::of(entries.clone(), &differential);
         let jvals = [1.0, 1e5, -1e-4, 2.0, -1.0];
         let y = [2e-3, 7e-3, 7e6, 10.0];
         ts.refresh(&jvals, &y);
         // f: least of 700/1 (row 0) and 10/2 (row 1); g: 10/1; states: none
         assert_eq!(ts.scale, vec![5.0, 0.0, 0.0, 10.0]);
-        ts.entries.truncate(3);
+        let mut ts = TermScale::of(entries[..3].to_vec(), &differential);
         ts.refresh(&jvals, &y);
         assert_eq!(ts.scale, vec![700.0, 0.0, 0.0, 0.0]);
     }

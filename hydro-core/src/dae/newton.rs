@@ -29,9 +29,8 @@ const NEGLIGIBLE: f64 = 1e-290;
 /// reaches it; the counters of the run do not change.
 #[inline(always)]
 fn flush_negligible(v: &mut f64) {
-    if v.abs() < NEGLIGIBLE {
-        *v = 0.0;
-    }
+    // a select, not a branch: the loop it is in vectorises
+    *v = if v.abs() < NEGLIGIBLE { 0.0 } else { *v };
 }
 
 impl<S: DaeSystem> Ida<S> {
