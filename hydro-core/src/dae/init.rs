@@ -212,11 +212,13 @@ impl<S: DaeSystem> Ida<S> {
                     last = Some(e);
                     y.copy_from_slice(&y0);
                     yp.copy_from_slice(&yp0);
-                    // a stall is the law, not the length: the modes must
-                    // follow the iterate (the semi-smooth pass), and a
-                    // shorter h_ic stalls again (the single-acting
-                    // cylinder's restarts at its pulse edges, five times)
-                    if self.ic_stalled {
+                    // a stall on IDA's matrix is the law, not the length:
+                    // the modes must follow the iterate (the semi-smooth
+                    // pass), and a shorter h_ic stalls again (the
+                    // single-acting cylinder's restarts at its pulse
+                    // edges, five times); on the exact matrix, IDA's is
+                    // tried still
+                    if self.ic_stalled && !self.ic_exact {
                         break;
                     }
                     if !std::mem::take(&mut self.ic_exact) {
