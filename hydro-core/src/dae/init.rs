@@ -47,7 +47,7 @@ impl<S: DaeSystem> Ida<S> {
                 if let Err(e) = self.ic_two_passes(&mut y, &mut yp, tout1) {
                     // without states that solve was over every unknown
                     // already, and IDA's Y_INIT below would repeat it
-                    if !self.differential.iter().any(|d| *d) {
+                    if !self.has_states() {
                         return Err(e);
                     }
                     // A differential unknown may be fixed by a constraint (a flow
@@ -77,6 +77,12 @@ impl<S: DaeSystem> Ida<S> {
             }
         }
         self.reinit(self.tn, &y, &yp)
+    }
+
+    /// Whether any unknown is differential: only their derivatives carry
+    /// h_ic (cj) into the initialisation's equations.
+    fn has_states(&self) -> bool {
+        self.differential.iter().any(|d| *d)
     }
 
     fn ic_two_passes(
@@ -195,11 +201,7 @@ impl<S: DaeSystem> Ida<S> {
         // states: without states every length is the same solve (the
         // Graetz bridge's restart at 4 s repeated one failing Newton over
         // fourteen matrices at each of five lengths, 71 matrices in all)
-        let lengths = if self.differential.iter().any(|d| *d) {
-            5
-        } else {
-            1
-        };
+        let lengths = if self.has_states() { 5 } else { 1 };
         let mut attempts = 0;
         while attempts < lengths {
             let solved = self.ic_newton(y, yp, 1.0 / hic, &alg, 10);
