@@ -141,3 +141,30 @@ fn an_initialisation_without_states_solves_once() {
     let jacobians = jacobians_to_give_up(false);
     assert!(jacobians < 10, "{jacobians} Jacobians");
 }
+
+/// The slope of an algebraic unknown after the initialisation: for Root2,
+/// y1 = √(1 + y0) with y0' = −y0, so y1' = −y0/(2·√(1 + y0)) = −1/(2√2)
+/// at y0 = 1 (differentiated by hand). The slope is found from the
+/// residual's change over δ with the state held consistent, so it is exact
+/// to the difference's truncation (δ·y1''), whatever the tolerance the
+/// constraint is met to.
+#[test]
+fn the_algebraic_slope_is_the_derivative_of_the_constraint() {
+    for (tol, scaling) in [(1e-12, false), (1e-6, false), (1e-3, true)] {
+        let opts = Options {
+            constraint_tol: tol,
+            function_scaling: scaling,
+            ..Options::default()
+        };
+        let mut ida = Ida::new(Root2, 0.0, &[1.0, 1.0], &[0.0, 0.0], opts).unwrap();
+        ida.calc_ic(InitMode::Derivatives, 0.1).unwrap();
+        let (mut y, mut yp) = ([0.0; 2], [0.0; 2]);
+        ida.solution_at(0.0, &mut y, &mut yp);
+        let exact = -y[0] / (2.0 * (1.0 + y[0]).sqrt());
+        assert!(
+            (yp[1] - exact).abs() <= 1e-7 * exact.abs(),
+            "tolerance {tol}: y1' = {} against {exact}",
+            yp[1]
+        );
+    }
+}

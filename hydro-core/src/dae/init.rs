@@ -99,10 +99,19 @@ impl<S: DaeSystem> Ida<S> {
     }
 
     /// Derivatives of the algebraic unknowns, which F = 0 fixes only through
-    /// time: the consistent state is solved again a small δ later (differential
-    /// unknowns advanced along their derivatives) and differenced. Without
-    /// them the first step's predictor misses every time-driven algebraic
-    /// unknown by h·y', and the error test cannot pass.
+    /// time. Along the solution dF/dt = F_t + F_y·y' + F_y'·y'' = 0; with
+    /// the states' y' known, the unknowns are the algebraic y' and the
+    /// states' y'', whose columns are those of the exact initialisation
+    /// matrix (∂F/∂y for algebraic unknowns, ∂F/∂y' for states). The known
+    /// part, F_t + F_y·y' over the states, is the residual's change over a
+    /// small δ with the states advanced along their derivatives: a
+    /// difference of residuals, so the consistent state's own residual
+    /// cancels from it (differencing two solves instead, each as
+    /// consistent as its tolerance, left that noise over δ in the slopes:
+    /// 5 % on the hard stop demo's forces after each contact, whose first
+    /// steps then failed their error test linearly in h). Without the
+    /// slopes the first step's predictor misses every time-driven
+    /// algebraic unknown by h·y', and the error test cannot pass.
     fn algebraic_slopes(
         &mut self,
         y: &[f64],
@@ -110,8 +119,8 @@ impl<S: DaeSystem> Ida<S> {
         tout1: f64,
     ) -> Result<(), SolveError> {
         // without the constraint tolerance the state is only as consistent
-        // as IDA's test on the Newton step: too coarse to difference, so
-        // the slopes stay zero, as IDA leaves them
+        // as IDA's test on the Newton step: the slopes stay zero, as IDA
+        // leaves them
         if self.differential.iter().all(|d| *d) || !self.opts.constraint_tol.is_finite() {
             return Ok(());
         }
@@ -120,25 +129,36 @@ impl<S: DaeSystem> Ida<S> {
             * (tout1 - t0)
                 .abs()
                 .max(1e-3 * (t0.abs() + 1.0) * f64::EPSILON.sqrt());
-        let mut y1: Vec<f64> = y
+        let alg: Vec<bool> = self.differential.iter().map(|d| !d).collect();
+        let (mut dy, dyp) = self.jacobian_pair(y, yp);
+        let Ok(as_y) = self.factor_exact(&alg, &mut dy, &dyp) else {
+            return Ok(()); // keep zero slopes: the step-size control still copes
+        };
+        let mut r0 = vec![0.0; self.n];
+        self.eval_res(y, yp, &mut r0)?;
+        let y1: Vec<f64> = y
             .iter()
             .zip(yp.iter())
-            .map(|(a, b)| a + delta * b)
+            .zip(&self.differential)
+            .map(|((a, b), d)| if *d { a + delta * b } else { *a })
             .collect();
-        let mut yp1 = yp.to_vec();
+        let mut g = vec![0.0; self.n];
         self.tn = t0 + delta;
-        let alg: Vec<bool> = self.differential.iter().map(|d| !d).collect();
-        // both ends solved to the same accuracy, or the difference is noise over δ
-        let solved = self
-            .ic_derivatives(&mut y1, &mut yp1, t0 + delta + (tout1 - t0))
-            .and_then(|()| self.meet_constraint_tolerance(&mut y1, &mut yp1, &alg));
+        let evaluated = self.eval_res(&y1, yp, &mut g);
         self.tn = t0;
-        if solved.is_err() {
-            return Ok(()); // keep zero slopes: the step-size control still copes
+        evaluated?;
+        // restore the modes of t0 (the residual at t0 + δ may have moved a
+        // continuous switch)
+        self.eval_res(y, yp, &mut r0)?;
+        for (gi, ri) in g.iter_mut().zip(&r0) {
+            *gi = (ri - *gi) / delta;
+        }
+        if self.lin.solve(&mut g).is_err() {
+            return Ok(());
         }
         for i in 0..self.n {
-            if !self.differential[i] {
-                yp[i] = (y1[i] - y[i]) / delta;
+            if !self.differential[i] && as_y[i] {
+                yp[i] = g[i];
             }
         }
         Ok(())
@@ -434,13 +454,11 @@ impl<S: DaeSystem> Ida<S> {
     ) -> Result<(), SolveError> {
         let tol = self.opts.constraint_tol;
         let pattern = self.sys.pattern();
-        let (mut dy, mut dyp) = (vec![0.0; pattern.len()], vec![0.0; pattern.len()]);
         let mut r = vec![0.0; self.n];
         let mut worst = (0, 0.0);
         for _ in 0..8 {
             self.eval_res(y, yp, &mut r)?;
-            self.sys.jacobian(self.tn, y, yp, 0.0, &mut dy);
-            self.sys.jacobian(self.tn, y, yp, 1.0, &mut dyp);
+            let (mut dy, dyp) = self.jacobian_pair(y, yp);
             let floor = if self.opts.function_scaling {
                 f64::MIN_POSITIVE
             } else {
@@ -461,26 +479,7 @@ impl<S: DaeSystem> Ida<S> {
             if worst.1 <= 1.0 {
                 return Ok(());
             }
-            // the exact Newton matrix: ∂F/∂y for the columns solved as y, ∂F/∂y'
-            // else; a derivative that drops out here (a rigid wall's
-            // deformation) leaves its unknown to be solved as y
-            let mut as_y = solve_y.to_vec();
-            let mut has_yp = vec![false; self.n];
-            for (k, &(_, j)) in pattern.iter().enumerate() {
-                has_yp[j] |= dyp[k] != dy[k];
-            }
-            for j in 0..self.n {
-                as_y[j] |= !has_yp[j];
-            }
-            for (k, &(_, j)) in pattern.iter().enumerate() {
-                if !as_y[j] {
-                    dy[k] = dyp[k] - dy[k];
-                }
-            }
-            self.stats.jacobian_evals += 1;
-            self.lin
-                .factor(&dy)
-                .map_err(|_| SolveError::Singular { t: self.tn })?;
+            let as_y = self.factor_exact(solve_y, &mut dy, &dyp)?;
             self.lin
                 .solve(&mut r)
                 .map_err(|_| SolveError::Singular { t: self.tn })?;
@@ -497,6 +496,47 @@ impl<S: DaeSystem> Ida<S> {
             self.sys.equation_name(worst.0),
             worst.1
         )))
+    }
+
+    /// ∂F/∂y and ∂F/∂y + ∂F/∂y' at (y, y'), in pattern order.
+    fn jacobian_pair(&mut self, y: &[f64], yp: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let nnz = self.sys.pattern().len();
+        let (mut dy, mut dyp) = (vec![0.0; nnz], vec![0.0; nnz]);
+        self.sys.jacobian(self.tn, y, yp, 0.0, &mut dy);
+        self.sys.jacobian(self.tn, y, yp, 1.0, &mut dyp);
+        (dy, dyp)
+    }
+
+    /// Factorises the exact Newton matrix from [`Ida::jacobian_pair`]'s
+    /// `dy` and `dyp` (`dy` is overwritten): ∂F/∂y for the columns solved as
+    /// y (`solve_y`), ∂F/∂y' else; a derivative that drops out here (a rigid
+    /// wall's deformation) leaves its unknown to be solved as y. Returns
+    /// which columns are solved as y.
+    fn factor_exact(
+        &mut self,
+        solve_y: &[bool],
+        dy: &mut [f64],
+        dyp: &[f64],
+    ) -> Result<Vec<bool>, SolveError> {
+        let pattern = self.sys.pattern();
+        let mut as_y = solve_y.to_vec();
+        let mut has_yp = vec![false; self.n];
+        for (k, &(_, j)) in pattern.iter().enumerate() {
+            has_yp[j] |= dyp[k] != dy[k];
+        }
+        for j in 0..self.n {
+            as_y[j] |= !has_yp[j];
+        }
+        for (k, &(_, j)) in pattern.iter().enumerate() {
+            if !as_y[j] {
+                dy[k] = dyp[k] - dy[k];
+            }
+        }
+        self.stats.jacobian_evals += 1;
+        self.lin
+            .factor(dy)
+            .map_err(|_| SolveError::Singular { t: self.tn })?;
+        Ok(as_y)
     }
 
     /// The Newton correction can stall at round-off while the residual is

@@ -73,6 +73,11 @@ pub trait DaeSystem {
     fn settle_continuous(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false
     }
+    /// How many times the modes of the continuous switches have changed so
+    /// far: an iteration matrix formed at another count linearises other laws.
+    fn mode_changes(&self) -> u64 {
+        0
+    }
     /// During initialisation: re-evaluates the modes at the iterate; whether any changed.
     fn refresh_modes(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false

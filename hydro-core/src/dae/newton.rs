@@ -43,6 +43,7 @@ impl<S: DaeSystem> Ida<S> {
     ) -> Result<(), SolveError> {
         self.stats.jacobian_evals += 1;
         self.sys.jacobian(self.tn, y, yp, cj, &mut self.jvals);
+        self.matrix_modes = self.sys.mode_changes();
         self.lin
             .factor(&self.jvals)
             .map_err(|_| SolveError::Singular { t: self.tn })
@@ -91,6 +92,9 @@ impl<S: DaeSystem> Ida<S> {
         }
         if self.cj != self.cjlast {
             self.ss = 100.0;
+        }
+        if self.sys.mode_changes() != self.matrix_modes {
+            call_setup = true;
         }
         let mut retried = false;
         loop {
