@@ -284,8 +284,9 @@ pub struct Ida<S: DaeSystem> {
     resumed: bool,
     /// The initialisation's Newton uses the exact matrix (a retry).
     pub(crate) ic_exact: bool,
-    /// [`DaeSystem::mode_changes`] when the iteration matrix was formed.
-    pub(crate) matrix_modes: u64,
+    /// [`DaeSystem::mode_changes`] when the corrector's convergence rate
+    /// `ss` was last valid (it is measured again after a change).
+    pub(crate) rate_modes: u64,
     /// The initialisation's last Newton gave up on stalled matrices
     /// (`init::STALL`), not on a count.
     pub(crate) ic_stalled: bool,
@@ -407,7 +408,7 @@ impl<S: DaeSystem> Ida<S> {
             constraint_rr: None,
             resumed: false,
             ic_exact: false,
-            matrix_modes: 0,
+            rate_modes: 0,
             ic_stalled: false,
             ypred: vec![0.0; n],
             yppred: vec![0.0; n],

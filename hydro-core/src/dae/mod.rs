@@ -74,7 +74,7 @@ pub trait DaeSystem {
         false
     }
     /// How many times the modes of the continuous switches have changed so
-    /// far: an iteration matrix formed at another count linearises other laws.
+    /// far: a convergence rate measured at another count was of other laws.
     fn mode_changes(&self) -> u64 {
         0
     }

@@ -43,7 +43,6 @@ impl<S: DaeSystem> Ida<S> {
     ) -> Result<(), SolveError> {
         self.stats.jacobian_evals += 1;
         self.sys.jacobian(self.tn, y, yp, cj, &mut self.jvals);
-        self.matrix_modes = self.sys.mode_changes();
         self.lin
             .factor(&self.jvals)
             .map_err(|_| SolveError::Singular { t: self.tn })
@@ -93,8 +92,12 @@ impl<S: DaeSystem> Ida<S> {
         if self.cj != self.cjlast {
             self.ss = 100.0;
         }
-        if self.sys.mode_changes() != self.matrix_modes {
-            call_setup = true;
+        // a rate measured under other laws (a continuous switch flipped
+        // since) says nothing of this matrix now: measure it again
+        let modes = self.sys.mode_changes();
+        if modes != self.rate_modes {
+            self.ss = 100.0;
+            self.rate_modes = modes;
         }
         let mut retried = false;
         loop {
