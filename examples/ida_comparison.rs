@@ -1,8 +1,9 @@
 //! Steps and accuracy side by side: SUNDIALS IDA's controller (its local
-//! error test [`ErrorTest::All`] and its first step [`FirstStep::Ida`]),
-//! the circuits' error test with IDA's first step, and the circuits'
-//! default ([`ErrorTest::EquationScaled`], [`FirstStep::Searched`]), on a
-//! few circuits and tolerances.
+//! error test [`ErrorTest::All`], its first step [`FirstStep::Ida`] and no
+//! age limit on the iteration matrix), the circuits' error test with IDA's
+//! first step, and the circuits' default ([`ErrorTest::EquationScaled`],
+//! [`FirstStep::Searched`]), both with the circuits' matrix age limit
+//! ([`MATRIX_STEPS`]), on a few circuits and tolerances.
 //!
 //! For each circuit a reference run (IDA's test, rtol 1e-8) gives the
 //! "exact" outputs (IDA's controller at rtol 1e-8); each run is then measured by its worst error over the
@@ -14,7 +15,7 @@
 use std::collections::HashMap;
 use std::error::Error;
 
-use hydro::core::dae::{ErrorTest, FirstStep};
+use hydro::core::dae::{ErrorTest, FirstStep, MATRIX_STEPS};
 use hydro::core::results::Results;
 use hydro::prelude::*;
 
@@ -133,11 +134,20 @@ fn error(run: &Results, reference: &Results, signals: &[&str]) -> Result<f64, Bo
     Ok(worst)
 }
 
-/// The three controllers compared: error test and first step.
-const CONTROLLERS: [(ErrorTest, FirstStep); 3] = [
-    (ErrorTest::All, FirstStep::Ida),
-    (ErrorTest::EquationScaled, FirstStep::Ida),
-    (ErrorTest::EquationScaled, FirstStep::Searched),
+/// The three controllers compared: error test, first step and matrix age
+/// limit (IDA's: none).
+const CONTROLLERS: [(ErrorTest, FirstStep, Option<usize>); 3] = [
+    (ErrorTest::All, FirstStep::Ida, None),
+    (
+        ErrorTest::EquationScaled,
+        FirstStep::Ida,
+        Some(MATRIX_STEPS),
+    ),
+    (
+        ErrorTest::EquationScaled,
+        FirstStep::Searched,
+        Some(MATRIX_STEPS),
+    ),
 ];
 
 fn main() -> Result<(), Box<dyn Error>> {
@@ -153,17 +163,19 @@ fn main() -> Result<(), Box<dyn Error>> {
                 atol: case.options.atol * 1e-8 / case.options.rtol,
                 error_test: ErrorTest::All,
                 first_step: FirstStep::Ida,
+                matrix_age: None,
                 ..case.options.clone()
             },
         )?;
         for rtol in [1e-3, 1e-4, 1e-5, 1e-6] {
             let mut row = format!("{:<42} {:>6.0e}", case.name, rtol);
-            for (error_test, first_step) in CONTROLLERS {
+            for (error_test, first_step, matrix_age) in CONTROLLERS {
                 let opts = SimOptions {
                     rtol,
                     atol: case.options.atol * rtol / case.options.rtol,
                     error_test,
                     first_step,
+                    matrix_age,
                     ..case.options.clone()
                 };
                 let cell = match simulate((case.circuit)().build()?, &opts) {

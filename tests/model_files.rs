@@ -179,7 +179,7 @@ fn options_match_in_any_case_and_a_wrong_one_gets_the_nearest() {
 fn the_solver_options_are_read_from_the_simulation_table() {
     let file = |first: &str| {
         format!(
-            "[simulation]\nerror_test = \"all\"\nfirst_step = \"{first}\"\n\
+            "[simulation]\nerror_test = \"all\"\nfirst_step = \"{first}\"\nmatrix_age = 0\n\
              [blocks.f]\nblock = \"Hydraulic Fluid\"\n[blocks.g]\nblock = \"Hydraulic Reference\"\n\
              [blocks.r]\nblock = \"Linear Hydraulic Resistance\"\n\
              [connections]\n\"r.A\" = \"f.A\"\n\"r.B\" = \"g.A\"\n"
@@ -191,7 +191,9 @@ fn the_solver_options_are_read_from_the_simulation_table() {
         let model = ModelFile::parse("ok.toml", &file(name)).unwrap();
         assert_eq!(model.options.first_step, first);
         assert_eq!(model.options.error_test, ErrorTest::All);
+        assert_eq!(model.options.matrix_age, None, "0: IDA's rule");
     }
+    assert_eq!(defaults.matrix_age, Some(20));
     let e = ModelFile::parse("bad.toml", &file("seached"))
         .unwrap_err()
         .to_string();

@@ -392,6 +392,7 @@ impl ModelFile {
             "linear_solver",
             "error_test",
             "first_step",
+            "matrix_age",
             "record",
         ];
         let DeValue::Table(t) = v.get_ref() else {
@@ -460,6 +461,12 @@ impl ModelFile {
             "first_step" => {
                 o.first_step =
                     [FirstStep::Searched, FirstStep::Ida][value.option(&["searched", "ida"])?]
+            }
+            // 0 is IDA's rule: no age limit
+            "matrix_age" => {
+                let steps = usize::try_from(value.integer()?)
+                    .map_err(|_| "expects a whole number of steps (0: no limit)".to_string())?;
+                o.matrix_age = (steps > 0).then_some(steps);
             }
             _ => return Err(format!("no simulation option `{key}`")),
         }

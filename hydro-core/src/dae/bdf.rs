@@ -284,9 +284,8 @@ pub struct Ida<S: DaeSystem> {
     resumed: bool,
     /// The initialisation's Newton uses the exact matrix (a retry).
     pub(crate) ic_exact: bool,
-    /// [`DaeSystem::mode_changes`] when the corrector's convergence rate
-    /// `ss` was last valid (it is measured again after a change).
-    pub(crate) rate_modes: u64,
+    /// The step count when the iteration matrix was last formed.
+    pub(crate) matrix_step: usize,
     /// The initialisation's last Newton gave up on stalled matrices
     /// (`init::STALL`), not on a count.
     pub(crate) ic_stalled: bool,
@@ -408,7 +407,7 @@ impl<S: DaeSystem> Ida<S> {
             constraint_rr: None,
             resumed: false,
             ic_exact: false,
-            rate_modes: 0,
+            matrix_step: 0,
             ic_stalled: false,
             ypred: vec![0.0; n],
             yppred: vec![0.0; n],

@@ -73,11 +73,6 @@ pub trait DaeSystem {
     fn settle_continuous(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false
     }
-    /// How many times the modes of the continuous switches have changed so
-    /// far: a convergence rate measured at another count was of other laws.
-    fn mode_changes(&self) -> u64 {
-        0
-    }
     /// During initialisation: re-evaluates the modes at the iterate; whether any changed.
     fn refresh_modes(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false
@@ -113,6 +108,11 @@ pub struct Options {
     pub error_test: ErrorTest,
     /// How the first step after the start or a restart is sized.
     pub first_step: FirstStep,
+    /// Steps after which the iteration matrix is formed afresh, whatever
+    /// the corrector says (CVODE's `MSBP`; [`MATRIX_STEPS`] for circuits).
+    /// `None` (the default) is IDA's rule: a matrix lives while cj stays
+    /// within its band and the corrector converges.
+    pub matrix_age: Option<usize>,
     /// The initialisation's Newton (YA_YDP_INIT) first tries its exact
     /// Jacobian, dF/dy' on the columns of the differential unknowns, then
     /// IDA's matrix dF/dy + dF/dy'/h_ic (h_ic = 1e-3 of the first output
@@ -149,6 +149,7 @@ impl Default for Options {
             max_order: 5,
             error_test: ErrorTest::All,
             first_step: FirstStep::Ida,
+            matrix_age: None,
             exact_ic_jacobian: false,
             max_steps: 500_000,
             constraint_tol: 1e-9,
@@ -207,6 +208,17 @@ pub enum FirstStep {
     /// corrector solve a try; then IDA's start-up doubling goes on.
     Searched,
 }
+
+/// The age limit of circuits' iteration matrices, in steps
+/// ([`Options::matrix_age`]; CVODE's `MSBP`). IDA keeps a matrix while cj
+/// stays within its band and the corrector converges; on the 2-way valve
+/// loop a matrix formed at an earlier state kept converging each step at
+/// a rate of 0.1 while, at order 1, the predictor's extrapolation of the
+/// algebraic flows through the 1 cm² rod-line orifice fed back what the
+/// one iteration left: the flows alternated sign by twice their weight,
+/// 480,000 steps of 2.2e-8 s in a row (a fresh matrix there ends it at
+/// once).
+pub const MATRIX_STEPS: usize = 20;
 
 /// Most tries of [`FirstStep::Searched`] beyond IDA's first step.
 pub const FIRST_STEP_TRIES: usize = 4;

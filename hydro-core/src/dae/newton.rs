@@ -43,6 +43,7 @@ impl<S: DaeSystem> Ida<S> {
     ) -> Result<(), SolveError> {
         self.stats.jacobian_evals += 1;
         self.sys.jacobian(self.tn, y, yp, cj, &mut self.jvals);
+        self.matrix_step = self.stats.steps;
         self.lin
             .factor(&self.jvals)
             .map_err(|_| SolveError::Singular { t: self.tn })
@@ -92,12 +93,11 @@ impl<S: DaeSystem> Ida<S> {
         if self.cj != self.cjlast {
             self.ss = 100.0;
         }
-        // a rate measured under other laws (a continuous switch flipped
-        // since) says nothing of this matrix now: measure it again
-        let modes = self.sys.mode_changes();
-        if modes != self.rate_modes {
-            self.ss = 100.0;
-            self.rate_modes = modes;
+        // a matrix past its age limit is formed afresh (CVODE's MSBP)
+        if let Some(age) = self.opts.matrix_age
+            && self.stats.steps >= self.matrix_step + age
+        {
+            call_setup = true;
         }
         let mut retried = false;
         loop {

@@ -1156,10 +1156,6 @@ impl DaeSystem for Network {
         }
     }
 
-    fn mode_changes(&self) -> u64 {
-        self.switched
-    }
-
     fn settle_continuous(&mut self, t: f64, y: &[f64], yp: &[f64]) -> bool {
         if !self.any_continuous {
             return false;

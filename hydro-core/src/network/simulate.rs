@@ -23,7 +23,8 @@
 use crate::dae::linalg::Choice;
 use crate::dae::root_time_tolerance;
 use crate::dae::{
-    DaeSystem, ErrorTest, FirstStep, Ida, InitMode, Options, SolveError, Stats, StepOutcome,
+    DaeSystem, ErrorTest, FirstStep, Ida, InitMode, MATRIX_STEPS, Options, SolveError, Stats,
+    StepOutcome,
 };
 use crate::results::Results;
 
@@ -61,6 +62,10 @@ pub struct SimOptions {
     /// [`FirstStep::Searched`] by default (grown by its own error
     /// estimate); [`FirstStep::Ida`] is IDA's own rule.
     pub first_step: FirstStep,
+    /// Steps after which the iteration matrix is formed afresh
+    /// ([`Options::matrix_age`]): [`MATRIX_STEPS`] by default, CVODE's
+    /// rule; `None` is IDA's own (a matrix kept while it serves).
+    pub matrix_age: Option<usize>,
 }
 
 impl Default for SimOptions {
@@ -78,6 +83,7 @@ impl Default for SimOptions {
             max_steps: 500_000,
             error_test: ErrorTest::EquationScaled,
             first_step: FirstStep::Searched,
+            matrix_age: Some(MATRIX_STEPS),
         }
     }
 }
@@ -212,6 +218,7 @@ pub fn simulate_observed(
         linear_solver: opts.linear_solver,
         error_test: opts.error_test,
         first_step: opts.first_step,
+        matrix_age: opts.matrix_age,
         max_steps: opts.max_steps,
         exact_ic_jacobian: true,
         ..Options::default()
