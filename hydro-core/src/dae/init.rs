@@ -134,8 +134,6 @@ impl<S: DaeSystem> Ida<S> {
         let Ok(as_y) = self.factor_exact(&alg, &mut dy, &dyp) else {
             return Ok(()); // keep zero slopes: the step-size control still copes
         };
-        let mut r0 = vec![0.0; self.n];
-        self.eval_res(y, yp, &mut r0)?;
         let y1: Vec<f64> = y
             .iter()
             .zip(yp.iter())
@@ -147,8 +145,9 @@ impl<S: DaeSystem> Ida<S> {
         let evaluated = self.eval_res(&y1, yp, &mut g);
         self.tn = t0;
         evaluated?;
-        // restore the modes of t0 (the residual at t0 + δ may have moved a
-        // continuous switch)
+        // at t0 after t0 + δ: the residual there may have moved a
+        // continuous switch, and this restores the modes of t0
+        let mut r0 = vec![0.0; self.n];
         self.eval_res(y, yp, &mut r0)?;
         for (gi, ri) in g.iter_mut().zip(&r0) {
             *gi = (ri - *gi) / delta;
