@@ -131,9 +131,10 @@ impl<S: DaeSystem> Ida<S> {
                 .max(1e-3 * (t0.abs() + 1.0) * f64::EPSILON.sqrt());
         let alg: Vec<bool> = self.differential.iter().map(|d| !d).collect();
         let (mut dy, dyp) = self.jacobian_pair(y, yp);
-        let Ok(as_y) = self.factor_exact(&alg, &mut dy, &dyp) else {
+        // the algebraic unknowns are solved as y: their columns are ∂F/∂y
+        if self.factor_exact(&alg, &mut dy, &dyp).is_err() {
             return Ok(()); // keep zero slopes: the step-size control still copes
-        };
+        }
         let y1: Vec<f64> = y
             .iter()
             .zip(yp.iter())
@@ -156,7 +157,7 @@ impl<S: DaeSystem> Ida<S> {
             return Ok(());
         }
         for i in 0..self.n {
-            if !self.differential[i] && as_y[i] {
+            if !self.differential[i] {
                 yp[i] = g[i];
             }
         }
