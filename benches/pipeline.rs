@@ -8,7 +8,11 @@
 #[path = "../examples/long_pipeline.rs"]
 mod long_pipeline;
 
+use std::time::{Duration, Instant};
+
 use criterion::{Criterion, criterion_group, criterion_main};
+use hydro::core::network::simulate_observed;
+use long_pipeline::Start;
 
 fn pipeline(c: &mut Criterion) {
     let mut g = c.benchmark_group("long_pipeline");
@@ -26,5 +30,37 @@ fn pipeline(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, pipeline);
+/// The time a step of a 1000-segment line takes over its first 20 ms,
+/// from rest and from its steady state, the start (initialisation)
+/// excluded: criterion's figure is the time per step.
+fn per_step(c: &mut Criterion) {
+    let mut g = c.benchmark_group("long_pipeline_per_step");
+    g.sample_size(10);
+    for (name, start) in [("rest", Start::Rest), ("steady", Start::Steady)] {
+        g.bench_function(format!("N=1000 20 ms from {name}"), |b| {
+            b.iter_custom(|iters| {
+                (0..iters)
+                    .map(|_| stepping_time_per_step(1000, start, 0.02))
+                    .sum()
+            })
+        });
+    }
+    g.finish();
+}
+
+/// One run's time from its first step to its end, divided by its steps.
+fn stepping_time_per_step(n: i64, start: Start, t1: f64) -> Duration {
+    let net = long_pipeline::circuit_from(n, start)
+        .build()
+        .expect("builds");
+    let mut first: Option<Instant> = None;
+    let r = simulate_observed(net, &long_pipeline::options(t1, Some(1e-4)), &mut |_| {
+        first.get_or_insert_with(Instant::now);
+    })
+    .expect("runs");
+    let elapsed = first.map_or(Duration::ZERO, |f| f.elapsed());
+    elapsed / r.stats.steps.max(1) as u32
+}
+
+criterion_group!(benches, pipeline, per_step);
 criterion_main!(benches);

@@ -139,8 +139,19 @@ fn table(out: &mut impl Write) -> Result<(), Box<dyn Error>> {
     let filter = std::env::args().nth(1).unwrap_or_default();
     writeln!(
         out,
-        "{:<42} {:>5} {:>9} {:>9} {:>7} {:>6} {:>6} {:>6} {:>5} {:>5}",
-        "demo", "t1", "wall [s]", "x real", "steps", "etf", "ncf", "jac", "roots", "rest"
+        "{:<42} {:>5} {:>9} {:>9} {:>7} {:>6} {:>6} {:>6} {:>5} {:>5} {:>7} {:>7}",
+        "demo",
+        "t1",
+        "wall [s]",
+        "x real",
+        "steps",
+        "etf",
+        "ncf",
+        "jac",
+        "roots",
+        "rest",
+        "newton",
+        "res"
     )?;
     for (name, t1, run) in DEMOS.iter().filter(|d| d.0.contains(&filter)) {
         let start = Instant::now();
@@ -149,7 +160,7 @@ fn table(out: &mut impl Write) -> Result<(), Box<dyn Error>> {
         let s = &r.stats;
         writeln!(
             out,
-            "{:<42} {:>5} {:>9.4} {:>9.0} {:>7} {:>6} {:>6} {:>6} {:>5} {:>5}",
+            "{:<42} {:>5} {:>9.4} {:>9.0} {:>7} {:>6} {:>6} {:>6} {:>5} {:>5} {:>7} {:>7}",
             name,
             t1,
             wall,
@@ -159,7 +170,9 @@ fn table(out: &mut impl Write) -> Result<(), Box<dyn Error>> {
             s.step_newton_fails,
             s.jacobian_evals,
             s.roots,
-            s.restarts
+            s.restarts,
+            s.newton_iters,
+            s.residual_evals
         )?;
     }
     Ok(())

@@ -82,12 +82,19 @@ pub fn run_from(
     t1: f64,
     output_step: Option<f64>,
 ) -> Result<Results, Box<dyn Error>> {
-    let opts = SimOptions {
+    Ok(simulate(
+        circuit_from(n, start).build()?,
+        &options(t1, output_step),
+    )?)
+}
+
+/// The run options over `t1` seconds, outputs every `output_step`.
+pub fn options(t1: f64, output_step: Option<f64>) -> SimOptions {
+    SimOptions {
         t1,
         output_step,
         ..SimOptions::default()
-    };
-    Ok(simulate(circuit_from(n, start).build()?, &opts)?)
+    }
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
