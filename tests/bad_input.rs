@@ -3,11 +3,13 @@
 //! nothing to solve, a composite's array length, the command line.
 
 use std::io::Read;
+use std::path::Path;
 use std::process::{Command, Stdio};
 
 use hydro::core::component::{Input, Port};
 use hydro::core::network::BuildError;
 use hydro::lib::foundation::domains::Hydraulic;
+use hydro::model::ModelFile;
 use hydro::prelude::*;
 
 /// A chamber charged through an orifice from a constant source.
@@ -423,6 +425,32 @@ fn a_gas_free_chamber_drawn_below_vacuum_follows_its_law() {
         );
     }
     assert!(p[p.len() - 1] < -2.0 * 101_325.0);
+    // and the run warns that it passed absolute vacuum: within 0.1 % of
+    // −1 atm at t = 0.999·101325·V/(E·q) = 6.75 ms, so at the 7 ms output
+    assert!(
+        r.warnings.iter().any(|w| w.contains("`chamber.p` reached")
+            && w.contains("at t = 7e-3 s")
+            && w.contains("absolute vacuum")),
+        "{:?}",
+        r.warnings
+    );
+}
+
+#[test]
+fn a_run_stopped_at_absolute_vacuum_names_the_pressures_there() {
+    // the variable chamber rig driven at 1 m/s instead of 0.01 m/s: the
+    // piston's 5 cm² draws 5e-4 m³/s from a chamber whose two 1 mm²
+    // orifices pass a hundredth of that, so its pressure falls to −1 atm,
+    // where the entrained gas's bulk modulus vanishes and the run stops
+    let mut model = ModelFile::open(Path::new("models/variable_chamber_test_rig.toml")).unwrap();
+    hydro::model::apply_setting(&mut model, "drive.amplitude=1").unwrap();
+    let e = simulate(model.network().unwrap(), &model.options).unwrap_err();
+    assert!(e.reason.contains("absolute vacuum"), "{}", e.reason);
+    assert!(e.reason.contains("`bottom.p` = -1.0132"), "{}", e.reason);
+    // what was computed up to the stop is returned, the pressure at vacuum
+    let p = e.partial.get("bottom.p").unwrap();
+    assert!(p[p.len() - 1] < -0.999 * 101_325.0, "{}", p[p.len() - 1]);
+    assert!(e.t > 0.5, "{}", e.t);
 }
 
 #[test]

@@ -53,13 +53,13 @@ impl Results {
     }
 
     /// For each unknown of `columns`, the first output point where its
-    /// magnitude exceeds `limit` and the value there, in one pass over the
-    /// rows (a run that records every step of a large circuit holds
-    /// millions of values).
-    pub(crate) fn first_exceeding(
+    /// value meets `past` and the value there, in one pass over the rows
+    /// (a run that records every step of a large circuit holds millions
+    /// of values).
+    pub(crate) fn first_where(
         &self,
         columns: &[usize],
-        limit: f64,
+        past: impl Fn(f64) -> bool,
     ) -> Vec<Option<(usize, f64)>> {
         let mut first = vec![None; columns.len()];
         let mut left = columns.len();
@@ -73,7 +73,7 @@ impl Results {
                 break;
             }
             for (f, &i) in first.iter_mut().zip(columns) {
-                if f.is_none() && row[i].abs() > limit {
+                if f.is_none() && past(row[i]) {
                     *f = Some((k, row[i]));
                     left -= 1;
                 }

@@ -26,6 +26,7 @@ use crate::dae::{
     DaeSystem, ErrorTest, FirstStep, Ida, InitMode, MATRIX_STEPS, Options, SolveError, Stats,
     StepOutcome,
 };
+use crate::fluid::P_ATM;
 use crate::results::Results;
 
 use super::Network;
@@ -478,7 +479,7 @@ pub fn simulate_observed(
         results.push(opts.t1, &y);
     }
     results.stats = ida.stats;
-    results.warnings.extend(runaway(&results));
+    results.warnings.extend(pressure_warnings(&results));
     Ok(results)
 }
 
@@ -801,9 +802,9 @@ fn hold_start_values(
 }
 
 /// The failure's message; a singular iteration matrix names the unknowns
-/// it leaves undetermined.
+/// it leaves undetermined, and a pressure at absolute vacuum is named.
 fn describe(ida: &mut Ida<Network>, e: SolveError) -> String {
-    match (&e, undetermined(ida)) {
+    let message = match (&e, undetermined(ida)) {
         (SolveError::Singular { .. }, Some(names)) if !names.is_empty() => format!(
             "{e}: nothing fixes {} (a hydraulic loop without a Hydraulic Reference, a \
              mechanical one without a reference, an electrical one without an Electrical \
@@ -811,33 +812,81 @@ fn describe(ida: &mut Ida<Network>, e: SolveError) -> String {
             names.join(", ")
         ),
         _ => e.to_string(),
+    };
+    match at_vacuum(ida) {
+        Some(names) => format!(
+            "{message}; at absolute vacuum (-p_atm = {:e} Pa): {}, where a fluid with \
+             entrained gas has no bulk modulus left and the fluid model ends (a chamber \
+             expanded faster than its inlets can fill it, a pump or motor starved?)",
+            -P_ATM,
+            names.join(", ")
+        ),
+        None => message,
     }
+}
+
+/// How close to absolute vacuum a pressure counts as at it \[Pa\].
+pub const VACUUM_BAND: f64 = 1e-3 * P_ATM;
+
+/// The node pressures (unknowns `*.p` in Pa) of the solution reached that
+/// are within [`VACUUM_BAND`] of −p_atm or below, if any.
+fn at_vacuum(ida: &Ida<Network>) -> Option<Vec<String>> {
+    let n = ida.system().len();
+    let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
+    ida.solution_at(ida.time(), &mut y, &mut yp);
+    let net = ida.system();
+    let names: Vec<String> = (0..n)
+        .filter(|&i| {
+            net.units()[i] == "Pa" && net.names()[i].ends_with(".p") && y[i] <= VACUUM_BAND - P_ATM
+        })
+        .map(|i| format!("`{}` = {:.6e} Pa", net.names()[i], y[i]))
+        .collect();
+    (!names.is_empty()).then_some(names)
 }
 
 /// A pressure beyond any hydraulic component's range \[Pa\] (10,000 bar).
 pub const RUNAWAY_PRESSURE: f64 = 1e9;
 
-/// Warnings for pressures that ran away: a run that is mathematically
-/// right but physically meaningless (a tiny chamber fed at constant flow,
-/// a blocked pump), named with where and when the pressure first passed
-/// [`RUNAWAY_PRESSURE`].
-fn runaway(r: &Results) -> Vec<String> {
+/// Warnings for pressures that ran away or reached absolute vacuum: a run
+/// that is mathematically right but physically meaningless (a tiny
+/// chamber fed at constant flow, a blocked pump; a chamber drawn faster
+/// than it is filled), named with where and when the pressure first passed
+/// [`RUNAWAY_PRESSURE`] or came within [`VACUUM_BAND`] of −p_atm.
+fn pressure_warnings(r: &Results) -> Vec<String> {
     let pressures: Vec<usize> = (0..r.units().len())
         .filter(|&i| r.units()[i] == "Pa")
         .collect();
-    r.first_exceeding(&pressures, RUNAWAY_PRESSURE)
-        .into_iter()
-        .zip(&pressures)
-        .filter_map(|(first, &i)| {
-            let (k, v) = first?;
-            Some(format!(
-                "`{}` reached {v:.3e} Pa at t = {:e} s, beyond any hydraulic component's \
-                 range: check volumes, flow sources and relief paths",
-                r.names()[i],
-                r.time[k]
-            ))
-        })
-        .collect()
+    let nodes: Vec<usize> = pressures
+        .iter()
+        .copied()
+        .filter(|&i| r.names()[i].ends_with(".p"))
+        .collect();
+    let first = |columns: &[usize], past: &dyn Fn(f64) -> bool, what: &str| {
+        r.first_where(columns, past)
+            .into_iter()
+            .zip(columns)
+            .filter_map(|(first, &i)| {
+                let (k, v) = first?;
+                Some(format!(
+                    "`{}` reached {v:.3e} Pa at t = {:e} s, {what}",
+                    r.names()[i],
+                    r.time[k]
+                ))
+            })
+            .collect::<Vec<_>>()
+    };
+    let mut warnings = first(
+        &pressures,
+        &|v| v.abs() > RUNAWAY_PRESSURE,
+        "beyond any hydraulic component's range: check volumes, flow sources and relief paths",
+    );
+    warnings.extend(first(
+        &nodes,
+        &|v| v <= VACUUM_BAND - P_ATM,
+        "absolute vacuum (-p_atm), where the fluid model ends (it has no cavitation): \
+         check what draws the fluid there faster than it is fed",
+    ));
+    warnings
 }
 
 /// Largest circuit whose singular matrix is analysed (a dense SVD).
