@@ -479,7 +479,9 @@ pub fn simulate_observed(
         results.push(opts.t1, &y);
     }
     results.stats = ida.stats;
-    results.warnings.extend(pressure_warnings(&results));
+    results
+        .warnings
+        .extend(pressure_warnings(&results, ida.system()));
     Ok(results)
 }
 
@@ -828,17 +830,27 @@ fn describe(ida: &mut Ida<Network>, e: SolveError) -> String {
 /// How close to absolute vacuum a pressure counts as at it \[Pa\].
 pub const VACUUM_BAND: f64 = 1e-3 * P_ATM;
 
-/// The node pressures (unknowns `*.p` in Pa) of the solution reached that
-/// are within [`VACUUM_BAND`] of −p_atm or below, if any.
+/// Which unknowns are pressures of a fluid volume: in Pa and differential
+/// (a chamber's or an accumulator's, integrated through the fluid's bulk
+/// modulus; a node without capacity is algebraic, and a source may impose
+/// any gauge pressure there, as the Graetz demo's line does).
+fn volume_pressures(net: &Network) -> Vec<usize> {
+    let differential = net.differential();
+    (0..net.names().len())
+        .filter(|&i| net.units()[i] == "Pa" && differential[i])
+        .collect()
+}
+
+/// The pressures of fluid volumes ([`volume_pressures`]) of the solution
+/// reached that are within [`VACUUM_BAND`] of −p_atm or below, if any.
 fn at_vacuum(ida: &Ida<Network>) -> Option<Vec<String>> {
     let n = ida.system().len();
     let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
     ida.solution_at(ida.time(), &mut y, &mut yp);
     let net = ida.system();
-    let names: Vec<String> = (0..n)
-        .filter(|&i| {
-            net.units()[i] == "Pa" && net.names()[i].ends_with(".p") && y[i] <= VACUUM_BAND - P_ATM
-        })
+    let names: Vec<String> = volume_pressures(net)
+        .into_iter()
+        .filter(|&i| y[i] <= VACUUM_BAND - P_ATM)
         .map(|i| format!("`{}` = {:.6e} Pa", net.names()[i], y[i]))
         .collect();
     (!names.is_empty()).then_some(names)
@@ -851,16 +863,13 @@ pub const RUNAWAY_PRESSURE: f64 = 1e9;
 /// that is mathematically right but physically meaningless (a tiny
 /// chamber fed at constant flow, a blocked pump; a chamber drawn faster
 /// than it is filled), named with where and when the pressure first passed
-/// [`RUNAWAY_PRESSURE`] or came within [`VACUUM_BAND`] of −p_atm.
-fn pressure_warnings(r: &Results) -> Vec<String> {
+/// [`RUNAWAY_PRESSURE`], or a fluid volume's ([`volume_pressures`]
+/// of `net`) came within [`VACUUM_BAND`] of −p_atm.
+fn pressure_warnings(r: &Results, net: &Network) -> Vec<String> {
     let pressures: Vec<usize> = (0..r.units().len())
         .filter(|&i| r.units()[i] == "Pa")
         .collect();
-    let nodes: Vec<usize> = pressures
-        .iter()
-        .copied()
-        .filter(|&i| r.names()[i].ends_with(".p"))
-        .collect();
+    let volumes = volume_pressures(net);
     let first = |columns: &[usize], past: &dyn Fn(f64) -> bool, what: &str| {
         r.first_where(columns, past)
             .into_iter()
@@ -881,7 +890,7 @@ fn pressure_warnings(r: &Results) -> Vec<String> {
         "beyond any hydraulic component's range: check volumes, flow sources and relief paths",
     );
     warnings.extend(first(
-        &nodes,
+        &volumes,
         &|v| v <= VACUUM_BAND - P_ATM,
         "absolute vacuum (-p_atm), where the fluid model ends (it has no cavitation): \
          check what draws the fluid there faster than it is fed",
