@@ -732,6 +732,7 @@ pub(super) fn initialize(
     let t = ida.time();
     ida.solution_at(t, &mut y, &mut yp);
     let (y0, yp0) = (y.clone(), yp.clone());
+    let modes0 = ida.system().modes();
     // event iteration; when it cycles (a valve whose opening depends on the
     // pressure it sets), once more with the modes following the Newton iterate
     for semi_smooth in [false, true] {
@@ -749,7 +750,10 @@ pub(super) fn initialize(
         }
     }
     ida.system_mut().semi_smooth = false;
-    // report the plain attempt's reason
+    // report the plain attempt's reason, from its modes (those the
+    // semi-smooth pass left made a check valve's orifice turbulent at
+    // Δp = 0, and the report a singular matrix)
+    ida.system_mut().set_mode_values(&modes0);
     ida.reinit(t, &y0, &yp0)?;
     ida.calc_ic(mode, tout1)?;
     Err(SolveError::Initialization(
