@@ -48,3 +48,41 @@ fn bridge_rectifies_and_the_valve_compensates() {
     let lower = at(&r, "valve.orifice.q", 0.3);
     assert!((lower / fwd - 1.0).abs() < 0.01, "{lower} vs {fwd}");
 }
+
+#[test]
+fn every_predefined_fluid_is_rectified_and_compensated() {
+    // each of the 18 fluids in the demo's circuit (a start from its modes
+    // once reported the plain attempt's failure from the modes of the start
+    // instead of those the semi-smooth pass left, and the run with Diesel
+    // fuel then stopped at 2.0038 s, where the check valves crack together)
+    for fluid in hydro::core::fluid::STOCK_FLUIDS {
+        let mut model =
+            hydro::model::ModelFile::open(std::path::Path::new("models/graetz_circuit.toml"))
+                .unwrap();
+        let setting = format!("fluid.fluid={}", fluid.name);
+        hydro::model::apply_setting(&mut model, &setting).unwrap();
+        let r = simulate(model.network().unwrap(), &model.options)
+            .unwrap_or_else(|e| panic!("{}: {e}", fluid.name));
+        assert!(r.time.last().is_some_and(|t| (t - 4.0).abs() < 1e-9));
+        // every half-cycle compensates as the first (to three times the
+        // run's rtol, 1e-4: Oil-30W's differ by 1.06e-4), in the band the
+        // manual's equations give with the fluid's density
+        let rho = fluid.properties(75.0, 0.005).unwrap().rho;
+        let area = 1e-12 + 5e-5 / 5e-4 * demo::OPENING;
+        let q = |dp: f64| 0.7 * area * (2.0 * dp / rho).sqrt();
+        let first = at(&r, "valve.orifice.q", 0.5);
+        assert!(
+            first > q(6e5) && first < q(6.5e5),
+            "{}: {first}",
+            fluid.name
+        );
+        for t in [1.5, 2.5, 3.5] {
+            let later = at(&r, "valve.orifice.q", t);
+            assert!(
+                (later / first - 1.0).abs() < 3e-4,
+                "{} at t = {t}: {later} vs {first}",
+                fluid.name
+            );
+        }
+    }
+}

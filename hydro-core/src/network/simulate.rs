@@ -732,14 +732,18 @@ pub(super) fn initialize(
     let t = ida.time();
     ida.solution_at(t, &mut y, &mut yp);
     let (y0, yp0) = (y.clone(), yp.clone());
-    let modes0 = ida.system().modes();
+    // why the plain event iteration failed, if it did
+    let mut plain_failure = None;
     // event iteration; when it cycles (a valve whose opening depends on the
     // pressure it sets), once more with the modes following the Newton iterate
     for semi_smooth in [false, true] {
         ida.system_mut().semi_smooth = semi_smooth;
         ida.reinit(t, &y0, &yp0)?;
         for _ in 0..20 {
-            if ida.calc_ic(mode, tout1).is_err() {
+            if let Err(e) = ida.calc_ic(mode, tout1) {
+                if !semi_smooth {
+                    plain_failure = Some(e);
+                }
                 break;
             }
             ida.solution_at(t, &mut y, &mut yp);
@@ -750,12 +754,15 @@ pub(super) fn initialize(
         }
     }
     ida.system_mut().semi_smooth = false;
-    // report the plain attempt's reason, from its modes (those the
-    // semi-smooth pass left made a check valve's orifice turbulent at
-    // Δp = 0, and the report a singular matrix)
-    ida.system_mut().set_mode_values(&modes0);
+    // one more plain attempt, from the modes the semi-smooth pass left
+    // (what the callers go on from); its failure is reported as the first
+    // plain attempt's, since those modes may not be the start's (they made
+    // a check valve's orifice turbulent at Δp = 0, whose derivative is not
+    // a number, and the report a singular matrix)
     ida.reinit(t, &y0, &yp0)?;
-    ida.calc_ic(mode, tout1)?;
+    if let Err(e) = ida.calc_ic(mode, tout1) {
+        return Err(plain_failure.unwrap_or(e));
+    }
     Err(SolveError::Initialization(
         "modes do not settle: the event iteration did not converge".into(),
     ))
