@@ -57,6 +57,23 @@ fn the_stop_time_is_an_output_whatever_the_output_step() {
 }
 
 #[test]
+fn output_times_are_multiples_of_the_output_step() {
+    // 800 outputs every 5 µs of a 4 ms run: the k-th at k·5 µs to the
+    // bit, the last at the stop time (a running sum of the step ended the
+    // run at 3.999999999999921 ms, as the Graetz demo's at 3.999999999999937 s)
+    let o = SimOptions {
+        output_step: Some(5e-6),
+        ..opts(4e-3)
+    };
+    let out = simulate(rc_circuit(10.0, 1e3, 1e-6).build().unwrap(), &o).unwrap();
+    assert_eq!(out.time.len(), 801);
+    for (k, t) in out.time.iter().enumerate() {
+        assert_eq!(*t, k as f64 * 5e-6, "output {k}");
+    }
+    assert_eq!(out.time.last(), Some(&4e-3));
+}
+
+#[test]
 fn an_rc_circuit_charges_as_one_minus_an_exponential() {
     // 10 V through 1 kOhm into 1 uF: v_C = V0 (1 - exp(-t/RC)), RC = 1 ms
     let (v0, r, cap) = (10.0, 1e3, 1e-6);

@@ -63,7 +63,7 @@ fn every_predefined_fluid_is_rectified_and_compensated() {
         hydro::model::apply_setting(&mut model, &setting).unwrap();
         let r = simulate(model.network().unwrap(), &model.options)
             .unwrap_or_else(|e| panic!("{}: {e}", fluid.name));
-        assert!(r.time.last().is_some_and(|t| (t - 4.0).abs() < 1e-9));
+        assert_eq!(r.time.last(), Some(&4.0), "{}", fluid.name);
         // every half-cycle compensates as the first (to three times the
         // run's rtol, 1e-4: Oil-30W's differ by 1.06e-4), in the band the
         // manual's equations give with the fluid's density

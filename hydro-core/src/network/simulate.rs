@@ -282,7 +282,10 @@ pub fn simulate_observed(
     results.push(opts.t0, &y);
     let mut stops = ida.system().time_events(opts.t0, opts.t1);
     stops.push(opts.t1);
+    // the next output time, t0 + k·dt, and k (a product, not a running
+    // sum: 800 sums of 0.005 s ended a 4 s run at 3.999999999999937 s)
     let mut next_out = opts.output_step.map(|dt| opts.t0 + dt);
+    let mut out_k: u32 = 1;
     let mut recent_events: Vec<f64> = Vec::new();
     let mut crossings = Crossings::default();
     // the switch a step goes on from without restart, until that step succeeds
@@ -374,7 +377,8 @@ pub fn simulate_observed(
                     while *to <= t_now * (1.0 + 1e-12) && *to <= opts.t1 * (1.0 + 1e-12) {
                         ida.solution_y_at(*to, &mut y);
                         results.push(*to, &y);
-                        *to += dt;
+                        out_k += 1;
+                        *to = opts.t0 + f64::from(out_k) * dt;
                     }
                 }
                 None => {
