@@ -1,5 +1,7 @@
 //! Simulation results: time series addressed by hierarchical name, CSV export.
 
+use std::collections::HashMap;
+
 use crate::dae::Stats;
 use crate::network::Network;
 
@@ -19,6 +21,12 @@ pub struct Results {
     #[cfg_attr(feature = "serde", serde(with = "columns", rename = "data"))]
     rows: Rows,
     aliases: Vec<(String, Option<usize>)>,
+    /// Every name and alias → the column of its series (`None`: a grounded
+    /// node's across variable), built at the first lookup: a search of the
+    /// names for each made writing all 12,008 series of a 2000-segment line
+    /// cost 2.1e9 instructions.
+    #[cfg_attr(feature = "serde", serde(skip))]
+    lookup: std::sync::OnceLock<HashMap<String, Option<usize>>>,
     /// Solver counters.
     pub stats: Stats,
     /// What the run could not honour (a high-priority start value that the
@@ -37,6 +45,7 @@ impl Results {
                 values: Vec::new(),
             },
             aliases: net.port_aliases(),
+            lookup: std::sync::OnceLock::new(),
             stats: Stats::default(),
             warnings: net.warnings().to_vec(),
         }
@@ -117,18 +126,31 @@ impl Results {
         self.get(name).ok_or_else(|| self.missing(name))
     }
 
+    /// Where the series of `name` is: `Some(Some(i))` in column `i`,
+    /// `Some(None)` a grounded node's across variable (zero), `None` no
+    /// such name. A name of an unknown comes before an alias.
+    fn locate(&self, name: &str) -> Option<Option<usize>> {
+        self.lookup
+            .get_or_init(|| {
+                let mut map = HashMap::with_capacity(self.names.len() + self.aliases.len());
+                for (i, n) in self.names.iter().enumerate() {
+                    map.entry(n.clone()).or_insert(Some(i));
+                }
+                for (n, target) in &self.aliases {
+                    map.entry(n.clone()).or_insert(*target);
+                }
+                map
+            })
+            .get(name)
+            .copied()
+    }
+
     /// The series of `name` (`block.var` or `block.PORT.p`): SI values at [`Results::time`].
     pub fn get(&self, name: &str) -> Option<Vec<f64>> {
-        if let Some(i) = self.names.iter().position(|n| n == name) {
-            return Some(self.column(i));
-        }
-        self.aliases
-            .iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, u)| match u {
-                Some(i) => self.column(*i),
-                None => vec![0.0; self.time.len()],
-            })
+        self.locate(name).map(|at| match at {
+            Some(i) => self.column(i),
+            None => vec![0.0; self.time.len()],
+        })
     }
 
     /// The series of `name` converted to `unit`. A signal without a unit
@@ -152,16 +174,12 @@ impl Results {
 
     /// The SI unit of `name`.
     pub fn unit_of(&self, name: &str) -> Option<&str> {
-        if let Some(i) = self.names.iter().position(|n| n == name) {
-            return Some(&self.units[i]);
-        }
         // an alias shares its unknown's unit; one without an unknown is a
         // grounded node's across variable
-        let (n, target) = self.aliases.iter().find(|(n, _)| n == name)?;
-        if let Some(i) = target {
-            return Some(&self.units[*i]);
+        if let Some(i) = self.locate(name)? {
+            return Some(&self.units[i]);
         }
-        Some(match n.rsplit('.').next().unwrap_or("") {
+        Some(match name.rsplit('.').next().unwrap_or("") {
             "p" => "Pa",
             "v" => "m/s",
             "w" => "rad/s",

@@ -16,7 +16,7 @@
 //! consistent state as it was and is reported back.
 
 use super::{DaeSystem, Ida, SolveError, linalg};
-use crate::matching::augment;
+use crate::matching::{Visited, augment};
 
 /// An unknown of the target-holding solve.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -62,8 +62,9 @@ impl<S: DaeSystem> Ida<S> {
         }
         let mut match_col = vec![usize::MAX; 2 * n];
         let base = within(&allowed);
+        let mut visited = Visited::new(2 * n);
         for r in 0..n {
-            augment(r, &base, &mut match_col, &mut vec![false; 2 * n]);
+            augment(r, &base, &mut match_col, &mut visited);
         }
         let mut unmet = Vec::new();
         for &(t, _) in targets {
@@ -80,12 +81,7 @@ impl<S: DaeSystem> Ida<S> {
             for d in (0..n).filter(|&d| self.differential[d] && free[d]) {
                 with_free[d] = true;
             }
-            if augment(
-                row,
-                &within(&with_free),
-                &mut match_col,
-                &mut vec![false; 2 * n],
-            ) {
+            if augment(row, &within(&with_free), &mut match_col, &mut visited) {
                 for (c, &r) in match_col.iter().enumerate() {
                     allowed[c] |= r != usize::MAX;
                 }

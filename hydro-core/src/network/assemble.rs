@@ -20,7 +20,7 @@ use super::SolverSettings;
 use super::alias;
 use super::circuit::BuildError;
 use super::index::{self, Incidence, IndexReduction};
-use crate::matching::augment;
+use crate::matching::{Visited, augment};
 
 /// Where a block's slot lives in the network.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -1029,9 +1029,9 @@ impl Network {
             }
         }
         let mut match_col = vec![usize::MAX; n];
+        let mut visited = Visited::new(n);
         for r in 0..self.n_eq {
-            let mut seen = vec![false; n];
-            augment(r, &adj, &mut match_col, &mut seen);
+            augment(r, &adj, &mut match_col, &mut visited);
         }
         (0..n).filter(|&c| match_col[c] == usize::MAX).collect()
     }
@@ -1047,9 +1047,9 @@ impl Network {
         }
         let mut match_col = vec![usize::MAX; n];
         let mut matched_rows = vec![false; self.n_eq];
+        let mut visited = Visited::new(n);
         for r in 0..self.n_eq {
-            let mut seen = vec![false; n];
-            if augment(r, &adj, &mut match_col, &mut seen) {
+            if augment(r, &adj, &mut match_col, &mut visited) {
                 matched_rows[r] = true;
             }
         }

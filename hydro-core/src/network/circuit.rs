@@ -367,9 +367,11 @@ impl Circuit {
             .cloned()
             .map(BuildError::ForeignPort)
             .collect();
-        // names and parameters
+        // names (a set: a search of the names before each made a
+        // 2000-segment line's build quadratic, 9e6 comparisons) and parameters
+        let mut names = std::collections::HashSet::with_capacity(self.blocks.len());
         for i in 0..self.blocks.len() {
-            if self.blocks[..i].iter().any(|(n, _)| *n == self.blocks[i].0) {
+            if !names.insert(self.blocks[i].0.clone()) {
                 mistakes.push(BuildError::DuplicateName(self.blocks[i].0.clone()));
             }
             let (name, blk) = &mut self.blocks[i];

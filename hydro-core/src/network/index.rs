@@ -18,7 +18,7 @@
 
 use std::collections::HashMap;
 
-use crate::matching::augment;
+use crate::matching::{Visited, augment};
 
 /// What index reduction did to a circuit, by name.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -263,8 +263,9 @@ pub(crate) fn select_dummies(
         })
         .collect();
     let mut match_col = vec![usize::MAX; cols];
+    let mut visited = Visited::new(cols);
     for r in (0..rows).filter(|&r| !row_done[r]) {
-        if !augment(r, &adj, &mut match_col, &mut vec![false; cols]) {
+        if !augment(r, &adj, &mut match_col, &mut visited) {
             return None;
         }
     }
