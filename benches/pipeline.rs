@@ -62,5 +62,21 @@ fn stepping_time_per_step(n: i64, start: Start, t1: f64) -> Duration {
     elapsed / r.stats.steps.max(1) as u32
 }
 
-criterion_group!(benches, pipeline, per_step);
+/// A 4000-segment line (24,008 unknowns) built, started over 1 µs and
+/// written whole as CSV: the work around a run, which grew as N² until
+/// 2026-12-22 (name searches, the matching's marks, duplicate names).
+fn start_at_scale(c: &mut Criterion) {
+    let mut g = c.benchmark_group("long_pipeline_start");
+    g.sample_size(10);
+    g.bench_function("N=4000 build, start and CSV", |b| {
+        b.iter(|| {
+            let r = long_pipeline::run(4000, 1e-6, None).expect("runs");
+            let names: Vec<&str> = r.names().iter().map(String::as_str).collect();
+            r.to_csv(&names).expect("writes").len()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, pipeline, per_step, start_at_scale);
 criterion_main!(benches);
