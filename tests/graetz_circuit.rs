@@ -51,10 +51,11 @@ fn bridge_rectifies_and_the_valve_compensates() {
 
 #[test]
 fn every_predefined_fluid_is_rectified_and_compensated() {
-    // each of the 18 fluids in the demo's circuit (a start from its modes
-    // once reported the plain attempt's failure from the modes of the start
-    // instead of those the semi-smooth pass left, and the run with Diesel
-    // fuel then stopped at 2.0038 s, where the check valves crack together)
+    // each of the 18 fluids in the demo's circuit: a change that repeated
+    // a failed start's last plain attempt from the start's modes, instead
+    // of those the semi-smooth pass left, changed what the restarts that
+    // fall back on it go on from, and the run with Diesel fuel stopped at
+    // 2.0038 s, where the check valves crack together
     for fluid in hydro::core::fluid::STOCK_FLUIDS {
         let mut model =
             hydro::model::ModelFile::open(std::path::Path::new("models/graetz_circuit.toml"))
