@@ -87,3 +87,27 @@ fn every_predefined_fluid_is_rectified_and_compensated() {
         }
     }
 }
+
+#[test]
+fn a_nearly_closed_valve_regulates_on_its_compensators_switching_surface() {
+    // the valve's opening at 1/100 of the demo's: the Pressure Compensator
+    // regulates its 2.5e-7 m² orifice on the surface where its regulation
+    // switch flips, whose two sides' slopes differ by orders, and the
+    // corrector's modified Newton, with the matrix of one side, could not
+    // settle at any h (the run stopped at 2.956 s); the damped full Newton
+    // tried after three failures does
+    let mut model =
+        hydro::model::ModelFile::open(std::path::Path::new("models/graetz_circuit.toml")).unwrap();
+    let opening = demo::OPENING / 100.0;
+    hydro::model::apply_setting(&mut model, &format!("opening.value={opening}")).unwrap();
+    let r = simulate(model.network().unwrap(), &model.options).unwrap();
+    assert_eq!(r.time.last(), Some(&4.0));
+    // compensated in the band the manual's equations give, in every half-cycle
+    let rho = HydraulicFluid::default().properties().unwrap().rho;
+    let area = 1e-12 + 5e-5 / 5e-4 * opening;
+    let q = |dp: f64| 0.7 * area * (2.0 * dp / rho).sqrt();
+    for t in [0.5, 1.5, 2.5, 3.5] {
+        let flow = at(&r, "valve.orifice.q", t);
+        assert!(flow > q(6e5) && flow < q(6.5e5), "t = {t}: {flow}");
+    }
+}

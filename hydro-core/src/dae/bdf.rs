@@ -10,6 +10,7 @@
 //! project notes, so that our counters can be compared with IDA's.
 
 use super::linalg::{self, LinearSolver};
+use super::newton::DAMPED_AFTER;
 use super::{
     DaeSystem, ErrorTest, FIRST_STEP_GROWTH, FIRST_STEP_TRIES, FirstStep, Options, SolveError,
     Stats, wrms,
@@ -298,6 +299,9 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) yppred: Vec<f64>,
     /// Scratch of length n for the step (Newton residuals, error estimates).
     pub(crate) work: Vec<f64>,
+    /// Scratch of [`Ida::correct_damped`], four vectors of length n from
+    /// its first use.
+    pub(crate) damped: Vec<Vec<f64>>,
 }
 
 impl<S: DaeSystem> Ida<S> {
@@ -417,6 +421,7 @@ impl<S: DaeSystem> Ida<S> {
             ypred: vec![0.0; n],
             yppred: vec![0.0; n],
             work: vec![0.0; n],
+            damped: Vec::new(),
         };
         ida.set_weights(y0)?;
         ida.init_roots();
@@ -802,8 +807,13 @@ impl<S: DaeSystem> Ida<S> {
         loop {
             self.set_coeffs();
             self.tn = saved_t + self.h;
-            // Newton corrector.
-            let nls = self.correct_settled();
+            // Newton corrector; after DAMPED_AFTER failures in this step, a
+            // damped full Newton (its own failure is not reported: the
+            // corrector's says why)
+            let mut nls = self.correct_settled();
+            if nls.is_err() && ncf >= DAMPED_AFTER && self.correct_damped().is_ok() {
+                nls = Ok(());
+            }
             let (knew, err_knew, errs) = match nls {
                 Ok(()) => {
                     let t = self.error_test();

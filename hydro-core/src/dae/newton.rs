@@ -19,6 +19,17 @@ const DCJ: f64 = 0.25;
 /// arithmetic costs x86 tens to hundreds of cycles an operation.
 const NEGLIGIBLE: f64 = 1e-290;
 
+/// Failed corrector solves in one step after which it tries
+/// [`Ida::correct_damped`].
+pub(crate) const DAMPED_AFTER: usize = 3;
+
+/// Most iterations of [`Ida::correct_damped`].
+const DAMPED_ITERATIONS: usize = 30;
+
+/// The weighted correction below which [`Ida::correct_damped`] has
+/// converged, and the shortest fraction of a correction it tries.
+const DAMPED_TOL: f64 = 1e-3;
+
 /// Sets an entry of a Newton correction below [`NEGLIGIBLE`] to zero.
 /// In a line at rest the linear solve's coupling spreads every correction
 /// over the whole line, decaying geometrically segment by segment; the
@@ -133,6 +144,98 @@ impl<S: DaeSystem> Ida<S> {
                     return Err(e);
                 }
             }
+        }
+    }
+
+    /// The corrector's last resort, for a step whose modified Newton has
+    /// failed [`DAMPED_AFTER`] times (each after a fresh matrix, h cut in
+    /// between): full Newton from the predictor, a fresh matrix at every
+    /// iterate, the correction halved until its weighted norm shrinks (as
+    /// the consistent initialisation's line search), the continuous
+    /// switches following every iterate. A state that sits on a switching
+    /// surface, where the two laws' slopes differ by orders (the Graetz
+    /// bridge's Pressure Compensator regulating a 1/100 opening), defeats
+    /// the modified Newton at any h: with the matrix of one side, the
+    /// iterate crosses to the other and moves back by a constant 1 kPa an
+    /// iteration. Converged when the weighted correction is below
+    /// [`DAMPED_TOL`], at most [`DAMPED_ITERATIONS`] iterations.
+    pub(crate) fn correct_damped(&mut self) -> Result<(), SolveError> {
+        let failed = |ida: &Self| SolveError::Convergence {
+            t: ida.tn,
+            h: ida.h,
+            detail: None,
+        };
+        self.predict();
+        self.ypred.copy_from_slice(&self.yy);
+        self.yppred.copy_from_slice(&self.yp);
+        let mut s = std::mem::take(&mut self.damped);
+        s.resize_with(4, || vec![0.0; self.n]);
+        let result = (|| {
+            let [r, d, ys, yps] = &mut s[..] else {
+                unreachable!("four vectors, resized above")
+            };
+            let cj = self.cj;
+            for _ in 0..DAMPED_ITERATIONS {
+                self.sys.begin_correction();
+                let (y, yp) = (std::mem::take(&mut self.yy), std::mem::take(&mut self.yp));
+                let setup = self.setup_matrix(&y, &yp, cj);
+                (self.yy, self.yp) = (y, yp);
+                setup?;
+                if !self.damped_correction(r) {
+                    return Err(failed(self));
+                }
+                let dn = self.norm(r);
+                ys.copy_from_slice(&self.yy);
+                yps.copy_from_slice(&self.yp);
+                if dn <= DAMPED_TOL {
+                    self.move_by(ys, yps, r, 1.0);
+                    return Ok(());
+                }
+                d.copy_from_slice(r);
+                let mut lambda = 1.0;
+                loop {
+                    self.move_by(ys, yps, d, lambda);
+                    self.sys.begin_correction();
+                    if self.damped_correction(r) && self.norm(r) <= (1.0 - 1e-4 * lambda) * dn {
+                        break;
+                    }
+                    lambda *= 0.5;
+                    if lambda < DAMPED_TOL {
+                        return Err(failed(self));
+                    }
+                }
+            }
+            Err(failed(self))
+        })();
+        self.damped = s;
+        result?;
+        for ((e, y), p) in self.ee.iter_mut().zip(&self.yy).zip(&self.ypred) {
+            *e = y - p;
+        }
+        self.cjold = self.cj;
+        self.cjratio = 1.0;
+        self.force_setup = false;
+        self.enforce_constraints()
+    }
+
+    /// The Newton correction at the current iterate into `r`, with the
+    /// factorised matrix; whether it is finite.
+    fn damped_correction(&mut self, r: &mut [f64]) -> bool {
+        self.stats.newton_iters += 1;
+        self.stats.residual_evals += 1;
+        self.sys.residual(self.tn, &self.yy, &self.yp, r).is_ok()
+            && super::first_not_finite(r).is_none()
+            && self.lin.solve(r).is_ok()
+    }
+
+    /// The iterate `(ys, yps)` moved by `lambda` times the correction `d`.
+    fn move_by(&mut self, ys: &[f64], yps: &[f64], d: &[f64], lambda: f64) {
+        let cj = self.cj;
+        for ((((y, yp), y0), yp0), d) in
+            self.yy.iter_mut().zip(&mut self.yp).zip(ys).zip(yps).zip(d)
+        {
+            *y = y0 - lambda * d;
+            *yp = yp0 - lambda * cj * d;
         }
     }
 
