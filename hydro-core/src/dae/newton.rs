@@ -119,11 +119,8 @@ impl<S: DaeSystem> Ida<S> {
                 self.yp.copy_from_slice(&self.yppred);
             }
             if call_setup {
-                // the predictor, lent to the one setup routine (no copy)
-                let (y, yp) = (std::mem::take(&mut self.yy), std::mem::take(&mut self.yp));
-                let setup = self.setup_matrix(&y, &yp, self.cj);
-                (self.yy, self.yp) = (y, yp);
-                setup?;
+                // at the predictor
+                self.setup_at_iterate()?;
                 if let Some(ts) = &mut self.term_scale {
                     ts.refresh(&self.jvals, &self.yy);
                 }
@@ -160,54 +157,13 @@ impl<S: DaeSystem> Ida<S> {
     /// iteration. Converged when the weighted correction is below
     /// [`DAMPED_TOL`], at most [`DAMPED_ITERATIONS`] iterations.
     pub(crate) fn correct_damped(&mut self) -> Result<(), SolveError> {
-        let failed = |ida: &Self| SolveError::Convergence {
-            t: ida.tn,
-            h: ida.h,
-            detail: None,
-        };
         self.predict();
         self.ypred.copy_from_slice(&self.yy);
         self.yppred.copy_from_slice(&self.yp);
-        let mut s = std::mem::take(&mut self.damped);
-        s.resize_with(4, || vec![0.0; self.n]);
-        let result = (|| {
-            let [r, d, ys, yps] = &mut s[..] else {
-                unreachable!("four vectors, resized above")
-            };
-            let cj = self.cj;
-            for _ in 0..DAMPED_ITERATIONS {
-                self.sys.begin_correction();
-                let (y, yp) = (std::mem::take(&mut self.yy), std::mem::take(&mut self.yp));
-                let setup = self.setup_matrix(&y, &yp, cj);
-                (self.yy, self.yp) = (y, yp);
-                setup?;
-                if !self.damped_correction(r) {
-                    return Err(failed(self));
-                }
-                let dn = self.norm(r);
-                ys.copy_from_slice(&self.yy);
-                yps.copy_from_slice(&self.yp);
-                if dn <= DAMPED_TOL {
-                    self.move_by(ys, yps, r, 1.0);
-                    return Ok(());
-                }
-                d.copy_from_slice(r);
-                let mut lambda = 1.0;
-                loop {
-                    self.move_by(ys, yps, d, lambda);
-                    self.sys.begin_correction();
-                    if self.damped_correction(r) && self.norm(r) <= (1.0 - 1e-4 * lambda) * dn {
-                        break;
-                    }
-                    lambda *= 0.5;
-                    if lambda < DAMPED_TOL {
-                        return Err(failed(self));
-                    }
-                }
-            }
-            Err(failed(self))
-        })();
-        self.damped = s;
+        let mut scratch = std::mem::take(&mut self.damped);
+        scratch.resize_with(4, || vec![0.0; self.n]);
+        let result = self.damped_iterate(&mut scratch);
+        self.damped = scratch;
         result?;
         for ((e, y), p) in self.ee.iter_mut().zip(&self.yy).zip(&self.ypred) {
             *e = y - p;
@@ -216,6 +172,57 @@ impl<S: DaeSystem> Ida<S> {
         self.cjratio = 1.0;
         self.force_setup = false;
         self.enforce_constraints()
+    }
+
+    /// [`Ida::correct_damped`]'s iterations from the predictor in `yy`,
+    /// `yp`, with `scratch`'s four vectors (the correction, its direction,
+    /// the iterate it starts from: y and y').
+    fn damped_iterate(&mut self, scratch: &mut [Vec<f64>]) -> Result<(), SolveError> {
+        let failed = |ida: &Self| SolveError::Convergence {
+            t: ida.tn,
+            h: ida.h,
+            detail: None,
+        };
+        let [r, d, ys, yps] = scratch else {
+            unreachable!("four scratch vectors")
+        };
+        for _ in 0..DAMPED_ITERATIONS {
+            self.sys.begin_correction();
+            self.setup_at_iterate()?;
+            if !self.damped_correction(r) {
+                return Err(failed(self));
+            }
+            let dn = self.norm(r);
+            ys.copy_from_slice(&self.yy);
+            yps.copy_from_slice(&self.yp);
+            if dn <= DAMPED_TOL {
+                self.move_by(ys, yps, r, 1.0);
+                return Ok(());
+            }
+            d.copy_from_slice(r);
+            let mut lambda = 1.0;
+            loop {
+                self.move_by(ys, yps, d, lambda);
+                self.sys.begin_correction();
+                if self.damped_correction(r) && self.norm(r) <= (1.0 - 1e-4 * lambda) * dn {
+                    break;
+                }
+                lambda *= 0.5;
+                if lambda < DAMPED_TOL {
+                    return Err(failed(self));
+                }
+            }
+        }
+        Err(failed(self))
+    }
+
+    /// Forms and factorises the iteration matrix at the iterate (`yy`,
+    /// `yp`), lent to [`Ida::setup_matrix`] without a copy.
+    fn setup_at_iterate(&mut self) -> Result<(), SolveError> {
+        let (y, yp) = (std::mem::take(&mut self.yy), std::mem::take(&mut self.yp));
+        let setup = self.setup_matrix(&y, &yp, self.cj);
+        (self.yy, self.yp) = (y, yp);
+        setup
     }
 
     /// The Newton correction at the current iterate into `r`, with the
