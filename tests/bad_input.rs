@@ -716,28 +716,3 @@ fn every_mistake_of_a_circuit_is_reported_at_once() {
         "{err}"
     );
 }
-
-#[test]
-fn a_start_that_cannot_be_made_consistent_is_reported_from_the_plain_attempt() {
-    // the Graetz bridge started cold at -4.8 MPa (its sine's phase at 5
-    // rad): neither the event iteration nor the semi-smooth pass converges
-    // from zero pressures, and the report then repeated the plain attempt
-    // with the modes the semi-smooth pass left, a check valve's orifice
-    // turbulent at Δp = 0, whose derivative is not a number: "singular
-    // matrix". It names the equation the plain attempt leaves unsolved.
-    let mut model = ModelFile::open(Path::new("models/graetz_circuit.toml")).unwrap();
-    hydro::model::apply_setting(&mut model, "line_pressure.phase=5").unwrap();
-    match simulate(model.network().unwrap(), &model.options) {
-        // a start that converges one day is no failure of this test
-        Ok(r) => assert_eq!(r.time.last(), Some(&4.0)),
-        Err(e) => {
-            assert!(!e.reason.contains("singular"), "{}", e.reason);
-            assert!(
-                e.reason.contains("consistent initial conditions")
-                    && e.reason.contains("`cv_in_tank` equation 0"),
-                "{}",
-                e.reason
-            );
-        }
-    }
-}

@@ -11,6 +11,16 @@ use common::at;
 
 use hydro::prelude::*;
 
+/// The demo's circuit file with `settings` applied (`hydro run --set`'s).
+fn demo_file(settings: &[&str]) -> hydro::model::ModelFile {
+    let mut model =
+        hydro::model::ModelFile::open(std::path::Path::new("models/graetz_circuit.toml")).unwrap();
+    for setting in settings {
+        hydro::model::apply_setting(&mut model, setting).unwrap();
+    }
+    model
+}
+
 #[test]
 fn bridge_rectifies_and_the_valve_compensates() {
     let r = demo::run(2.0).unwrap();
@@ -57,11 +67,7 @@ fn every_predefined_fluid_is_rectified_and_compensated() {
     // fall back on it go on from, and the run with Diesel fuel stopped at
     // 2.0038 s, where the check valves crack together
     for fluid in hydro::core::fluid::STOCK_FLUIDS {
-        let mut model =
-            hydro::model::ModelFile::open(std::path::Path::new("models/graetz_circuit.toml"))
-                .unwrap();
-        let setting = format!("fluid.fluid={}", fluid.name);
-        hydro::model::apply_setting(&mut model, &setting).unwrap();
+        let model = demo_file(&[&format!("fluid.fluid={}", fluid.name)]);
         let r = simulate(model.network().unwrap(), &model.options)
             .unwrap_or_else(|e| panic!("{}: {e}", fluid.name));
         assert_eq!(r.time.last(), Some(&4.0), "{}", fluid.name);
@@ -110,4 +116,44 @@ fn a_nearly_closed_valve_regulates_on_its_compensators_switching_surface() {
         let flow = at(&r, "valve.orifice.q", t);
         assert!(flow > q(6e5) && flow < q(6.5e5), "t = {t}: {flow}");
     }
+}
+
+#[test]
+fn a_cold_start_far_from_rest_is_found_by_continuation() {
+    // the line's sine started at 5 rad: −4.79 MPa at t = 0. From zero
+    // pressures and flows no Newton of the start converged (the run
+    // stopped at t = 0, "could not find consistent initial conditions");
+    // the start by continuation raises the sources from rest. The bridge
+    // has no states, so its consistent state is the one the demo's run
+    // passes through where its sine has that phase, t = 5/π s, which the
+    // demo's run ends on (the stop time is an output)
+    let phase = 5.0;
+    let cold = simulate(
+        demo_file(&[&format!("line_pressure.phase={phase}")])
+            .network()
+            .unwrap(),
+        &demo_file(&[]).options,
+    )
+    .unwrap();
+    let t_same = phase / (2.0 * std::f64::consts::PI * 0.5);
+    let tracked_file = demo_file(&[&format!("simulation.t1={t_same}")]);
+    let tracked = simulate(tracked_file.network().unwrap(), &tracked_file.options).unwrap();
+    assert!((tracked.time.last().unwrap() - t_same).abs() < 1e-12);
+    for name in [
+        "line.P.p",
+        "line.q",
+        "valve.orifice.q",
+        "valve.A.p",
+        "valve.B.p",
+    ] {
+        let (start, there) = (
+            cold.get(name).unwrap()[0],
+            *tracked.get(name).unwrap().last().unwrap(),
+        );
+        assert!(
+            (start - there).abs() <= 1e-4 * there.abs(),
+            "{name}: {start} at the cold start, {there} tracked"
+        );
+    }
+    assert_eq!(cold.time.last(), Some(&4.0));
 }

@@ -294,6 +294,11 @@ pub struct Ida<S: DaeSystem> {
     /// frozen, as at the start: set for the re-initialisation that recovers
     /// a failed step (`network::simulate`).
     pub(crate) ic_follow: bool,
+    /// What the initialisation's equations subtract from the residual:
+    /// empty but in a start made by continuation
+    /// (`network::simulate::initialize_by_continuation`), where it is a
+    /// fraction of the residual at the start values.
+    pub(crate) ic_shift: Vec<f64>,
     /// The predictor of the current step (y, y'), kept for Newton retries.
     pub(crate) ypred: Vec<f64>,
     pub(crate) yppred: Vec<f64>,
@@ -418,6 +423,7 @@ impl<S: DaeSystem> Ida<S> {
             matrix_step: 0,
             ic_stalled: false,
             ic_follow: false,
+            ic_shift: Vec::new(),
             ypred: vec![0.0; n],
             yppred: vec![0.0; n],
             work: vec![0.0; n],

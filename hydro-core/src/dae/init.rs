@@ -586,6 +586,9 @@ impl<S: DaeSystem> Ida<S> {
                 e.0
             )));
         }
+        for (r, s) in r.iter_mut().zip(&self.ic_shift) {
+            *r -= s;
+        }
         match super::first_not_finite(r) {
             Some(i) => Err(SolveError::Initialization(format!(
                 "{} is {} at the initial values (a NaN or infinite input, a division by \

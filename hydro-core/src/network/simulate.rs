@@ -245,7 +245,11 @@ pub fn simulate_observed(
     } else {
         InitMode::Derivatives
     };
-    if let Err(e) = initialize(&mut ida, mode, opts.t0 + first_out) {
+    // a start that finds no consistent state from the start values, then
+    // by continuation from them, reports why the first search failed
+    if let Err(e) = initialize(&mut ida, mode, opts.t0 + first_out)
+        && initialize_by_continuation(&mut ida, mode, opts.t0 + first_out, &y0, &yp0).is_err()
+    {
         return Err(fail(results, ida.stats, opts.t0, describe(&mut ida, e)));
     }
     if !steady {
@@ -770,6 +774,99 @@ pub(super) fn initialize(
     Err(SolveError::Initialization(
         "modes do not settle: the event iteration did not converge".into(),
     ))
+}
+
+/// Smallest fraction of the way a start by continuation may advance by
+/// ([`initialize_by_continuation`]) before it gives up.
+const CONTINUATION_STEP: f64 = 1.0 / 1024.0;
+
+/// The start when [`initialize`] finds no consistent state from the start
+/// values (y₀, y'₀): a Newton homotopy. The residual F is shifted by
+/// (1 − λ)·F(y₀, y'₀), so that the start values solve the shifted
+/// equations at λ = 0, and λ goes to 1 in steps (a quarter first, doubled
+/// after a success up to a half, halved after a failure), each solve
+/// starting from the last one's solution. A source's equation is linear in
+/// its value, so the shift scales what the sources impose by λ, the
+/// circuit starting from rest (a circuit simulator's source stepping); a
+/// circuit whose consistent state a far start misses (the Graetz bridge
+/// started cold at −4.8 MPa, its check valves' Newton from zero flows)
+/// finds it along the way. At λ = 1 the equations are the circuit's own:
+/// the state found is consistent with them to the initialisation's
+/// tolerances, whatever the path. Fails when a step of
+/// [`CONTINUATION_STEP`] fails too, or at once when the residual at the
+/// start values is not a number; the shift is removed either way, and a
+/// failure leaves the state and modes as the failed search left them.
+fn initialize_by_continuation(
+    ida: &mut Ida<Network>,
+    mode: InitMode,
+    tout1: f64,
+    y0: &[f64],
+    yp0: &[f64],
+) -> Result<(), SolveError> {
+    let t = ida.time();
+    let n = y0.len();
+    // what the failed search left, for its report if this fails too
+    let (mut left_y, mut left_yp) = (vec![0.0; n], vec![0.0; n]);
+    ida.solution_at(t, &mut left_y, &mut left_yp);
+    let left_modes = ida.system().modes();
+    let mut f0 = vec![0.0; n];
+    let net = ida.system_mut();
+    net.set_modes(t, y0, yp0);
+    net.begin_correction();
+    let reached = match net.residual(t, y0, yp0, &mut f0) {
+        // a residual that is not a number at the start values stays so
+        // along the way
+        Ok(()) if crate::dae::all_finite(&f0) => continuation_steps(ida, mode, tout1, &f0, y0, yp0),
+        _ => Err(SolveError::Initialization(
+            "the residual at the start values is not finite".into(),
+        )),
+    };
+    ida.ic_shift.clear();
+    if reached.is_err() {
+        ida.reinit(t, &left_y, &left_yp)?;
+        ida.system_mut().set_mode_values(&left_modes);
+    }
+    reached
+}
+
+/// [`initialize_by_continuation`]'s steps in λ from the start values
+/// (`y0`, `yp0`), whose residual is `f0`.
+fn continuation_steps(
+    ida: &mut Ida<Network>,
+    mode: InitMode,
+    tout1: f64,
+    f0: &[f64],
+    y0: &[f64],
+    yp0: &[f64],
+) -> Result<(), SolveError> {
+    let t = ida.time();
+    let (mut y, mut yp) = (y0.to_vec(), yp0.to_vec());
+    let (mut lambda, mut step) = (0.0, 0.25);
+    loop {
+        let next = f64::min(lambda + step, 1.0);
+        ida.ic_shift = if next < 1.0 {
+            f0.iter().map(|f| (1.0 - next) * f).collect()
+        } else {
+            Vec::new()
+        };
+        ida.reinit(t, &y, &yp)?;
+        ida.system_mut().set_modes(t, &y, &yp);
+        if initialize(ida, mode, tout1).is_ok() {
+            if next == 1.0 {
+                return Ok(());
+            }
+            ida.solution_at(t, &mut y, &mut yp);
+            lambda = next;
+            step = f64::min(2.0 * step, 0.5);
+        } else {
+            step *= 0.5;
+            if step < CONTINUATION_STEP {
+                return Err(SolveError::Initialization(format!(
+                    "the start by continuation stopped at {lambda} of the way"
+                )));
+            }
+        }
+    }
 }
 
 /// High-priority start values: differential ones are kept by the
