@@ -157,3 +157,35 @@ fn a_cold_start_far_from_rest_is_found_by_continuation() {
     }
     assert_eq!(cold.time.last(), Some(&4.0));
 }
+
+#[test]
+fn a_point_no_step_converges_from_is_passed_over() {
+    // a compensator ten times steeper (regulation range 5 kPa) at rtol
+    // 1e-3: at 2.984 s, where the line pressure falls through zero and the
+    // bridge's flows reverse, no step converged from the settled state at
+    // any h down to 5e-11 s and the run stopped there. It goes on from the
+    // consistent state 5 ns later (a millionth of the output step), with a
+    // warning, and compensates in every half-cycle as in the first, in the
+    // band Δp_set … Δp_set + p_reg by hand
+    let model = demo_file(&["valve.p_reg=5000", "simulation.rtol=1e-3"]);
+    let r = simulate(model.network().unwrap(), &model.options).unwrap();
+    assert_eq!(r.time.last(), Some(&4.0));
+    let passed: Vec<&String> = r
+        .warnings
+        .iter()
+        .filter(|w| w.contains("no step converged"))
+        .collect();
+    assert!(!passed.is_empty() && passed.len() <= 3, "{passed:?}");
+    let rho = HydraulicFluid::default().properties().unwrap().rho;
+    let area = 1e-12 + 5e-5 / 5e-4 * demo::OPENING;
+    let q = |dp: f64| 0.7 * area * (2.0 * dp / rho).sqrt();
+    let first = at(&r, "valve.orifice.q", 0.5);
+    assert!(first > q(6e5) && first < q(6.05e5), "{first}");
+    for t in [1.5, 2.5, 3.5] {
+        let later = at(&r, "valve.orifice.q", t);
+        assert!(
+            (later / first - 1.0).abs() < 1e-5,
+            "{t} s: {later} vs {first}"
+        );
+    }
+}

@@ -299,6 +299,11 @@ pub struct Ida<S: DaeSystem> {
     /// (`network::simulate::initialize_by_continuation`), where it is a
     /// fraction of the residual at the start values.
     pub(crate) ic_shift: Vec<f64>,
+    /// Whether the last step's failure lay in the algebraic unknowns alone:
+    /// a corrector that did not settle whose largest correction is in one,
+    /// or an error test that failed on them while the differential
+    /// unknowns' local errors met it (weighted norm at most 1).
+    pub(crate) failure_algebraic: bool,
     /// The predictor of the current step (y, y'), kept for Newton retries.
     pub(crate) ypred: Vec<f64>,
     pub(crate) yppred: Vec<f64>,
@@ -424,6 +429,7 @@ impl<S: DaeSystem> Ida<S> {
             ic_stalled: false,
             ic_follow: false,
             ic_shift: Vec::new(),
+            failure_algebraic: false,
             ypred: vec![0.0; n],
             yppred: vec![0.0; n],
             work: vec![0.0; n],
@@ -865,10 +871,16 @@ impl<S: DaeSystem> Ida<S> {
             self.phase = 1;
             if nef >= 10 || self.h.abs() <= 1e-14 * saved_t.abs().max(1.0) {
                 let ewt = self.term_scale.as_ref().map_or(&self.ewt, |ts| &ts.ewt);
+                let worst = self.largest_weighted(&self.ee, ewt);
+                let states: Vec<f64> = (self.ee.iter().zip(&self.differential))
+                    .map(|(e, d)| if *d { *e } else { 0.0 })
+                    .collect();
+                self.failure_algebraic =
+                    worst.is_some_and(|i| !self.differential[i]) && self.err_norm(&states) <= 1.0;
                 return Err(SolveError::ErrorTest {
                     t: saved_t,
                     h: self.h,
-                    detail: self.largest_weighted(&self.ee, ewt).map(|i| {
+                    detail: worst.map(|i| {
                         format!("the largest local error is in {}", self.sys.unknown_name(i))
                     }),
                 });

@@ -265,6 +265,7 @@ impl<S: DaeSystem> Ida<S> {
                     .map(|i| format!("{} is {} at the iterate", self.sys.equation_name(i), r[i])),
             };
             if let Some(detail) = failed {
+                self.failure_algebraic = false;
                 return Err(SolveError::Convergence {
                     t: self.tn,
                     h: self.h,
@@ -312,9 +313,11 @@ impl<S: DaeSystem> Ida<S> {
     }
 
     /// A corrector that converges too slowly, naming the unknown that took
-    /// the largest last correction `r` (weighted).
-    fn slow_error(&self, r: &[f64]) -> SolveError {
+    /// the largest last correction `r` (weighted); whether that unknown is
+    /// algebraic is kept in `failure_algebraic`.
+    fn slow_error(&mut self, r: &[f64]) -> SolveError {
         let worst = self.largest_weighted(r, &self.ewt);
+        self.failure_algebraic = worst.is_some_and(|i| !self.differential[i]);
         SolveError::Convergence {
             t: self.tn,
             h: self.h,
@@ -361,6 +364,7 @@ impl<S: DaeSystem> Ida<S> {
             .map(|i| self.phi[0][i] / (self.phi[0][i] - self.yy[i]))
             .fold(f64::INFINITY, f64::min);
         self.constraint_rr = Some((0.9 * rr).max(0.1));
+        self.failure_algebraic = false;
         Err(SolveError::Convergence {
             t: self.tn,
             h: self.h,

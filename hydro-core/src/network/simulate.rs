@@ -299,6 +299,8 @@ pub fn simulate_observed(
     let mut restarted: Option<(Switch, u32)> = None;
     // the last point a failed step was recovered from by a restart
     let mut recovered_at: Option<f64> = None;
+    // points passed over since the last step that converged
+    let mut passed_over = 0;
     // a stop time counts as reached within this distance (round-off of the step sum)
     let reach = 1e-12 * (opts.t1 - opts.t0).abs().max(opts.t1.abs());
     for stop in stops {
@@ -307,6 +309,7 @@ pub fn simulate_observed(
             let outcome = match ida.step(opts.t1, Some(stop)) {
                 Ok(o) => {
                     resumed = None;
+                    passed_over = 0;
                     o
                 }
                 // the first step after a switch without restart failed (a
@@ -345,6 +348,49 @@ pub fn simulate_observed(
                     if let Err(e) = recovered {
                         return Err(fail(results, ida.stats, t, describe(&mut ida, e)));
                     }
+                    continue;
+                }
+                // and again from the settled state: no step from this
+                // point converges (a bridge of check valves whose flows all
+                // reverse at once, between nodes without capacity). Where
+                // the states move by less than their tolerance over a short
+                // span, the run goes on from a consistent state that much
+                // later, the states carried there by the solution's
+                // polynomial (not past a pole, where they run away)
+                Err(e @ (SolveError::Convergence { .. } | SolveError::ErrorTest { .. }))
+                    if passed_over < PASS_OVER_LIMIT =>
+                {
+                    let t = ida.time();
+                    let Some((later, yy, yyp)) = pass_over_point(&mut ida, stop, first_out) else {
+                        return Err(fail(results, ida.stats, t, describe(&mut ida, e)));
+                    };
+                    ida.stats.restarts += 1;
+                    ida.ic_follow = true;
+                    let settled = ida.reinit(later, &yy, &yyp).and_then(|()| {
+                        initialize(&mut ida, InitMode::Derivatives, later + first_out).or_else(
+                            |_| {
+                                initialize_by_continuation(
+                                    &mut ida,
+                                    InitMode::Derivatives,
+                                    later + first_out,
+                                    &yy,
+                                    &yyp,
+                                )
+                            },
+                        )
+                    });
+                    ida.ic_follow = false;
+                    // the consistent state there must not run away either
+                    // (past a pole, a flow of 1e12 m³/s into a chamber)
+                    if settled.is_err() || !states_still(&mut ida, later - t) {
+                        return Err(fail(results, ida.stats, t, describe(&mut ida, e)));
+                    }
+                    passed_over += 1;
+                    recovered_at = Some(later);
+                    results.warnings.push(format!(
+                        "at t = {t:e} s no step converged from the consistent state; the run \
+                         went on from the consistent state at {later:e} s"
+                    ));
                     continue;
                 }
                 Err(e) => return Err(fail(results, ida.stats, ida.time(), describe(&mut ida, e))),
@@ -491,6 +537,64 @@ pub fn simulate_observed(
         .warnings
         .extend(pressure_warnings(&results, ida.system()));
     Ok(results)
+}
+
+/// Most points in a row that a run passes over (no step from a settled
+/// consistent state converged there) before it stops.
+const PASS_OVER_LIMIT: usize = 10;
+
+/// Where a run may go on from after no step converged from a settled
+/// state: the point [`pass_over_span`] past the solver's time (at most
+/// `stop`) and the solution's polynomial there, if the failure lay in the
+/// algebraic unknowns alone (`Ida::failure_algebraic`: those the
+/// consistent state there solves afresh) and the differential unknowns
+/// move by less than their tolerance from here to there (weighted norm at
+/// most 1). None else: a flow with a pole fails its error test in the
+/// state it fills too, which passing over would carry wrongly.
+fn pass_over_point(
+    ida: &mut Ida<Network>,
+    stop: f64,
+    first_out: f64,
+) -> Option<(f64, Vec<f64>, Vec<f64>)> {
+    if !ida.failure_algebraic {
+        return None;
+    }
+    let differential = DaeSystem::differential(ida.system());
+    let t = ida.time();
+    let later = (t + pass_over_span(t, first_out)).min(stop);
+    let n = ida.system().len();
+    let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
+    ida.solution_at(t, &mut y, &mut yp);
+    let (mut y1, mut yp1) = (vec![0.0; n], vec![0.0; n]);
+    ida.solution_at(later, &mut y1, &mut yp1);
+    let moved: Vec<f64> = (0..n)
+        .map(|i| if differential[i] { y1[i] - y[i] } else { 0.0 })
+        .collect();
+    (later > t && ida.norm(&moved) <= 1.0).then_some((later, y1, yp1))
+}
+
+/// Whether the differential unknowns of the solver's (consistent) state
+/// move by less than their tolerance over `span` at their derivatives
+/// there (weighted norm of span·y' at most 1).
+fn states_still(ida: &mut Ida<Network>, span: f64) -> bool {
+    let n = ida.system().len();
+    let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
+    ida.solution_at(ida.time(), &mut y, &mut yp);
+    let differential = DaeSystem::differential(ida.system());
+    let moved: Vec<f64> = (0..n)
+        .map(|i| if differential[i] { span * yp[i] } else { 0.0 })
+        .collect();
+    ida.norm(&moved) <= 1.0
+}
+
+/// How far past a point where no step converges the run goes on from: a
+/// millionth of the first output interval (5 ns for the Graetz bridge's
+/// 5 ms outputs, whose failed steps were cut to 1e-12 s and less), at least
+/// a thousand roundings of t. The states are carried there by the
+/// solution's polynomial, whose error over so short a span (h²·y''/2) is
+/// far below any tolerance; the algebraic unknowns are solved afresh.
+fn pass_over_span(t: f64, first_out: f64) -> f64 {
+    (1e-6 * first_out).max(1e3 * f64::EPSILON * t.abs())
 }
 
 /// Crossings of one located relation within the chatter window after
