@@ -160,14 +160,14 @@ fn a_cold_start_far_from_rest_is_found_by_continuation() {
 
 #[test]
 fn a_point_no_step_converges_from_is_passed_over() {
-    // a compensator ten times steeper (regulation range 5 kPa) at rtol
-    // 1e-3: at 2.984 s, where the line pressure falls through zero and the
-    // bridge's flows reverse, no step converged from the settled state at
-    // any h down to 5e-11 s and the run stopped there. It goes on from the
+    // a compensator a hundred times steeper (regulation range 500 Pa): at
+    // 0.981 s, where the line pressure falls through zero and the bridge's
+    // flows reverse, no step converged from the settled state at any h
+    // down to 6e-12 s and the run stopped there. It goes on from the
     // consistent state 5 ns later (a millionth of the output step), with a
     // warning, and compensates in every half-cycle as in the first, in the
     // band Δp_set … Δp_set + p_reg by hand
-    let model = demo_file(&["valve.p_reg=5000", "simulation.rtol=1e-3"]);
+    let model = demo_file(&["valve.p_reg=500"]);
     let r = simulate(model.network().unwrap(), &model.options).unwrap();
     assert_eq!(r.time.last(), Some(&4.0));
     let passed: Vec<&String> = r
@@ -180,7 +180,34 @@ fn a_point_no_step_converges_from_is_passed_over() {
     let area = 1e-12 + 5e-5 / 5e-4 * demo::OPENING;
     let q = |dp: f64| 0.7 * area * (2.0 * dp / rho).sqrt();
     let first = at(&r, "valve.orifice.q", 0.5);
-    assert!(first > q(6e5) && first < q(6.05e5), "{first}");
+    assert!(first > q(6e5) && first < q(6.005e5), "{first}");
+    for t in [1.5, 2.5, 3.5] {
+        let later = at(&r, "valve.orifice.q", t);
+        assert!(
+            (later / first - 1.0).abs() < 1e-5,
+            "{t} s: {later} vs {first}"
+        );
+    }
+}
+
+#[test]
+fn a_check_valve_iterate_just_under_its_cracking_pressure_keeps_its_area() {
+    // a check valve leaking 1e-14 m² (1e-12 in the demo): an iterate a
+    // mode behind it, on the opening line just under the cracking
+    // pressure, carried the line past its end to a negative area, whose
+    // hydraulic diameter √(4A/π) is not a number, and the run stopped at
+    // 0.996 s. The line is held at the law's own end value there: the
+    // bridge rectifies and compensates to the end, the valve's flow one
+    // way only and alike in every half-cycle
+    let model = demo_file(&["cv_in_tank.area_leak=1e-14"]);
+    let r = simulate(model.network().unwrap(), &model.options).unwrap();
+    assert_eq!(r.time.last(), Some(&4.0));
+    let q = r.get("valve.orifice.q").unwrap();
+    assert!(
+        q.iter().all(|q| *q > -1e-9),
+        "one direction through the valve"
+    );
+    let first = at(&r, "valve.orifice.q", 0.5);
     for t in [1.5, 2.5, 3.5] {
         let later = at(&r, "valve.orifice.q", t);
         assert!(

@@ -114,13 +114,30 @@ function! {
     /// so both are continuous switches (`no_event`): no zero crossing is
     /// located, the solver sets their modes from the state. Any units:
     /// x and the thresholds share one, the levels another.
+    ///
+    /// The line between the thresholds is held within [y_lo, y_hi]: on
+    /// its own side the same values, and where a mode lags the iterate (a
+    /// switch that flipped its limit of times in one correction, the mode
+    /// an event restart holds) the law's own end value instead of the line
+    /// carried past its end, which took a check valve's area below zero
+    /// just under its cracking pressure (with a leakage area of 1e-14 m²:
+    /// the orifice's hydraulic diameter, √(4A/π), not a number, and the
+    /// Graetz bridge stopped at 0.996 s). Measured (2026-12-24): the Graetz
+    /// bridge's compensator at 1/10 of the demo's opening at rtol 1e-3,
+    /// which stopped at 0.986 s, runs to its end; the demo itself 832 → 836
+    /// steps with 579 → 515 Jacobians, 83 → 65 failed corrector solves and
+    /// 36 → 30 located regime changes; every other demo's counters as
+    /// they were.
     pub fn ramp(x, x_lo, x_hi, y_lo, y_hi) {
         if no_event(x <= x_lo) {
             y_lo
         } else if no_event(x >= x_hi) {
             y_hi
         } else {
-            y_lo + (y_hi - y_lo) / (x_hi - x_lo) * (x - x_lo)
+            min(
+                max(y_lo + (y_hi - y_lo) / (x_hi - x_lo) * (x - x_lo), min(y_lo, y_hi)),
+                max(y_lo, y_hi),
+            )
         }
     }
 }
