@@ -21,6 +21,27 @@ fn demo_file(settings: &[&str]) -> hydro::model::ModelFile {
     model
 }
 
+/// The demo's control orifice's flow at a drop `dp` in a fluid of density
+/// `rho` and opening `h`, by hand: the Variable Orifice's turbulent law,
+/// C_D·A·√(2Δp/ρ), with A = A_leak + A_max/h_max·h.
+fn control_orifice_flow(dp: f64, rho: f64, h: f64) -> f64 {
+    let area = 1e-12 + 5e-5 / 5e-4 * h;
+    0.7 * area * (2.0 * dp / rho).sqrt()
+}
+
+/// The valve's flow in the middle of the second, third and fourth
+/// half-cycles is the first's to `tol` (relative); `case` names the run.
+fn half_cycles_alike(r: &hydro::core::results::Results, tol: f64, case: &str) {
+    let first = at(r, "valve.orifice.q", 0.5);
+    for t in [1.5, 2.5, 3.5] {
+        let later = at(r, "valve.orifice.q", t);
+        assert!(
+            (later / first - 1.0).abs() < tol,
+            "{case} at t = {t}: {later} vs {first}"
+        );
+    }
+}
+
 #[test]
 fn bridge_rectifies_and_the_valve_compensates() {
     let r = demo::run(2.0).unwrap();
@@ -45,8 +66,7 @@ fn bridge_rectifies_and_the_valve_compensates() {
     // compensated: the control orifice's drop sits in the compensator's
     // band Δp_set … Δp_set + p_reg (0.6 … 0.65 MPa), so by hand
     let rho = HydraulicFluid::default().properties().unwrap().rho;
-    let area = 1e-12 + 5e-5 / 5e-4 * demo::OPENING;
-    let q = |dp: f64| 0.7 * area * (2.0 * dp / rho).sqrt();
+    let q = |dp: f64| control_orifice_flow(dp, rho, demo::OPENING);
     assert!(
         fwd > q(6e5) && fwd < q(6.5e5),
         "{} < {fwd} < {}",
@@ -75,22 +95,14 @@ fn every_predefined_fluid_is_rectified_and_compensated() {
         // run's rtol, 1e-4: Oil-30W's differ by 1.06e-4), in the band the
         // manual's equations give with the fluid's density
         let rho = fluid.properties(75.0, 0.005).unwrap().rho;
-        let area = 1e-12 + 5e-5 / 5e-4 * demo::OPENING;
-        let q = |dp: f64| 0.7 * area * (2.0 * dp / rho).sqrt();
+        let q = |dp: f64| control_orifice_flow(dp, rho, demo::OPENING);
         let first = at(&r, "valve.orifice.q", 0.5);
         assert!(
             first > q(6e5) && first < q(6.5e5),
             "{}: {first}",
             fluid.name
         );
-        for t in [1.5, 2.5, 3.5] {
-            let later = at(&r, "valve.orifice.q", t);
-            assert!(
-                (later / first - 1.0).abs() < 3e-4,
-                "{} at t = {t}: {later} vs {first}",
-                fluid.name
-            );
-        }
+        half_cycles_alike(&r, 3e-4, fluid.name);
     }
 }
 
@@ -110,8 +122,7 @@ fn a_nearly_closed_valve_regulates_on_its_compensators_switching_surface() {
     assert_eq!(r.time.last(), Some(&4.0));
     // compensated in the band the manual's equations give, in every half-cycle
     let rho = HydraulicFluid::default().properties().unwrap().rho;
-    let area = 1e-12 + 5e-5 / 5e-4 * opening;
-    let q = |dp: f64| 0.7 * area * (2.0 * dp / rho).sqrt();
+    let q = |dp: f64| control_orifice_flow(dp, rho, opening);
     for t in [0.5, 1.5, 2.5, 3.5] {
         let flow = at(&r, "valve.orifice.q", t);
         assert!(flow > q(6e5) && flow < q(6.5e5), "t = {t}: {flow}");
@@ -177,17 +188,10 @@ fn a_point_no_step_converges_from_is_passed_over() {
         .collect();
     assert!(!passed.is_empty() && passed.len() <= 3, "{passed:?}");
     let rho = HydraulicFluid::default().properties().unwrap().rho;
-    let area = 1e-12 + 5e-5 / 5e-4 * demo::OPENING;
-    let q = |dp: f64| 0.7 * area * (2.0 * dp / rho).sqrt();
+    let q = |dp: f64| control_orifice_flow(dp, rho, demo::OPENING);
     let first = at(&r, "valve.orifice.q", 0.5);
     assert!(first > q(6e5) && first < q(6.005e5), "{first}");
-    for t in [1.5, 2.5, 3.5] {
-        let later = at(&r, "valve.orifice.q", t);
-        assert!(
-            (later / first - 1.0).abs() < 1e-5,
-            "{t} s: {later} vs {first}"
-        );
-    }
+    half_cycles_alike(&r, 1e-5, "");
 }
 
 #[test]
@@ -207,12 +211,5 @@ fn a_check_valve_iterate_just_under_its_cracking_pressure_keeps_its_area() {
         q.iter().all(|q| *q > -1e-9),
         "one direction through the valve"
     );
-    let first = at(&r, "valve.orifice.q", 0.5);
-    for t in [1.5, 2.5, 3.5] {
-        let later = at(&r, "valve.orifice.q", t);
-        assert!(
-            (later / first - 1.0).abs() < 1e-5,
-            "{t} s: {later} vs {first}"
-        );
-    }
+    half_cycles_alike(&r, 1e-5, "");
 }
