@@ -570,6 +570,15 @@ impl<S: DaeSystem> Ida<S> {
         true
     }
 
+    /// `v` with the entries of the algebraic unknowns set to zero: what of
+    /// it lies in the states.
+    pub(crate) fn states_of(&self, v: &[f64]) -> Vec<f64> {
+        v.iter()
+            .zip(&self.differential)
+            .map(|(v, d)| if *d { *v } else { 0.0 })
+            .collect()
+    }
+
     /// The entry of `v` largest in the weights `w` (|v_i·w_i|), None if `v`
     /// is empty: where a failed step's correction or error is.
     pub(crate) fn largest_weighted(&self, v: &[f64], w: &[f64]) -> Option<usize> {
@@ -872,11 +881,8 @@ impl<S: DaeSystem> Ida<S> {
             if nef >= 10 || self.h.abs() <= 1e-14 * saved_t.abs().max(1.0) {
                 let ewt = self.term_scale.as_ref().map_or(&self.ewt, |ts| &ts.ewt);
                 let worst = self.largest_weighted(&self.ee, ewt);
-                let states: Vec<f64> = (self.ee.iter().zip(&self.differential))
-                    .map(|(e, d)| if *d { *e } else { 0.0 })
-                    .collect();
-                self.failure_algebraic =
-                    worst.is_some_and(|i| !self.differential[i]) && self.err_norm(&states) <= 1.0;
+                self.failure_algebraic = worst.is_some_and(|i| !self.differential[i])
+                    && self.err_norm(&self.states_of(&self.ee)) <= 1.0;
                 return Err(SolveError::ErrorTest {
                     t: saved_t,
                     h: self.h,

@@ -559,7 +559,6 @@ fn pass_over_point(
     if !ida.failure_algebraic {
         return None;
     }
-    let differential = DaeSystem::differential(ida.system());
     let t = ida.time();
     let later = (t + pass_over_span(t, first_out)).min(stop);
     let n = ida.system().len();
@@ -567,10 +566,8 @@ fn pass_over_point(
     ida.solution_at(t, &mut y, &mut yp);
     let (mut y1, mut yp1) = (vec![0.0; n], vec![0.0; n]);
     ida.solution_at(later, &mut y1, &mut yp1);
-    let moved: Vec<f64> = (0..n)
-        .map(|i| if differential[i] { y1[i] - y[i] } else { 0.0 })
-        .collect();
-    (later > t && ida.norm(&moved) <= 1.0).then_some((later, y1, yp1))
+    let moved: Vec<f64> = y1.iter().zip(&y).map(|(a, b)| a - b).collect();
+    (later > t && ida.norm(&ida.states_of(&moved)) <= 1.0).then_some((later, y1, yp1))
 }
 
 /// Whether the differential unknowns of the solver's (consistent) state
@@ -580,11 +577,8 @@ fn states_still(ida: &mut Ida<Network>, span: f64) -> bool {
     let n = ida.system().len();
     let (mut y, mut yp) = (vec![0.0; n], vec![0.0; n]);
     ida.solution_at(ida.time(), &mut y, &mut yp);
-    let differential = DaeSystem::differential(ida.system());
-    let moved: Vec<f64> = (0..n)
-        .map(|i| if differential[i] { span * yp[i] } else { 0.0 })
-        .collect();
-    ida.norm(&moved) <= 1.0
+    let moved: Vec<f64> = yp.iter().map(|v| span * v).collect();
+    ida.norm(&ida.states_of(&moved)) <= 1.0
 }
 
 /// How far past a point where no step converges the run goes on from: a
