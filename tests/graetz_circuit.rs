@@ -11,14 +11,16 @@ use common::at;
 
 use hydro::prelude::*;
 
-/// The demo's circuit file with `settings` applied (`hydro run --set`'s).
-fn demo_file(settings: &[&str]) -> hydro::model::ModelFile {
+/// The demo's circuit file run with `settings` applied (`hydro run
+/// --set`'s); a run that stops fails the test, naming the settings.
+fn run_demo(settings: &[&str]) -> hydro::core::results::Results {
     let mut model =
         hydro::model::ModelFile::open(std::path::Path::new("models/graetz_circuit.toml")).unwrap();
     for setting in settings {
         hydro::model::apply_setting(&mut model, setting).unwrap();
     }
-    model
+    simulate(model.network().unwrap(), &model.options)
+        .unwrap_or_else(|e| panic!("{settings:?}: {e}"))
 }
 
 /// The demo's control orifice's flow at a drop `dp` in a fluid of density
@@ -87,9 +89,7 @@ fn every_predefined_fluid_is_rectified_and_compensated() {
     // fall back on it go on from, and the run with Diesel fuel stopped at
     // 2.0038 s, where the check valves crack together
     for fluid in hydro::core::fluid::STOCK_FLUIDS {
-        let model = demo_file(&[&format!("fluid.fluid={}", fluid.name)]);
-        let r = simulate(model.network().unwrap(), &model.options)
-            .unwrap_or_else(|e| panic!("{}: {e}", fluid.name));
+        let r = run_demo(&[&format!("fluid.fluid={}", fluid.name)]);
         assert_eq!(r.time.last(), Some(&4.0), "{}", fluid.name);
         // every half-cycle compensates as the first (to three times the
         // run's rtol, 1e-4: Oil-30W's differ by 1.06e-4), in the band the
@@ -114,11 +114,8 @@ fn a_nearly_closed_valve_regulates_on_its_compensators_switching_surface() {
     // corrector's modified Newton, with the matrix of one side, could not
     // settle at any h (the run stopped at 2.956 s); the damped full Newton
     // tried after three failures does
-    let mut model =
-        hydro::model::ModelFile::open(std::path::Path::new("models/graetz_circuit.toml")).unwrap();
     let opening = demo::OPENING / 100.0;
-    hydro::model::apply_setting(&mut model, &format!("opening.value={opening}")).unwrap();
-    let r = simulate(model.network().unwrap(), &model.options).unwrap();
+    let r = run_demo(&[&format!("opening.value={opening}")]);
     assert_eq!(r.time.last(), Some(&4.0));
     // compensated in the band the manual's equations give, in every half-cycle
     let rho = HydraulicFluid::default().properties().unwrap().rho;
@@ -139,16 +136,9 @@ fn a_cold_start_far_from_rest_is_found_by_continuation() {
     // passes through where its sine has that phase, t = 5/π s, which the
     // demo's run ends on (the stop time is an output)
     let phase = 5.0;
-    let cold = simulate(
-        demo_file(&[&format!("line_pressure.phase={phase}")])
-            .network()
-            .unwrap(),
-        &demo_file(&[]).options,
-    )
-    .unwrap();
+    let cold = run_demo(&[&format!("line_pressure.phase={phase}")]);
     let t_same = phase / (2.0 * std::f64::consts::PI * 0.5);
-    let tracked_file = demo_file(&[&format!("simulation.t1={t_same}")]);
-    let tracked = simulate(tracked_file.network().unwrap(), &tracked_file.options).unwrap();
+    let tracked = run_demo(&[&format!("simulation.t1={t_same}")]);
     assert!((tracked.time.last().unwrap() - t_same).abs() < 1e-12);
     for name in [
         "line.P.p",
@@ -178,8 +168,7 @@ fn a_point_no_step_converges_from_is_passed_over() {
     // consistent state 5 ns later (a millionth of the output step), with a
     // warning, and compensates in every half-cycle as in the first, in the
     // band Δp_set … Δp_set + p_reg by hand
-    let model = demo_file(&["valve.p_reg=500"]);
-    let r = simulate(model.network().unwrap(), &model.options).unwrap();
+    let r = run_demo(&["valve.p_reg=500"]);
     assert_eq!(r.time.last(), Some(&4.0));
     let passed: Vec<&String> = r
         .warnings
@@ -203,8 +192,7 @@ fn a_check_valve_iterate_just_under_its_cracking_pressure_keeps_its_area() {
     // 0.996 s. The line is held at the law's own end value there: the
     // bridge rectifies and compensates to the end, the valve's flow one
     // way only and alike in every half-cycle
-    let model = demo_file(&["cv_in_tank.area_leak=1e-14"]);
-    let r = simulate(model.network().unwrap(), &model.options).unwrap();
+    let r = run_demo(&["cv_in_tank.area_leak=1e-14"]);
     assert_eq!(r.time.last(), Some(&4.0));
     let q = r.get("valve.orifice.q").unwrap();
     assert!(
