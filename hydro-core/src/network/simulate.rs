@@ -366,19 +366,7 @@ pub fn simulate_observed(
                     };
                     ida.stats.restarts += 1;
                     ida.ic_follow = true;
-                    let settled = ida.reinit(later, &yy, &yyp).and_then(|()| {
-                        initialize(&mut ida, InitMode::Derivatives, later + first_out).or_else(
-                            |_| {
-                                initialize_by_continuation(
-                                    &mut ida,
-                                    InitMode::Derivatives,
-                                    later + first_out,
-                                    &yy,
-                                    &yyp,
-                                )
-                            },
-                        )
-                    });
+                    let settled = pass_over_settle(&mut ida, later, &yy, &yyp, first_out);
                     ida.ic_follow = false;
                     // the consistent state there must not run away either
                     // (past a pole, a flow of 1e12 m³/s into a chamber)
@@ -568,6 +556,31 @@ fn pass_over_point(
     ida.solution_at(later, &mut y1, &mut yp1);
     let moved: Vec<f64> = y1.iter().zip(&y).map(|(a, b)| a - b).collect();
     (later > t && ida.norm(&ida.states_of(&moved)) <= 1.0).then_some((later, y1, yp1))
+}
+
+/// Settles the consistent state at `later` that a pass-over goes on from
+/// (`y`, `yp` there by the solution's polynomial): the start's search, by
+/// continuation if it fails (not [`restart`]'s fallback on the state as it
+/// is: a pass-over that cannot settle stops); the relations that flipped
+/// over the span since the failed point run their event actions, as at a
+/// restart.
+fn pass_over_settle(
+    ida: &mut Ida<Network>,
+    later: f64,
+    y: &[f64],
+    yp: &[f64],
+    first_out: f64,
+) -> Result<(), SolveError> {
+    let before = ida.system().modes();
+    ida.reinit(later, y, yp)?;
+    let (mut y0, mut yp0) = (y.to_vec(), yp.to_vec());
+    settle_with_actions(ida, later, before, |ida| {
+        // the continuation starts where this round does
+        ida.solution_at(later, &mut y0, &mut yp0);
+        let tout1 = later + first_out;
+        initialize(ida, InitMode::Derivatives, tout1)
+            .or_else(|_| initialize_by_continuation(ida, InitMode::Derivatives, tout1, &y0, &yp0))
+    })?
 }
 
 /// Whether the differential unknowns of the solver's (consistent) state
@@ -806,25 +819,44 @@ fn restart(
     yp: &[f64],
     tout1: f64,
 ) -> Result<(), SolveError> {
-    let mut before = ida.system().modes();
+    let before = ida.system().modes();
     ida.reinit(t, y, yp)?;
+    let settled = settle_with_actions(ida, t, before, |ida| {
+        initialize(ida, InitMode::Derivatives, tout1)
+    })?;
+    if settled.is_err() {
+        ida.reinit(t, y, yp)?;
+    }
+    Ok(())
+}
+
+/// Settles the solver's state at `t` by `settle`, then runs the event
+/// actions of the relations that flipped from `before` while settling (a
+/// source's step seen by a `when`), settling again after each round that
+/// changed a discrete value, at most 10 rounds. The outer error is the
+/// solver's own (a state it refuses); the inner one says why a settling
+/// failed, the state left as that search left it.
+fn settle_with_actions(
+    ida: &mut Ida<Network>,
+    t: f64,
+    mut before: Vec<bool>,
+    mut settle: impl FnMut(&mut Ida<Network>) -> Result<(), SolveError>,
+) -> Result<Result<(), SolveError>, SolveError> {
+    let n = ida.system().len();
+    let (mut ys, mut yps) = (vec![0.0; n], vec![0.0; n]);
     for _ in 0..10 {
-        if initialize(ida, InitMode::Derivatives, tout1).is_err() {
-            ida.reinit(t, y, yp)?;
-            return Ok(());
+        if let Err(e) = settle(ida) {
+            return Ok(Err(e));
         }
-        // relations that flipped while settling (a source's step seen by a
-        // `when`) run their event actions; changed discrete values re-settle
         let now = ida.system().modes();
-        let (mut ys, mut yps) = (vec![0.0; y.len()], vec![0.0; y.len()]);
         ida.solution_at(t, &mut ys, &mut yps);
         if !ida.system_mut().run_event_actions(t, &ys, &yps, &before) {
-            return Ok(());
+            break;
         }
         before = now;
         ida.reinit(t, &ys, &yps)?;
     }
-    Ok(())
+    Ok(Ok(()))
 }
 
 /// Consistent initialisation with event iteration on the modes.
