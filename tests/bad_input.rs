@@ -120,6 +120,20 @@ fn bad_run_options_are_refused_by_name() {
             },
             "chatter_events",
         ),
+        (
+            SimOptions {
+                max_order: 0,
+                ..base.clone()
+            },
+            "max_order",
+        ),
+        (
+            SimOptions {
+                max_order: 6,
+                ..base.clone()
+            },
+            "max_order",
+        ),
     ];
     for (opts, name) in cases {
         let net = charge(Signal::Constant(1e6)).build().unwrap();

@@ -89,6 +89,34 @@ fn an_rc_circuit_charges_as_one_minus_an_exponential() {
 }
 
 #[test]
+fn the_rc_charge_at_each_highest_order_meets_its_closed_form() {
+    // the charge of an_rc_circuit_charges_as_one_minus_an_exponential with
+    // the BDF formulas capped at each order (SimOptions::max_order): every
+    // run within that test's bound of V0 (1 - exp(-t/RC)), and each lower
+    // cap costs more steps, the local error of order k being of
+    // h^(k+1) y^(k+1) (at rtol 1e-7: 11,591 steps at order 1, 99 at 5)
+    let (v0, r, cap) = (10.0, 1e3, 1e-6);
+    let tau = r * cap;
+    let mut steps = Vec::new();
+    for max_order in 1..=5 {
+        let o = SimOptions {
+            max_order,
+            ..opts(5e-3)
+        };
+        let out = simulate(rc_circuit(v0, r, cap).build().unwrap(), &o).unwrap();
+        let v = out.get("c.v").unwrap();
+        let e = worst(&out.time, &v, |t| v0 * (1.0 - (-t / tau).exp()));
+        assert!(e < 1e-4 * v0, "order {max_order}: off by {e} V");
+        steps.push(out.stats.steps);
+    }
+    assert!(steps.windows(2).all(|w| w[0] > w[1]), "{steps:?}");
+    assert!(
+        steps[0] > 10 * steps[4],
+        "steps by highest order: {steps:?}"
+    );
+}
+
+#[test]
 fn an_inductor_current_decays_through_a_resistor() {
     // 2 A at t = 0 in 10 mH closed by 5 Ohm: i = i0 exp(-R t / L)
     let (i0, l, r) = (2.0, 10e-3, 5.0);

@@ -180,6 +180,7 @@ fn the_solver_options_are_read_from_the_simulation_table() {
     let file = |first: &str| {
         format!(
             "[simulation]\nerror_test = \"all\"\nfirst_step = \"{first}\"\nmatrix_age = 0\n\
+             max_order = 2\n\
              [blocks.f]\nblock = \"Hydraulic Fluid\"\n[blocks.g]\nblock = \"Hydraulic Reference\"\n\
              [blocks.r]\nblock = \"Linear Hydraulic Resistance\"\n\
              [connections]\n\"r.A\" = \"f.A\"\n\"r.B\" = \"g.A\"\n"
@@ -192,8 +193,10 @@ fn the_solver_options_are_read_from_the_simulation_table() {
         assert_eq!(model.options.first_step, first);
         assert_eq!(model.options.error_test, ErrorTest::All);
         assert_eq!(model.options.matrix_age, None, "0: IDA's rule");
+        assert_eq!(model.options.max_order, 2);
     }
     assert_eq!(defaults.matrix_age, Some(20));
+    assert_eq!(defaults.max_order, 5);
     let e = ModelFile::parse("bad.toml", &file("seached"))
         .unwrap_err()
         .to_string();

@@ -50,7 +50,8 @@
 //! - `[simulation]`: `t0`, `t1`, `rtol`, `atol`, `max_step`, `output_step`,
 //!   `max_steps`, `linear_solver` (`auto`, `dense`, `sparse`), `error_test`
 //!   (`equation scaled`, `all`, `differential`), `first_step` (`searched`,
-//!   `ida`), and `record`, the signals
+//!   `ida`), `matrix_age` (steps, 0 for no limit), `max_order` (1 to 5),
+//!   and `record`, the signals
 //!   a run writes (all when omitted).
 //!
 //! Every mistake is reported at once, with its line, column and, for a
@@ -393,6 +394,7 @@ impl ModelFile {
             "error_test",
             "first_step",
             "matrix_age",
+            "max_order",
             "record",
         ];
         let DeValue::Table(t) = v.get_ref() else {
@@ -467,6 +469,10 @@ impl ModelFile {
                 let steps = usize::try_from(value.integer()?)
                     .map_err(|_| "expects a whole number of steps (0: no limit)".to_string())?;
                 o.matrix_age = (steps > 0).then_some(steps);
+            }
+            "max_order" => {
+                o.max_order = usize::try_from(value.integer()?)
+                    .map_err(|_| "expects a whole number from 1 to 5".to_string())?
             }
             _ => return Err(format!("no simulation option `{key}`")),
         }

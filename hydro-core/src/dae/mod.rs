@@ -18,6 +18,7 @@ mod newton;
 mod roots;
 mod targets;
 
+pub(crate) use bdf::MAXORD;
 pub use bdf::{Ida, StepOutcome};
 pub use init::InitMode;
 pub(crate) use roots::root_time_tolerance;

@@ -68,6 +68,11 @@ pub struct SimOptions {
     /// ([`Options::matrix_age`]): [`MATRIX_STEPS`] by default, CVODE's
     /// rule; `None` is IDA's own (a matrix kept while it serves).
     pub matrix_age: Option<usize>,
+    /// Highest order of the BDF formulas, 1 to 5 (5 by default, as IDA's
+    /// `maxord` and ode15s's `MaxOrder`). Orders 1 and 2 are A-stable: no
+    /// lightly damped mode is amplified by the method at any step, at the
+    /// cost of more steps where the solution is smooth.
+    pub max_order: usize,
 }
 
 impl Default for SimOptions {
@@ -86,9 +91,13 @@ impl Default for SimOptions {
             error_test: ErrorTest::EquationScaled,
             first_step: FirstStep::Searched,
             matrix_age: Some(MATRIX_STEPS),
+            max_order: MAX_ORDER,
         }
     }
 }
+
+/// The highest order of the BDF formulas, and [`SimOptions::max_order`]'s default.
+pub const MAX_ORDER: usize = crate::dae::MAXORD;
 
 /// Most output points a run records when `output_step` is given.
 pub const MAX_OUTPUTS: f64 = 1e8;
@@ -137,6 +146,12 @@ impl SimOptions {
                     self.t1 - self.t0
                 ));
             }
+        }
+        if !(1..=MAX_ORDER).contains(&self.max_order) {
+            return Err(format!(
+                "`max_order` must be 1 to {MAX_ORDER}, not {}",
+                self.max_order
+            ));
         }
         if self.max_steps == 0 {
             return Err("`max_steps` must be at least 1".into());
@@ -222,6 +237,7 @@ pub fn simulate_observed(
         first_step: opts.first_step,
         matrix_age: opts.matrix_age,
         max_steps: opts.max_steps,
+        max_order: opts.max_order,
         exact_ic_jacobian: true,
         ..Options::default()
     };
