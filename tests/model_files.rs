@@ -156,6 +156,40 @@ fn every_mistake_at_once_with_its_place_and_the_nearest_name() {
 }
 
 #[test]
+fn a_run_option_out_of_its_range_is_refused_at_its_value() {
+    // each value well-typed but out of range: the message is the option
+    // check's, the place the value's (the `[simulation]` header before)
+    let file = |options: &str| {
+        format!(
+            "[simulation]\nt1 = 0.1\n{options}\n\
+             [blocks.f]\nblock = \"Hydraulic Fluid\"\n[blocks.g]\nblock = \"Hydraulic Reference\"\n\
+             [blocks.r]\nblock = \"Linear Hydraulic Resistance\"\n\
+             [connections]\n\"r.A\" = \"f.A\"\n\"r.B\" = \"g.A\"\n"
+        )
+    };
+    for (options, expect) in [
+        (
+            "max_order = 9",
+            "bad.toml:3:13: `max_order` must be 1 to 5, not 9",
+        ),
+        (
+            "max_steps = 0",
+            "bad.toml:3:13: `max_steps` must be at least 1",
+        ),
+        (
+            "atol = 1e-6\nrtol = -1",
+            "bad.toml:4:8: `rtol` (-1e0) and `atol` (1e-6) must be",
+        ),
+        ("t0 = 0.2", "bad.toml:2:6: `t1` (1e-1 s) must be after `t0`"),
+    ] {
+        let text = ModelFile::parse("bad.toml", &file(options))
+            .unwrap_err()
+            .to_string();
+        assert!(text.contains(expect), "{options}: {text}");
+    }
+}
+
+#[test]
 fn options_match_in_any_case_and_a_wrong_one_gets_the_nearest() {
     let file = |spec: &str| {
         format!(

@@ -430,7 +430,15 @@ impl ModelFile {
             }
         }
         if let Err(m) = self.options.validate() {
-            sink.at(Some(&v.span()), m);
+            // at the value of the option the message names first, where
+            // the file sets one; else at the table
+            let named = |k: &str| m.find(&format!("`{k}`"));
+            let at = t
+                .iter()
+                .filter_map(|(k, value)| named(k.get_ref().as_ref()).map(|i| (i, value)))
+                .min_by_key(|(i, _)| *i)
+                .map_or_else(|| v.span(), |(_, value)| value.span());
+            sink.at(Some(&at), m);
         }
     }
 
