@@ -64,7 +64,7 @@ use std::ops::Range;
 
 use hydro_core::dae::linalg::Choice;
 use hydro_core::dae::{ErrorTest, FirstStep};
-use hydro_core::network::{AnyPort, BuildError, Circuit, Item, Network, SimOptions};
+use hydro_core::network::{AnyPort, BuildError, Circuit, Item, MAX_ORDER, Network, SimOptions};
 use hydro_core::param::{Quantity, Rows, Value, Values, nearest};
 use hydro_core::signal::Source;
 use hydro_lib::catalog::catalog;
@@ -480,7 +480,7 @@ impl ModelFile {
             }
             "max_order" => {
                 o.max_order = usize::try_from(value.integer()?)
-                    .map_err(|_| "expects a whole number from 1 to 5".to_string())?
+                    .map_err(|_| format!("expects a whole number from 1 to {MAX_ORDER}"))?
             }
             _ => return Err(format!("no simulation option `{key}`")),
         }

@@ -19,7 +19,7 @@ pub use circuit::{Addable, BuildError, Circuit, Connectable};
 pub use dynamic::{AnyPort, Configure, Item, PortList, unknown_parameter};
 pub use index::IndexReduction;
 pub use linearize::{Bode, Complex, Linearization, Mode, OperatingPoint, StateSpace, linearize};
-pub use simulate::{SimError, SimOptions, simulate, simulate_observed};
+pub use simulate::{MAX_ORDER, SimError, SimOptions, simulate, simulate_observed};
 
 /// Settings of the Solver Configuration block of a network.
 #[derive(Clone, Debug, PartialEq)]

@@ -587,10 +587,8 @@ fn pass_over_settle(
     yp: &[f64],
     first_out: f64,
 ) -> Result<(), SolveError> {
-    let before = ida.system().modes();
-    ida.reinit(later, y, yp)?;
     let (mut y0, mut yp0) = (y.to_vec(), yp.to_vec());
-    settle_with_actions(ida, later, before, |ida| {
+    settle_with_actions(ida, later, y, yp, |ida| {
         // the continuation starts where this round does
         ida.solution_at(later, &mut y0, &mut yp0);
         let tout1 = later + first_out;
@@ -835,9 +833,7 @@ fn restart(
     yp: &[f64],
     tout1: f64,
 ) -> Result<(), SolveError> {
-    let before = ida.system().modes();
-    ida.reinit(t, y, yp)?;
-    let settled = settle_with_actions(ida, t, before, |ida| {
+    let settled = settle_with_actions(ida, t, y, yp, |ida| {
         initialize(ida, InitMode::Derivatives, tout1)
     })?;
     if settled.is_err() {
@@ -846,18 +842,22 @@ fn restart(
     Ok(())
 }
 
-/// Settles the solver's state at `t` by `settle`, then runs the event
-/// actions of the relations that flipped from `before` while settling (a
-/// source's step seen by a `when`), settling again after each round that
-/// changed a discrete value, at most 10 rounds. The outer error is the
-/// solver's own (a state it refuses); the inner one says why a settling
-/// failed, the state left as that search left it.
+/// Restarts the solver at (`t`, `y`, `yp`) and settles its state there by
+/// `settle`, then runs the event actions of the relations that flipped
+/// from the current modes while settling (a source's step seen by a
+/// `when`), settling again after each round that changed a discrete value,
+/// at most 10 rounds. The outer error is the solver's own (a state it
+/// refuses); the inner one says why a settling failed, the state left as
+/// that search left it.
 fn settle_with_actions(
     ida: &mut Ida<Network>,
     t: f64,
-    mut before: Vec<bool>,
+    y: &[f64],
+    yp: &[f64],
     mut settle: impl FnMut(&mut Ida<Network>) -> Result<(), SolveError>,
 ) -> Result<Result<(), SolveError>, SolveError> {
+    let mut before = ida.system().modes();
+    ida.reinit(t, y, yp)?;
     let n = ida.system().len();
     let (mut ys, mut yps) = (vec![0.0; n], vec![0.0; n]);
     for _ in 0..10 {
