@@ -107,22 +107,35 @@ fn every_predefined_fluid_is_rectified_and_compensated() {
 }
 
 #[test]
-fn a_nearly_closed_valve_regulates_on_its_compensators_switching_surface() {
-    // the valve's opening at 1/100 of the demo's: the Pressure Compensator
-    // regulates its 2.5e-7 m² orifice on the surface where its regulation
-    // switch flips, whose two sides' slopes differ by orders, and the
-    // corrector's modified Newton, with the matrix of one side, could not
-    // settle at any h (the run stopped at 2.956 s); the damped full Newton
-    // tried after three failures does
-    let opening = demo::OPENING / 100.0;
-    let r = run_demo(&[&format!("opening.value={opening}")]);
-    assert_eq!(r.time.last(), Some(&4.0));
-    // compensated in the band the manual's equations give, in every half-cycle
+fn a_valve_near_closed_regulates_at_every_tolerance_and_output_step() {
+    // openings of 1/250 to 1/50 of the demo's: the Pressure Compensator
+    // regulates within a tolerance of its closed end, where its flow moves
+    // 1e-7 m³/s per Pa. The modified Newton's rate test accepted states
+    // off its equation there (its outlet above the supply with a forward
+    // flow) and 18 of these 24 runs stopped near a half-cycle's end; the
+    // bridge has no states, so its steps are corrected by full Newton.
+    // Every run ends compensated in the band the manual's equations give,
+    // in every half-cycle
     let rho = HydraulicFluid::default().properties().unwrap().rho;
-    let q = |dp: f64| control_orifice_flow(dp, rho, opening);
-    for t in [0.5, 1.5, 2.5, 3.5] {
-        let flow = at(&r, "valve.orifice.q", t);
-        assert!(flow > q(6e5) && flow < q(6.5e5), "t = {t}: {flow}");
+    for opening in [1e-6, 2.5e-6, 5e-6] {
+        let q = |dp: f64| control_orifice_flow(dp, rho, opening);
+        for rtol in [1e-3, 1e-4] {
+            for output_step in [5e-3, 2e-3, 1e-3, 5e-4] {
+                let r = run_demo(&[
+                    &format!("opening.value={opening}"),
+                    &format!("simulation.rtol={rtol}"),
+                    &format!("simulation.output_step={output_step}"),
+                ]);
+                assert_eq!(r.time.last(), Some(&4.0));
+                for t in [0.5, 1.5, 2.5, 3.5] {
+                    let flow = at(&r, "valve.orifice.q", t);
+                    assert!(
+                        flow > q(6e5) && flow < q(6.5e5),
+                        "opening {opening}, rtol {rtol}, outputs {output_step}: {flow} at t = {t}"
+                    );
+                }
+            }
+        }
     }
 }
 
@@ -161,14 +174,14 @@ fn a_cold_start_far_from_rest_is_found_by_continuation() {
 
 #[test]
 fn a_point_no_step_converges_from_is_passed_over() {
-    // a compensator a hundred times steeper (regulation range 500 Pa): at
-    // 0.981 s, where the line pressure falls through zero and the bridge's
-    // flows reverse, no step converged from the settled state at any h
-    // down to 6e-12 s and the run stopped there. It goes on from the
-    // consistent state 5 ns later (a millionth of the output step), with a
-    // warning, and compensates in every half-cycle as in the first, in the
-    // band Δp_set … Δp_set + p_reg by hand
-    let r = run_demo(&["valve.p_reg=500"]);
+    // the tank-side outlet check valve's critical Reynolds number at 0.12
+    // (12 in the demo), rtol 1e-3: at 2.996 s, where the line pressure
+    // rises through zero and the bridge's flows reverse, no step converges
+    // from the settled state and the run would stop there. It goes on from
+    // the consistent state 5 ns later (a millionth of the output step),
+    // with a warning, and compensates in every half-cycle as in the first,
+    // in the band Δp_set … Δp_set + p_reg by hand
+    let r = run_demo(&["cv_out_tank.re_cr=0.12", "simulation.rtol=1e-3"]);
     assert_eq!(r.time.last(), Some(&4.0));
     let passed: Vec<&String> = r
         .warnings
@@ -179,7 +192,7 @@ fn a_point_no_step_converges_from_is_passed_over() {
     let rho = HydraulicFluid::default().properties().unwrap().rho;
     let q = |dp: f64| control_orifice_flow(dp, rho, demo::OPENING);
     let first = at(&r, "valve.orifice.q", 0.5);
-    assert!(first > q(6e5) && first < q(6.005e5), "{first}");
+    assert!(first > q(6e5) && first < q(6.5e5), "{first}");
     half_cycles_alike(&r, 1e-5, "");
 }
 

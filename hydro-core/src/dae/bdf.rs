@@ -793,18 +793,57 @@ impl<S: DaeSystem> Ida<S> {
         }
     }
 
+    /// Full Newton ([`Ida::correct_damped`]); where its fresh matrix is
+    /// singular at an iterate, the modified Newton ([`Ida::correct`]),
+    /// whose older matrix is not (the Graetz bridge's nodes all closed off
+    /// at 2 s with a tenfold compensator). Any other failure stands: the
+    /// step is cut, where the modified Newton could stop short again.
+    fn correct_full(&mut self) -> Result<(), SolveError> {
+        match self.correct_damped() {
+            Err(SolveError::Singular { .. }) => self.correct(),
+            other => other,
+        }
+    }
+
+    /// Whether any unknown is differential. Only their derivatives carry
+    /// h (cj) into the corrector's and the initialisation's equations.
+    pub(crate) fn has_states(&self) -> bool {
+        self.differential.iter().any(|d| *d)
+    }
+
     /// The corrector, then the continuous switches: their modes are set
     /// from the signs at the converged end and, if one changed, the step is
     /// corrected again with the laws of the side it ends on (at most
     /// [`SETTLE_PASSES`] times: both laws agree on the surface, so a state
     /// still on it after that is right by either).
+    ///
+    /// A system without states is corrected by full Newton
+    /// ([`Ida::correct_damped`]: a fresh matrix at every iterate, a line
+    /// search), not the modified Newton. Its steps have no dynamics: each
+    /// is the solution of the algebraic equations at t_n alone, which only
+    /// the corrector finds; the predictor is a first guess and the error
+    /// test measures how well the polynomial extrapolates those solutions,
+    /// so a corrector that stops short of its equations leaves an error no
+    /// test sees. The modified Newton's rate test does stop short at a
+    /// kink: the Graetz bridge's compensator regulating within a tolerance
+    /// of its closed end, where its flow moves 1e-7 m³/s per Pa of its
+    /// outlet pressure, gave corrections of a third of a tolerance with
+    /// the regulating side's matrix while its equation was off by the
+    /// whole flow, and the steps after failed (openings of 1e-6 m to
+    /// 5e-6 m at rtol 1e-3 and 1e-4, outputs every 0.5 to 5 ms: 18 of
+    /// 24 runs stopped, none now).
     fn correct_settled(&mut self) -> Result<(), SolveError> {
-        self.correct()?;
+        let correct = if self.has_states() {
+            Self::correct
+        } else {
+            Self::correct_full
+        };
+        correct(self)?;
         for _ in 0..SETTLE_PASSES {
             if !self.sys.settle_continuous(self.tn, &self.yy, &self.yp) {
                 break;
             }
-            self.correct()?;
+            correct(self)?;
         }
         Ok(())
     }
@@ -829,10 +868,14 @@ impl<S: DaeSystem> Ida<S> {
             self.set_coeffs();
             self.tn = saved_t + self.h;
             // Newton corrector; after DAMPED_AFTER failures in this step, a
-            // damped full Newton (its own failure is not reported: the
-            // corrector's says why)
+            // damped full Newton if that was not the corrector (its own
+            // failure is not reported: the corrector's says why)
             let mut nls = self.correct_settled();
-            if nls.is_err() && ncf >= DAMPED_AFTER && self.correct_damped().is_ok() {
+            if nls.is_err()
+                && ncf >= DAMPED_AFTER
+                && self.has_states()
+                && self.correct_damped().is_ok()
+            {
                 nls = Ok(());
             }
             let (knew, err_knew, errs) = match nls {

@@ -95,12 +95,6 @@ impl<S: DaeSystem> Ida<S> {
         self.reinit(self.tn, &y, &yp)
     }
 
-    /// Whether any unknown is differential: only their derivatives carry
-    /// h_ic (cj) into the initialisation's equations.
-    fn has_states(&self) -> bool {
-        self.differential.iter().any(|d| *d)
-    }
-
     fn ic_two_passes(
         &mut self,
         y: &mut [f64],

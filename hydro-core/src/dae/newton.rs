@@ -144,18 +144,20 @@ impl<S: DaeSystem> Ida<S> {
         }
     }
 
-    /// The corrector's last resort, for a step whose modified Newton has
-    /// failed [`DAMPED_AFTER`] times (each after a fresh matrix, h cut in
-    /// between): full Newton from the predictor, a fresh matrix at every
-    /// iterate, the correction halved until its weighted norm shrinks (as
-    /// the consistent initialisation's line search), the continuous
-    /// switches following every iterate. A state that sits on a switching
-    /// surface, where the two laws' slopes differ by orders (the Graetz
-    /// bridge's Pressure Compensator regulating a 1/100 opening), defeats
-    /// the modified Newton at any h: with the matrix of one side, the
-    /// iterate crosses to the other and moves back by a constant 1 kPa an
-    /// iteration. Converged when the weighted correction is below
-    /// [`DAMPED_TOL`], at most [`DAMPED_ITERATIONS`] iterations.
+    /// Full Newton from the predictor, a fresh matrix at every iterate,
+    /// the correction halved until its weighted norm shrinks (as the
+    /// consistent initialisation's line search), the continuous switches
+    /// following every iterate: the corrector of a system without states
+    /// (`Ida::correct_settled`), and the last resort of one with states
+    /// whose modified Newton has failed [`DAMPED_AFTER`] times in a step
+    /// (each after a fresh matrix, h cut in between). A state that sits on
+    /// a switching surface, where the two laws' slopes differ by orders
+    /// (the Graetz bridge's Pressure Compensator regulating a 1/100
+    /// opening), defeats the modified Newton at any h: with the matrix of
+    /// one side, the iterate crosses to the other and moves back by a
+    /// constant 1 kPa an iteration. Converged when the weighted correction
+    /// is below [`DAMPED_TOL`], at most [`DAMPED_ITERATIONS`] iterations;
+    /// a failure names the unknown of the largest last correction.
     pub(crate) fn correct_damped(&mut self) -> Result<(), SolveError> {
         self.predict();
         self.ypred.copy_from_slice(&self.yy);
@@ -178,11 +180,9 @@ impl<S: DaeSystem> Ida<S> {
     /// `yp`, with `scratch`'s four vectors (the correction, its direction,
     /// the iterate it starts from: y and y').
     fn damped_iterate(&mut self, scratch: &mut [Vec<f64>]) -> Result<(), SolveError> {
-        let failed = |ida: &Self| SolveError::Convergence {
-            t: ida.tn,
-            h: ida.h,
-            detail: None,
-        };
+        // named by the direction of its last correction (a not-a-number
+        // correction names no unknown)
+        let failed = |ida: &mut Self, d: &[f64]| ida.slow_error(d);
         let [r, d, ys, yps] = scratch else {
             unreachable!("four scratch vectors")
         };
@@ -190,13 +190,17 @@ impl<S: DaeSystem> Ida<S> {
             self.sys.begin_correction();
             self.setup_at_iterate()?;
             if !self.damped_correction(r) {
-                return Err(failed(self));
+                return Err(failed(self, r));
             }
             let dn = self.norm(r);
             ys.copy_from_slice(&self.yy);
             yps.copy_from_slice(&self.yp);
             if dn <= DAMPED_TOL {
                 self.move_by(ys, yps, r, 1.0);
+                // the error test's scales, from this matrix
+                if let Some(ts) = &mut self.term_scale {
+                    ts.refresh(&self.jvals, &self.yy);
+                }
                 return Ok(());
             }
             d.copy_from_slice(r);
@@ -209,11 +213,11 @@ impl<S: DaeSystem> Ida<S> {
                 }
                 lambda *= 0.5;
                 if lambda < DAMPED_TOL {
-                    return Err(failed(self));
+                    return Err(failed(self, d));
                 }
             }
         }
-        Err(failed(self))
+        Err(failed(self, d))
     }
 
     /// Forms and factorises the iteration matrix at the iterate (`yy`,
