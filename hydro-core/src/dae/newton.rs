@@ -180,9 +180,15 @@ impl<S: DaeSystem> Ida<S> {
     /// `yp`, with `scratch`'s four vectors (the correction, its direction,
     /// the iterate it starts from: y and y').
     fn damped_iterate(&mut self, scratch: &mut [Vec<f64>]) -> Result<(), SolveError> {
-        // named by the direction of its last correction (a not-a-number
-        // correction names no unknown)
-        let failed = |ida: &mut Self, d: &[f64]| ida.slow_error(d);
+        // a residual or correction that is not a number names no unknown
+        let not_finite = |ida: &mut Self| {
+            ida.failure_algebraic = false;
+            SolveError::Convergence {
+                t: ida.tn,
+                h: ida.h,
+                detail: None,
+            }
+        };
         let [r, d, ys, yps] = scratch else {
             unreachable!("four scratch vectors")
         };
@@ -190,7 +196,7 @@ impl<S: DaeSystem> Ida<S> {
             self.sys.begin_correction();
             self.setup_at_iterate()?;
             if !self.damped_correction(r) {
-                return Err(failed(self, r));
+                return Err(not_finite(self));
             }
             let dn = self.norm(r);
             ys.copy_from_slice(&self.yy);
@@ -213,11 +219,12 @@ impl<S: DaeSystem> Ida<S> {
                 }
                 lambda *= 0.5;
                 if lambda < DAMPED_TOL {
-                    return Err(failed(self, d));
+                    // named by the direction of its last correction
+                    return Err(self.slow_error(d));
                 }
             }
         }
-        Err(failed(self, d))
+        Err(self.slow_error(d))
     }
 
     /// Forms and factorises the iteration matrix at the iterate (`yy`,
