@@ -8,7 +8,8 @@
 //!
 //! Modules: [`linalg`] (dense and sparse LU behind one interface), `bdf`
 //! (the variable-order variable-step fixed-leading-coefficient BDF),
-//! `newton` (the modified Newton corrector), `init` (consistent initial
+//! `newton` (the modified Newton corrector; full Newton for a system
+//! without states and as a last resort), `init` (consistent initial
 //! conditions), `roots` (zero-crossing location, Illinois method).
 
 mod bdf;
