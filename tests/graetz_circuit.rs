@@ -173,6 +173,25 @@ fn a_cold_start_far_from_rest_is_found_by_continuation() {
 }
 
 #[test]
+fn a_steep_compensator_regulates_in_its_narrow_band_without_warnings() {
+    // a compensator a hundred times steeper (regulation range 500 Pa): at
+    // 0.981 s, where the line pressure falls through zero and the bridge's
+    // flows reverse, no step of the modified Newton converged and the run
+    // went on only by passing over the point, with a warning. Corrected by
+    // full Newton (the bridge has no states), every step converges; the
+    // valve compensates in the band Δp_set … Δp_set + p_reg by hand, alike
+    // in every half-cycle
+    let r = run_demo(&["valve.p_reg=500"]);
+    assert_eq!(r.time.last(), Some(&4.0));
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+    let rho = HydraulicFluid::default().properties().unwrap().rho;
+    let q = |dp: f64| control_orifice_flow(dp, rho, demo::OPENING);
+    let first = at(&r, "valve.orifice.q", 0.5);
+    assert!(first > q(6e5) && first < q(6.005e5), "{first}");
+    half_cycles_alike(&r, 1e-5, "");
+}
+
+#[test]
 fn a_point_no_step_converges_from_is_passed_over() {
     // the tank-side outlet check valve's critical Reynolds number at 0.12
     // (12 in the demo), rtol 1e-3: at 2.996 s, where the line pressure
