@@ -796,8 +796,9 @@ impl<S: DaeSystem> Ida<S> {
     /// Full Newton ([`Ida::correct_damped`]); where its fresh matrix is
     /// singular at an iterate, the modified Newton ([`Ida::correct`]),
     /// whose older matrix is not (the Graetz bridge's nodes all closed off
-    /// at 2 s with its valve's maximum area tenfold). Any other failure stands: the
-    /// step is cut, where the modified Newton could stop short again.
+    /// at 2 s with its valve's maximum area tenfold). Any other failure
+    /// stands: the step is cut, where the modified Newton could stop short
+    /// again.
     fn correct_full(&mut self) -> Result<(), SolveError> {
         match self.correct_damped() {
             Err(SolveError::Singular { .. }) => self.correct(),
