@@ -44,6 +44,17 @@ fn half_cycles_alike(r: &hydro::core::results::Results, tol: f64, case: &str) {
     }
 }
 
+/// The demo's valve compensates in the first half-cycle, its flow in the
+/// band the control orifice's law gives by hand for drops from Δp_set
+/// (600 kPa) to `dp_hi`, and alike to 1e-5 in the three half-cycles after.
+fn compensated_alike(r: &hydro::core::results::Results, dp_hi: f64) {
+    let rho = HydraulicFluid::default().properties().unwrap().rho;
+    let q = |dp: f64| control_orifice_flow(dp, rho, demo::OPENING);
+    let first = at(r, "valve.orifice.q", 0.5);
+    assert!(first > q(6e5) && first < q(dp_hi), "{first}");
+    half_cycles_alike(r, 1e-5, "");
+}
+
 #[test]
 fn bridge_rectifies_and_the_valve_compensates() {
     let r = demo::run(2.0).unwrap();
@@ -184,11 +195,7 @@ fn a_steep_compensator_regulates_in_its_narrow_band_without_warnings() {
     let r = run_demo(&["valve.p_reg=500"]);
     assert_eq!(r.time.last(), Some(&4.0));
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
-    let rho = HydraulicFluid::default().properties().unwrap().rho;
-    let q = |dp: f64| control_orifice_flow(dp, rho, demo::OPENING);
-    let first = at(&r, "valve.orifice.q", 0.5);
-    assert!(first > q(6e5) && first < q(6.005e5), "{first}");
-    half_cycles_alike(&r, 1e-5, "");
+    compensated_alike(&r, 6.005e5);
 }
 
 #[test]
@@ -208,11 +215,7 @@ fn a_point_no_step_converges_from_is_passed_over() {
         .filter(|w| w.contains("no step converged"))
         .collect();
     assert!(!passed.is_empty() && passed.len() <= 3, "{passed:?}");
-    let rho = HydraulicFluid::default().properties().unwrap().rho;
-    let q = |dp: f64| control_orifice_flow(dp, rho, demo::OPENING);
-    let first = at(&r, "valve.orifice.q", 0.5);
-    assert!(first > q(6e5) && first < q(6.5e5), "{first}");
-    half_cycles_alike(&r, 1e-5, "");
+    compensated_alike(&r, 6.5e5);
 }
 
 #[test]
