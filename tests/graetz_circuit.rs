@@ -151,6 +151,53 @@ fn a_valve_near_closed_regulates_at_every_tolerance_and_output_step() {
 }
 
 #[test]
+fn a_chamber_at_the_valve_inlet_keeps_the_compensator_on_its_law() {
+    // the bridge with a 10 cm³ Constant Volume Chamber at the valve's
+    // inlet: a state, so its steps are corrected by the modified Newton.
+    // Near a half-cycle's end its matrix, formed where the compensator
+    // regulates steeply, took the compensator's equation off by 150 % of
+    // its flow for a correction within the tolerance (its outlet above its
+    // inlet with a forward flow); the corrected steps' derivative-free
+    // equations are now checked. Before, five of these six runs stopped
+    // near t = 1 s or 2 s. Every run ends compensated in the band the
+    // manual's equations give, in every half-cycle
+    let text = std::fs::read_to_string("models/graetz_circuit.toml")
+        .unwrap()
+        .replace(
+            "\"cv_in_line.B\" = [\"valve.A\",",
+            "\"cv_in_line.B\" = [\"chamber.A\", \"valve.A\",",
+        )
+        .replace(
+            "[connections]",
+            "[blocks.chamber]\nblock = \"Constant Volume Chamber\"\nvolume = 1e-5\n\n[connections]",
+        );
+    let rho = HydraulicFluid::default().properties().unwrap().rho;
+    for opening in [1e-6, 2.5e-6, 5e-6] {
+        let q = |dp: f64| control_orifice_flow(dp, rho, opening);
+        for rtol in [1e-3, 1e-4] {
+            let mut model = hydro::model::ModelFile::parse("chamber.toml", &text).unwrap();
+            assert!(model.block_names().contains(&"chamber"));
+            for setting in [
+                format!("opening.value={opening}"),
+                format!("simulation.rtol={rtol}"),
+            ] {
+                hydro::model::apply_setting(&mut model, &setting).unwrap();
+            }
+            let r = simulate(model.network().unwrap(), &model.options)
+                .unwrap_or_else(|e| panic!("opening {opening}, rtol {rtol}: {e}"));
+            assert_eq!(r.time.last(), Some(&4.0));
+            for t in [0.5, 1.5, 2.5, 3.5] {
+                let flow = at(&r, "valve.orifice.q", t);
+                assert!(
+                    flow > q(6e5) && flow < q(6.5e5),
+                    "opening {opening}, rtol {rtol}: {flow} at t = {t}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn a_cold_start_far_from_rest_is_found_by_continuation() {
     // the line's sine started at 5 rad: −4.79 MPa at t = 0. From zero
     // pressures and flows no Newton of the start converged (the run

@@ -10,7 +10,7 @@
 //! project notes, so that our counters can be compared with IDA's.
 
 use super::linalg::{self, LinearSolver};
-use super::newton::DAMPED_AFTER;
+use super::newton::{DAMPED_AFTER, Verify};
 use super::{
     DaeSystem, ErrorTest, FIRST_STEP_GROWTH, FIRST_STEP_TRIES, FirstStep, Options, SolveError,
     Stats, wrms,
@@ -74,6 +74,33 @@ fn fill(ewt: &mut [f64], rtol: f64, terms: impl Iterator<Item = (f64, f64)>) -> 
     })
 }
 
+/// The (pattern index, row, column) of every pattern entry in an equation
+/// free of y', found from dF/dy and dF/dy' at (t, y, y'): what
+/// [`ErrorTest::EquationScaled`] scales by and
+/// [`Options::verify_algebraic`] checks.
+fn derivative_free_entries<S: DaeSystem>(
+    sys: &mut S,
+    t: f64,
+    y: &[f64],
+    yp: &[f64],
+    pattern: &[(usize, usize)],
+) -> Vec<(usize, usize, usize)> {
+    let mut j0 = vec![0.0; pattern.len()];
+    let mut j1 = vec![0.0; pattern.len()];
+    sys.jacobian(t, y, yp, 0.0, &mut j0);
+    sys.jacobian(t, y, yp, 1.0, &mut j1);
+    let mut with_yp = vec![false; y.len()];
+    for (i, &(r, _)) in pattern.iter().enumerate() {
+        with_yp[r] |= j1[i] != j0[i];
+    }
+    pattern
+        .iter()
+        .enumerate()
+        .filter(|(_, (r, _))| !with_yp[*r])
+        .map(|(i, &(r, c))| (i, r, c))
+        .collect()
+}
+
 /// What [`ErrorTest::EquationScaled`] keeps: the pattern entries that lie
 /// in equations without a derivative (found from dF/dy and dF/dy' at the
 /// start), and the scale each algebraic unknown is measured against,
@@ -93,32 +120,6 @@ pub(crate) struct TermScale {
 }
 
 impl TermScale {
-    fn new<S: DaeSystem>(
-        sys: &mut S,
-        t: f64,
-        y: &[f64],
-        yp: &[f64],
-        pattern: &[(usize, usize)],
-        differential: &[bool],
-    ) -> Self {
-        let n = y.len();
-        let mut j0 = vec![0.0; pattern.len()];
-        let mut j1 = vec![0.0; pattern.len()];
-        sys.jacobian(t, y, yp, 0.0, &mut j0);
-        sys.jacobian(t, y, yp, 1.0, &mut j1);
-        let mut with_yp = vec![false; n];
-        for (i, &(r, _)) in pattern.iter().enumerate() {
-            with_yp[r] |= j1[i] != j0[i];
-        }
-        let entries = pattern
-            .iter()
-            .enumerate()
-            .filter(|(_, (r, _))| !with_yp[*r])
-            .map(|(i, &(r, c))| (i, r, c))
-            .collect();
-        TermScale::of(entries, differential)
-    }
-
     /// Over `entries` (pattern index, row, column), all in equations free
     /// of y', for unknowns `differential` or not.
     fn of(entries: Vec<(usize, usize, usize)>, differential: &[bool]) -> Self {
@@ -272,6 +273,8 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) differential: Vec<bool>,
     mask: Option<Vec<bool>>,
     pub(crate) term_scale: Option<TermScale>,
+    /// The check of accepted corrections ([`Options::verify_algebraic`]).
+    pub(crate) verify: Option<Verify>,
     /// Counters.
     pub stats: Stats,
     pub(crate) roots: super::roots::RootState,
@@ -378,8 +381,16 @@ impl<S: DaeSystem> Ida<S> {
             .map_err(|_| SolveError::Singular { t: t0 })?;
         let differential = sys.differential();
         let mask = (opts.error_test == ErrorTest::Differential).then(|| differential.clone());
-        let term_scale = (opts.error_test == ErrorTest::EquationScaled)
-            .then(|| TermScale::new(&mut sys, t0, y0, yp0, &pattern, &differential));
+        let scaled = opts.error_test == ErrorTest::EquationScaled;
+        let entries = (scaled || opts.verify_algebraic)
+            .then(|| derivative_free_entries(&mut sys, t0, y0, yp0, &pattern));
+        let verify = entries
+            .as_ref()
+            .filter(|_| opts.verify_algebraic)
+            .map(|e| Verify::new(e.clone(), n));
+        let term_scale = entries
+            .filter(|_| scaled)
+            .map(|e| TermScale::of(e, &differential));
         let n_roots = sys.n_roots();
         let mut phi = vec![vec![0.0; n]; MAXORD + 1];
         phi[0].copy_from_slice(y0);
@@ -417,6 +428,7 @@ impl<S: DaeSystem> Ida<S> {
             differential,
             mask,
             term_scale,
+            verify,
             stats: Stats::default(),
             roots: super::roots::RootState::new(n_roots, t0),
             root_support,

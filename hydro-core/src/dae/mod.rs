@@ -134,6 +134,18 @@ pub struct Options {
     pub function_scaling: bool,
     /// Linear solver choice.
     pub linear_solver: linalg::Choice,
+    /// Whether a correction the modified Newton accepts is checked against
+    /// the derivative-free equations at the corrected point, and iterated
+    /// on a fresh matrix there when one misses (`newton.rs`, the verify
+    /// step). False is IDA's corrector, which the IDA anchors pin; circuits
+    /// set it. The corrector's test measures corrections, not residuals,
+    /// and a matrix formed where a law is steep takes a residual where it
+    /// is flat for a small correction: the Graetz bridge with a 10 cm³
+    /// chamber at its valve's inlet accepted a 33 ms step whose Pressure
+    /// Compensator's equation was off by 150 % of its flow, and stopped
+    /// 26 ms later (openings of 1e-6 to 5e-6 m at rtol 1e-3 and 1e-4: five
+    /// of six runs). It costs a residual evaluation a step.
+    pub verify_algebraic: bool,
     /// Inequality constraints per unknown, in IDA's codes: 0 none, 1 y ≥ 0,
     /// −1 y ≤ 0, 2 y > 0, −2 y < 0 (IDASetConstraints). A corrected step
     /// that violates them by less than the Newton tolerance is projected
@@ -157,6 +169,7 @@ impl Default for Options {
             constraint_tol: 1e-9,
             function_scaling: false,
             linear_solver: linalg::Choice::Auto,
+            verify_algebraic: false,
             constraints: None,
         }
     }

@@ -5,7 +5,10 @@
 //! re-evaluated on the first step, when cj/cj_old leaves [0.6, 5/3], and after
 //! a convergence failure with a stale matrix; solutions with a stale matrix
 //! are scaled by 2/(1 + cj/cj_old). Convergence test: rate-based, with
-//! epcon = 0.33 and at most 4 iterations.
+//! epcon = 0.33 and at most 4 iterations. With
+//! [`Options::verify_algebraic`](super::Options) (circuits), a converged
+//! correction is then checked against the derivative-free equations at
+//! the corrected point, which IDA never evaluates.
 
 use super::bdf::Ida;
 use super::{DaeSystem, SolveError};
@@ -29,6 +32,63 @@ const DAMPED_ITERATIONS: usize = 30;
 /// The weighted correction below which [`Ida::correct_damped`] has
 /// converged, and the shortest fraction of a correction it tries.
 const DAMPED_TOL: f64 = 1e-3;
+
+/// The residual of a derivative-free equation at an accepted correction,
+/// as a fraction of the change its terms make over one tolerance of their
+/// unknowns (Σ_j |∂F/∂y_j|·(rtol·|y_j| + atol) on the last matrix), above
+/// which [`Options::verify_algebraic`](super::Options) looks again with a
+/// fresh matrix. Measured over the 18 demos' accepted steps before the
+/// check: 96 % below 0.03, 68 of about 47,000 above 0.3.
+const VERIFY_TRIGGER: f64 = 0.1;
+
+/// Most fresh matrices the check of one correction forms.
+const VERIFY_ROUNDS: usize = 2;
+
+/// The check of accepted corrections against their derivative-free
+/// equations ([`Options::verify_algebraic`](super::Options)).
+pub(crate) struct Verify {
+    /// (pattern index, row, column) of each entry in an equation free of y'.
+    entries: Vec<(usize, usize, usize)>,
+    /// The rows of those equations.
+    rows: Vec<usize>,
+    /// Per equation: the change of its residual over one tolerance (scratch).
+    tol: Vec<f64>,
+    /// The residual at the accepted correction (scratch).
+    residual: Vec<f64>,
+}
+
+impl Verify {
+    /// Over `entries` (pattern index, row, column) of a system of `n` equations.
+    pub(crate) fn new(entries: Vec<(usize, usize, usize)>, n: usize) -> Self {
+        let mut rows: Vec<usize> = entries.iter().map(|&(_, r, _)| r).collect();
+        rows.sort_unstable();
+        rows.dedup();
+        Verify {
+            entries,
+            rows,
+            tol: vec![0.0; n],
+            residual: vec![0.0; n],
+        }
+    }
+
+    /// Each equation's change over one tolerance, times [`VERIFY_TRIGGER`],
+    /// from a new matrix's values `jvals` and the weights `ewt` of its step.
+    pub(crate) fn refresh(&mut self, jvals: &[f64], ewt: &[f64]) {
+        self.tol.iter_mut().for_each(|v| *v = 0.0);
+        for &(i, r, c) in &self.entries {
+            self.tol[r] += VERIFY_TRIGGER * jvals[i].abs() / ewt[c];
+        }
+    }
+
+    /// A derivative-free equation whose residual is above [`VERIFY_TRIGGER`]
+    /// of its change over one tolerance, if one is: the first in order.
+    fn off(&self) -> Option<usize> {
+        self.rows
+            .iter()
+            .copied()
+            .find(|&r| self.residual[r].abs() > self.tol[r])
+    }
+}
 
 /// Sets an entry of a Newton correction below [`NEGLIGIBLE`] to zero.
 /// In a line at rest the linear solve's coupling spreads every correction
@@ -55,6 +115,9 @@ impl<S: DaeSystem> Ida<S> {
         self.stats.jacobian_evals += 1;
         self.sys.jacobian(self.tn, y, yp, cj, &mut self.jvals);
         self.matrix_step = self.stats.steps;
+        if let Some(v) = &mut self.verify {
+            v.refresh(&self.jvals, &self.ewt);
+        }
         self.lin
             .factor(&self.jvals)
             .map_err(|_| SolveError::Singular { t: self.tn })
@@ -120,16 +183,9 @@ impl<S: DaeSystem> Ida<S> {
             }
             if call_setup {
                 // at the predictor
-                self.setup_at_iterate()?;
-                if let Some(ts) = &mut self.term_scale {
-                    ts.refresh(&self.jvals, &self.yy);
-                }
-                self.cjold = self.cj;
-                self.cjratio = 1.0;
-                self.ss = 20.0;
-                self.force_setup = false;
+                self.fresh_matrix()?;
             }
-            match self.newton_iterate() {
+            match self.newton_iterate().and_then(|()| self.verify_converged()) {
                 Ok(()) => return self.enforce_constraints(),
                 Err(e) => {
                     self.stats.newton_fails += 1;
@@ -142,6 +198,87 @@ impl<S: DaeSystem> Ida<S> {
                 }
             }
         }
+    }
+
+    /// Forms and factorises the iteration matrix at the iterate for the
+    /// modified Newton (the error test's scales with it).
+    fn fresh_matrix(&mut self) -> Result<(), SolveError> {
+        self.setup_at_iterate()?;
+        if let Some(ts) = &mut self.term_scale {
+            ts.refresh(&self.jvals, &self.yy);
+        }
+        self.cjold = self.cj;
+        self.cjratio = 1.0;
+        self.ss = 20.0;
+        self.force_setup = false;
+        Ok(())
+    }
+
+    /// Checks a correction the modified Newton accepted against the
+    /// derivative-free equations ([`Options::verify_algebraic`](super::Options);
+    /// nothing without it). Their residual at the corrected point, never
+    /// evaluated by the corrector, is measured on the last matrix
+    /// ([`VERIFY_TRIGGER`]); where one is too large, the iteration goes on
+    /// from the corrected point on a fresh matrix formed there, and its
+    /// result is checked again: at most [`VERIFY_ROUNDS`] matrices, then
+    /// the step fails naming the equation. A law steep where the matrix was
+    /// formed and flat at the corrected point (a compensator's area at the
+    /// end of its regulation range) takes its whole residual for a
+    /// correction within the tolerance, and the last correction is never
+    /// evaluated: even a matrix fresh at the predictor accepted such a
+    /// point. Accepting the point when a fresh matrix's Newton step from
+    /// it was within a tolerance (without taking it) left three of the
+    /// nine Graetz-with-chamber runs stopping.
+    fn verify_converged(&mut self) -> Result<(), SolveError> {
+        let Some(mut v) = self.verify.take() else {
+            return Ok(());
+        };
+        let result = self.verify_with(&mut v);
+        self.verify = Some(v);
+        result
+    }
+
+    fn verify_with(&mut self, v: &mut Verify) -> Result<(), SolveError> {
+        let mut off = 0;
+        for _ in 0..VERIFY_ROUNDS {
+            self.stats.residual_evals += 1;
+            let failed = match self
+                .sys
+                .residual(self.tn, &self.yy, &self.yp, &mut v.residual)
+            {
+                Err(e) => Some(e.0),
+                Ok(()) => super::first_not_finite(&v.residual).map(|i| {
+                    format!(
+                        "{} is {} at the corrected step",
+                        self.sys.equation_name(i),
+                        v.residual[i]
+                    )
+                }),
+            };
+            if let Some(detail) = failed {
+                self.failure_algebraic = false;
+                return Err(SolveError::Convergence {
+                    t: self.tn,
+                    h: self.h,
+                    detail: Some(detail),
+                });
+            }
+            let Some(row) = v.off() else {
+                return Ok(());
+            };
+            off = row;
+            self.fresh_matrix()?;
+            self.newton_iterate()?;
+        }
+        self.failure_algebraic = true;
+        Err(SolveError::Convergence {
+            t: self.tn,
+            h: self.h,
+            detail: Some(format!(
+                "the corrected step stays off {} on fresh matrices",
+                self.sys.equation_name(off)
+            )),
+        })
     }
 
     /// Full Newton from the predictor, a fresh matrix at every iterate,

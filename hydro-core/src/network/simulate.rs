@@ -239,6 +239,7 @@ pub fn simulate_observed(
         max_steps: opts.max_steps,
         max_order: opts.max_order,
         exact_ic_jacobian: true,
+        verify_algebraic: true,
         ..Options::default()
     };
     // a circuit whose index could not be reduced is refused: its results
