@@ -387,7 +387,7 @@ impl<S: DaeSystem> Ida<S> {
         let verify = entries
             .as_ref()
             .filter(|_| opts.verify_algebraic)
-            .map(|e| Verify::new(e.clone(), n));
+            .and_then(|e| Verify::new(e.clone(), n, sys.verified_rows()));
         let term_scale = entries
             .filter(|_| scaled)
             .map(|e| TermScale::of(e, &differential));

@@ -75,6 +75,22 @@ pub trait DaeSystem {
     fn settle_continuous(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false
     }
+    /// The equations [`DaeSystem::verify_residual`] evaluates; `None`: all.
+    fn verified_rows(&self) -> Option<Vec<bool>> {
+        None
+    }
+    /// The residual of the equations [`DaeSystem::verified_rows`] names
+    /// into their rows of `r`, the other rows left as they are: what
+    /// [`Options::verify_algebraic`] checks an accepted correction by.
+    fn verify_residual(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        r: &mut [f64],
+    ) -> Result<(), ResidualError> {
+        self.residual(t, y, yp, r)
+    }
     /// During initialisation: re-evaluates the modes at the iterate; whether any changed.
     fn refresh_modes(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false
@@ -144,7 +160,8 @@ pub struct Options {
     /// chamber at its valve's inlet accepted a 33 ms step whose Pressure
     /// Compensator's equation was off by 150 % of its flow, and stopped
     /// 26 ms later (openings of 1e-6 to 5e-6 m at rtol 1e-3 and 1e-4: five
-    /// of six runs). It costs a residual evaluation a step.
+    /// of six runs). It costs an evaluation of the equations
+    /// [`DaeSystem::verified_rows`] names a step.
     pub verify_algebraic: bool,
     /// Inequality constraints per unknown, in IDA's codes: 0 none, 1 y ≥ 0,
     /// −1 y ≤ 0, 2 y > 0, −2 y < 0 (IDASetConstraints). A corrected step

@@ -58,17 +58,27 @@ pub(crate) struct Verify {
 }
 
 impl Verify {
-    /// Over `entries` (pattern index, row, column) of a system of `n` equations.
-    pub(crate) fn new(entries: Vec<(usize, usize, usize)>, n: usize) -> Self {
+    /// Over `entries` (pattern index, row, column) of a system of `n`
+    /// equations, those in the `verified` rows (all when `None`); None if
+    /// no entry is left.
+    pub(crate) fn new(
+        entries: Vec<(usize, usize, usize)>,
+        n: usize,
+        verified: Option<Vec<bool>>,
+    ) -> Option<Self> {
+        let entries: Vec<_> = match verified {
+            Some(rows) => entries.into_iter().filter(|&(_, r, _)| rows[r]).collect(),
+            None => entries,
+        };
         let mut rows: Vec<usize> = entries.iter().map(|&(_, r, _)| r).collect();
         rows.sort_unstable();
         rows.dedup();
-        Verify {
+        (!entries.is_empty()).then(|| Verify {
             entries,
             rows,
             tol: vec![0.0; n],
             residual: vec![0.0; n],
-        }
+        })
     }
 
     /// Each equation's change over one tolerance, times [`VERIFY_TRIGGER`],
@@ -216,8 +226,10 @@ impl<S: DaeSystem> Ida<S> {
 
     /// Checks a correction the modified Newton accepted against the
     /// derivative-free equations ([`Options::verify_algebraic`](super::Options);
-    /// nothing without it). Their residual at the corrected point, never
-    /// evaluated by the corrector, is measured on the last matrix
+    /// nothing without it), those [`DaeSystem::verified_rows`] names (a
+    /// circuit's blocks with relations; each check counts as a residual
+    /// evaluation). Their residual at the corrected point, never evaluated
+    /// by the corrector, is measured on the last matrix
     /// ([`VERIFY_TRIGGER`]); where one is too large, the iteration goes on
     /// from the corrected point on a fresh matrix formed there, and its
     /// result is checked again: at most [`VERIFY_ROUNDS`] matrices, then
@@ -242,10 +254,10 @@ impl<S: DaeSystem> Ida<S> {
         let mut off = 0;
         for _ in 0..VERIFY_ROUNDS {
             self.stats.residual_evals += 1;
-            let failed = match self
+            let evaluated = self
                 .sys
-                .residual(self.tn, &self.yy, &self.yp, &mut v.residual)
-            {
+                .verify_residual(self.tn, &self.yy, &self.yp, &mut v.residual);
+            let failed = match evaluated {
                 Err(e) => Some(e.0),
                 Ok(()) => super::first_not_finite(&v.residual).map(|i| {
                     format!(

@@ -636,6 +636,31 @@ impl Network {
         self.yhat = yhat;
     }
 
+    /// Block entry `k`'s equations at the gathered slots into their rows
+    /// of `r` (`rb` a scratch), its continuous switches following first.
+    #[inline(always)]
+    fn entry_residual(&mut self, k: usize, t: f64, r: &mut [f64], rb: &mut [f64]) {
+        let bi = self.entries[k].block;
+        self.follow(k, t);
+        let e = &self.entries[k];
+        let nv = e.info.variables.len();
+        if let Some(first) = e.rows_in_place {
+            self.blocks[bi]
+                .1
+                .residual(&self.eval_of(k, t), &mut r[first..first + nv]);
+            return;
+        }
+        let rows = e.row_start..e.row_start + nv;
+        self.blocks[bi]
+            .1
+            .residual(&self.eval_of(k, t), &mut rb[..nv]);
+        for (&row, v) in self.row_at[rows].iter().zip(rb.iter()) {
+            if row != NONE {
+                r[row as usize] = *v;
+            }
+        }
+    }
+
     /// The continuous switches of entry `k` follow the gathered state: each
     /// mode is set from the sign of its function (twice, since one switch's
     /// function may depend on another's side, as an orifice's critical
@@ -1184,25 +1209,7 @@ impl DaeSystem for Network {
         let mut rb = std::mem::take(&mut self.scratch_r);
         self.gather_all(y, velocities(&yhat, yp));
         for k in 0..self.entries.len() {
-            let bi = self.entries[k].block;
-            self.follow(k, t);
-            let e = &self.entries[k];
-            let nv = e.info.variables.len();
-            if let Some(first) = e.rows_in_place {
-                self.blocks[bi]
-                    .1
-                    .residual(&self.eval_of(k, t), &mut r[first..first + nv]);
-                continue;
-            }
-            let rows = e.row_start..e.row_start + nv;
-            self.blocks[bi]
-                .1
-                .residual(&self.eval_of(k, t), &mut rb[..nv]);
-            for (&row, v) in self.row_at[rows].iter().zip(&rb) {
-                if row != NONE {
-                    r[row as usize] = *v;
-                }
-            }
+            self.entry_residual(k, t, r, &mut rb);
         }
         self.scratch_r = rb;
         let base = self.n_eq - self.balances.len();
@@ -1229,6 +1236,50 @@ impl DaeSystem for Network {
 
     fn pattern(&self) -> Vec<(usize, usize)> {
         self.pattern.iter().map(|nz| (nz.row, nz.col)).collect()
+    }
+
+    /// The equations of the blocks with relations (modes, switches): the
+    /// laws whose slope can change within a step, as an orifice's or a
+    /// valve area's at its kinks, where a matrix formed on one side misjudges
+    /// a correction on the other. Checking every block cost the 18 demos
+    /// 1.19x their instructions, these 1.06x (callgrind).
+    fn verified_rows(&self) -> Option<Vec<bool>> {
+        let mut rows = vec![false; self.names.len()];
+        for e in self.entries.iter().filter(|e| e.relations > 0) {
+            let nv = e.info.variables.len();
+            match e.rows_in_place {
+                Some(first) => rows[first..first + nv].iter_mut().for_each(|v| *v = true),
+                None => {
+                    for &row in &self.row_at[e.row_start..e.row_start + nv] {
+                        if row != NONE {
+                            rows[row as usize] = true;
+                        }
+                    }
+                }
+            }
+        }
+        Some(rows)
+    }
+
+    /// Gathers and evaluates the blocks with relations only.
+    fn verify_residual(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        r: &mut [f64],
+    ) -> Result<(), ResidualError> {
+        let yhat = self.take_velocities(y, yp);
+        let mut rb = std::mem::take(&mut self.scratch_r);
+        for k in 0..self.entries.len() {
+            if self.entries[k].relations > 0 {
+                self.gather(k, y, velocities(&yhat, yp));
+                self.entry_residual(k, t, r, &mut rb);
+            }
+        }
+        self.scratch_r = rb;
+        self.yhat = yhat;
+        Ok(())
     }
 
     fn jacobian(&mut self, t: f64, y: &[f64], yp: &[f64], cj: f64, values: &mut [f64]) {
