@@ -127,9 +127,7 @@ fn a_valve_near_closed_regulates_at_every_tolerance_and_output_step() {
     // bridge has no states, so its steps are corrected by full Newton.
     // Every run ends compensated in the band the manual's equations give,
     // in every half-cycle
-    let rho = HydraulicFluid::default().properties().unwrap().rho;
     for opening in [1e-6, 2.5e-6, 5e-6] {
-        let q = |dp: f64| control_orifice_flow(dp, rho, opening);
         for rtol in [1e-3, 1e-4] {
             for output_step in [5e-3, 2e-3, 1e-3, 5e-4] {
                 let r = run_demo(&[
@@ -137,16 +135,26 @@ fn a_valve_near_closed_regulates_at_every_tolerance_and_output_step() {
                     &format!("simulation.rtol={rtol}"),
                     &format!("simulation.output_step={output_step}"),
                 ]);
-                assert_eq!(r.time.last(), Some(&4.0));
-                for t in [0.5, 1.5, 2.5, 3.5] {
-                    let flow = at(&r, "valve.orifice.q", t);
-                    assert!(
-                        flow > q(6e5) && flow < q(6.5e5),
-                        "opening {opening}, rtol {rtol}, outputs {output_step}: {flow} at t = {t}"
-                    );
-                }
+                regulated_to_the_end(&r, opening, &format!("rtol {rtol}, outputs {output_step}"));
             }
         }
+    }
+}
+
+/// A run of the demo's valve at `opening` reaches 4 s, its flow in the
+/// middle of every half-cycle in the band the control orifice's law gives
+/// by hand for drops of 600 to 650 kPa (Δp_set, Δp_set + p_reg); `case`
+/// names the run.
+fn regulated_to_the_end(r: &hydro::core::results::Results, opening: f64, case: &str) {
+    let rho = HydraulicFluid::default().properties().unwrap().rho;
+    let q = |dp: f64| control_orifice_flow(dp, rho, opening);
+    assert_eq!(r.time.last(), Some(&4.0), "opening {opening}, {case}");
+    for t in [0.5, 1.5, 2.5, 3.5] {
+        let flow = at(r, "valve.orifice.q", t);
+        assert!(
+            flow > q(6e5) && flow < q(6.5e5),
+            "opening {opening}, {case}: {flow} at t = {t}"
+        );
     }
 }
 
@@ -171,9 +179,7 @@ fn a_chamber_at_the_valve_inlet_keeps_the_compensator_on_its_law() {
             "[connections]",
             "[blocks.chamber]\nblock = \"Constant Volume Chamber\"\nvolume = 1e-5\n\n[connections]",
         );
-    let rho = HydraulicFluid::default().properties().unwrap().rho;
     for opening in [1e-6, 2.5e-6, 5e-6] {
-        let q = |dp: f64| control_orifice_flow(dp, rho, opening);
         for rtol in [1e-3, 1e-4] {
             let mut model = hydro::model::ModelFile::parse("chamber.toml", &text).unwrap();
             assert!(model.block_names().contains(&"chamber"));
@@ -185,14 +191,7 @@ fn a_chamber_at_the_valve_inlet_keeps_the_compensator_on_its_law() {
             }
             let r = simulate(model.network().unwrap(), &model.options)
                 .unwrap_or_else(|e| panic!("opening {opening}, rtol {rtol}: {e}"));
-            assert_eq!(r.time.last(), Some(&4.0));
-            for t in [0.5, 1.5, 2.5, 3.5] {
-                let flow = at(&r, "valve.orifice.q", t);
-                assert!(
-                    flow > q(6e5) && flow < q(6.5e5),
-                    "opening {opening}, rtol {rtol}: {flow} at t = {t}"
-                );
-            }
+            regulated_to_the_end(&r, opening, &format!("rtol {rtol}, with the chamber"));
         }
     }
 }

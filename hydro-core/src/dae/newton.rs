@@ -257,24 +257,7 @@ impl<S: DaeSystem> Ida<S> {
             let evaluated = self
                 .sys
                 .verify_residual(self.tn, &self.yy, &self.yp, &mut v.residual);
-            let failed = match evaluated {
-                Err(e) => Some(e.0),
-                Ok(()) => super::first_not_finite(&v.residual).map(|i| {
-                    format!(
-                        "{} is {} at the corrected step",
-                        self.sys.equation_name(i),
-                        v.residual[i]
-                    )
-                }),
-            };
-            if let Some(detail) = failed {
-                self.failure_algebraic = false;
-                return Err(SolveError::Convergence {
-                    t: self.tn,
-                    h: self.h,
-                    detail: Some(detail),
-                });
-            }
+            self.residual_usable(evaluated, &v.residual, "the corrected step")?;
             let Some(row) = v.off() else {
                 return Ok(());
             };
@@ -419,19 +402,8 @@ impl<S: DaeSystem> Ida<S> {
         for m in 0..MAXIT {
             self.stats.newton_iters += 1;
             self.stats.residual_evals += 1;
-            let failed = match self.sys.residual(self.tn, &self.yy, &self.yp, r) {
-                Err(e) => Some(e.0),
-                Ok(()) => super::first_not_finite(r)
-                    .map(|i| format!("{} is {} at the iterate", self.sys.equation_name(i), r[i])),
-            };
-            if let Some(detail) = failed {
-                self.failure_algebraic = false;
-                return Err(SolveError::Convergence {
-                    t: self.tn,
-                    h: self.h,
-                    detail: Some(detail),
-                });
-            }
+            let evaluated = self.sys.residual(self.tn, &self.yy, &self.yp, r);
+            self.residual_usable(evaluated, r, "the iterate")?;
             self.lin
                 .solve(r)
                 .map_err(|_| SolveError::Singular { t: self.tn })?;
@@ -470,6 +442,30 @@ impl<S: DaeSystem> Ida<S> {
             }
         }
         Err(self.slow_error(r))
+    }
+
+    /// A residual evaluation's failure, or an equation whose residual `r`
+    /// is not a number at `at`, as the corrector's failure naming it.
+    fn residual_usable(
+        &mut self,
+        evaluated: Result<(), super::ResidualError>,
+        r: &[f64],
+        at: &str,
+    ) -> Result<(), SolveError> {
+        let failed = match evaluated {
+            Err(e) => Some(e.0),
+            Ok(()) => super::first_not_finite(r)
+                .map(|i| format!("{} is {} at {at}", self.sys.equation_name(i), r[i])),
+        };
+        let Some(detail) = failed else {
+            return Ok(());
+        };
+        self.failure_algebraic = false;
+        Err(SolveError::Convergence {
+            t: self.tn,
+            h: self.h,
+            detail: Some(detail),
+        })
     }
 
     /// A corrector that converges too slowly, naming the unknown that took
