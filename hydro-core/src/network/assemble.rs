@@ -1242,7 +1242,7 @@ impl DaeSystem for Network {
     /// laws whose slope can change within a step, as an orifice's or a
     /// valve area's at its kinks, where a matrix formed on one side misjudges
     /// a correction on the other. Checking every block cost the 18 demos
-    /// 1.19x their instructions, these 1.06x (callgrind).
+    /// 1.19x their instructions, these 1.07x (callgrind).
     fn verified_rows(&self) -> Option<Vec<bool>> {
         let mut rows = vec![false; self.names.len()];
         for e in self.entries.iter().filter(|e| e.relations > 0) {
