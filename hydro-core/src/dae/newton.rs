@@ -232,8 +232,8 @@ impl<S: DaeSystem> Ida<S> {
     /// by the corrector, is measured on the last matrix
     /// ([`VERIFY_TRIGGER`]); where one is too large, the iteration goes on
     /// from the corrected point on a fresh matrix formed there, and its
-    /// result is checked again: at most [`VERIFY_ROUNDS`] matrices, then
-    /// the step fails naming the equation. A law steep where the matrix was
+    /// result is checked again; still off after [`VERIFY_ROUNDS`] such
+    /// matrices, the step fails naming the equation. A law steep where the matrix was
     /// formed and flat at the corrected point (a compensator's area at the
     /// end of its regulation range) takes its whole residual for a
     /// correction within the tolerance, and the last correction is never
@@ -251,8 +251,8 @@ impl<S: DaeSystem> Ida<S> {
     }
 
     fn verify_with(&mut self, v: &mut Verify) -> Result<(), SolveError> {
-        let mut off = 0;
-        for _ in 0..VERIFY_ROUNDS {
+        let mut round = 0;
+        let off = loop {
             self.stats.residual_evals += 1;
             let evaluated = self
                 .sys
@@ -261,10 +261,13 @@ impl<S: DaeSystem> Ida<S> {
             let Some(row) = v.off() else {
                 return Ok(());
             };
-            off = row;
+            if round == VERIFY_ROUNDS {
+                break row;
+            }
+            round += 1;
             self.fresh_matrix()?;
             self.newton_iterate()?;
-        }
+        };
         self.failure_algebraic = true;
         Err(SolveError::Convergence {
             t: self.tn,
@@ -526,5 +529,29 @@ impl<S: DaeSystem> Ida<S> {
             h: self.h,
             detail: Some("the corrected step breaks an inequality constraint".into()),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Verify;
+
+    #[test]
+    fn a_residual_is_off_above_a_tenth_of_its_change_over_one_tolerance() {
+        // row 0: 2·y0 − 3·y1 with tolerances 0.5 and 0.25 changes by
+        // 2·0.5 + 3·0.25 = 1.75 over one tolerance; row 1 is not checked
+        let mut v = Verify::new(
+            vec![(0, 0, 0), (1, 0, 1), (2, 1, 1)],
+            2,
+            Some(vec![true, false]),
+        )
+        .unwrap();
+        v.refresh(&[2.0, -3.0, 1.0], &[2.0, 4.0]);
+        v.residual.copy_from_slice(&[0.17, 100.0]);
+        assert_eq!(v.off(), None);
+        v.residual[0] = -0.18;
+        assert_eq!(v.off(), Some(0));
+        // no entry left: nothing to check
+        assert!(Verify::new(vec![(0, 1, 0)], 2, Some(vec![true, false])).is_none());
     }
 }
