@@ -199,3 +199,56 @@ fn a_continuous_switch_that_keeps_crossing_is_followed_without_events() {
     }
     assert!(sides[0] > 100 && sides[1] > 100, "{sides:?}");
 }
+
+#[test]
+fn the_corrector_check_evaluates_the_switched_blocks_as_the_residual_does() {
+    // the check of an accepted correction evaluates only the blocks with
+    // relations, each gathered alone: on those rows it gives the residual's
+    // own values at the same point, after an evaluation at another point
+    // left the other blocks' slots stale, and it writes no other row
+    use hydro::core::dae::DaeSystem;
+    let mut checked = 0;
+    for entry in std::fs::read_dir("models").unwrap() {
+        let path = entry.unwrap().path();
+        let model = hydro::model::ModelFile::open(&path).unwrap();
+        let mut net = model.network().unwrap();
+        let n = net.len();
+        let rows = net.verified_rows().unwrap();
+        let y0 = net.start();
+        let moved = |s: f64| -> Vec<f64> {
+            y0.iter()
+                .enumerate()
+                .map(|(i, y)| y + s * (1.0 + y.abs()) * (1.0 + i as f64 % 3.0))
+                .collect()
+        };
+        let (y1, y2) = (moved(1e-3), moved(-2e-3));
+        let (yp1, yp2) = (vec![0.5; n], vec![-0.25; n]);
+        let mut r = vec![0.0; n];
+        net.residual(0.1, &y1, &yp1, &mut r).unwrap();
+        let mut only = vec![f64::NAN; n];
+        net.begin_correction();
+        net.verify_residual(0.2, &y2, &yp2, &mut only).unwrap();
+        net.begin_correction();
+        net.residual(0.2, &y2, &yp2, &mut r).unwrap();
+        for i in 0..n {
+            if rows[i] {
+                checked += 1;
+                assert_eq!(
+                    only[i].to_bits(),
+                    r[i].to_bits(),
+                    "{}: {}",
+                    path.display(),
+                    net.equation_name(i)
+                );
+            } else {
+                assert!(
+                    only[i].is_nan(),
+                    "{}: {}",
+                    path.display(),
+                    net.equation_name(i)
+                );
+            }
+        }
+    }
+    assert!(checked > 50, "{checked} rows checked");
+}

@@ -637,9 +637,10 @@ impl Network {
     }
 
     /// Block entry `k`'s equations at the gathered slots into their rows
-    /// of `r`, its continuous switches following first.
+    /// of `r` (`rb`, the scratch the caller took once, for a block whose
+    /// rows are not in place), its continuous switches following first.
     #[inline(always)]
-    fn entry_residual(&mut self, k: usize, t: f64, r: &mut [f64]) {
+    fn entry_residual(&mut self, k: usize, t: f64, r: &mut [f64], rb: &mut [f64]) {
         let bi = self.entries[k].block;
         self.follow(k, t);
         let e = &self.entries[k];
@@ -651,16 +652,14 @@ impl Network {
             return;
         }
         let rows = e.row_start..e.row_start + nv;
-        let mut rb = std::mem::take(&mut self.scratch_r);
         self.blocks[bi]
             .1
             .residual(&self.eval_of(k, t), &mut rb[..nv]);
-        for (&row, v) in self.row_at[rows].iter().zip(&rb) {
+        for (&row, v) in self.row_at[rows].iter().zip(rb.iter()) {
             if row != NONE {
                 r[row as usize] = *v;
             }
         }
-        self.scratch_r = rb;
     }
 
     /// The continuous switches of entry `k` follow the gathered state: each
@@ -1208,10 +1207,12 @@ impl DaeSystem for Network {
         r: &mut [f64],
     ) -> Result<(), ResidualError> {
         let yhat = self.take_velocities(y, yp);
+        let mut rb = std::mem::take(&mut self.scratch_r);
         self.gather_all(y, velocities(&yhat, yp));
         for k in 0..self.entries.len() {
-            self.entry_residual(k, t, r);
+            self.entry_residual(k, t, r, &mut rb);
         }
+        self.scratch_r = rb;
         let base = self.n_eq - self.balances.len();
         for (k, bal) in self.balances.iter().enumerate() {
             r[base + k] = bal.iter().map(|(u, s)| s * y[*u]).sum();
@@ -1270,12 +1271,14 @@ impl DaeSystem for Network {
         r: &mut [f64],
     ) -> Result<(), ResidualError> {
         let yhat = self.take_velocities(y, yp);
+        let mut rb = std::mem::take(&mut self.scratch_r);
         for k in 0..self.entries.len() {
             if self.entries[k].relations > 0 {
                 self.gather(k, y, velocities(&yhat, yp));
-                self.entry_residual(k, t, r);
+                self.entry_residual(k, t, r, &mut rb);
             }
         }
+        self.scratch_r = rb;
         self.yhat = yhat;
         Ok(())
     }
