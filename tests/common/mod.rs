@@ -13,6 +13,17 @@ pub fn run(c: Circuit, t1: f64) -> Results {
     simulate(c.build().unwrap(), &opts).unwrap()
 }
 
+/// The circuit file `text` run with `settings` applied (`hydro run
+/// --set`'s); a run that stops fails the test, naming `case`.
+#[allow(dead_code)]
+pub fn run_model(text: &str, settings: &[impl AsRef<str>], case: &str) -> Results {
+    let mut model = hydro::model::ModelFile::parse("model.toml", text).unwrap();
+    for setting in settings {
+        hydro::model::apply_setting(&mut model, setting.as_ref()).unwrap();
+    }
+    simulate(model.network().unwrap(), &model.options).unwrap_or_else(|e| panic!("{case}: {e}"))
+}
+
 /// The value of `name` at the output time `t` (which must be one).
 #[allow(dead_code)]
 pub fn at(r: &Results, name: &str, t: f64) -> f64 {

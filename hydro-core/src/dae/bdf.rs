@@ -10,7 +10,7 @@
 //! project notes, so that our counters can be compared with IDA's.
 
 use super::linalg::{self, LinearSolver};
-use super::newton::{DAMPED_AFTER, Verify};
+use super::newton::{DAMPED_AFTER, FAILURE_MEMORY, STALLED_FAILURES, Verify};
 use super::{
     DaeSystem, ErrorTest, FIRST_STEP_GROWTH, FIRST_STEP_TRIES, FirstStep, Options, SolveError,
     Stats, wrms,
@@ -286,6 +286,10 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) constraint_rr: Option<f64>,
     /// The next step is the first after a switch without restart.
     resumed: bool,
+    /// The corrector's solves of recent steps that did not settle, decaying
+    /// by 1/`FAILURE_MEMORY` a step; a restart keeps it, since a run's
+    /// recovery restarts are at its state (`newton::STALLED_FAILURES`).
+    recent_failures: f64,
     /// The initialisation's Newton uses the exact matrix (a retry).
     pub(crate) ic_exact: bool,
     /// The step count when the iteration matrix was last formed.
@@ -436,6 +440,7 @@ impl<S: DaeSystem> Ida<S> {
             force_setup: true,
             constraint_rr: None,
             resumed: false,
+            recent_failures: 0.0,
             ic_exact: false,
             matrix_step: 0,
             ic_stalled: false,
@@ -864,6 +869,9 @@ impl<S: DaeSystem> Ida<S> {
     fn take_step(&mut self, tstop: Option<f64>) -> Result<(), SolveError> {
         let saved_t = self.tn;
         let mut ncf = 0;
+        // of those, the iteration's own (a convergence failure, not a
+        // singular matrix)
+        let mut unsettled = 0;
         let mut nef = 0;
         // the first step's search: tries left, and the last h that passed
         let mut search = FirstStepSearch {
@@ -880,12 +888,15 @@ impl<S: DaeSystem> Ida<S> {
         loop {
             self.set_coeffs();
             self.tn = saved_t + self.h;
-            // Newton corrector; after DAMPED_AFTER failures in this step, a
-            // damped full Newton if that was not the corrector (its own
-            // failure is not reported: the corrector's says why)
+            // Newton corrector; after DAMPED_AFTER failures in this step, or
+            // at the first when recent steps failed too, a damped full
+            // Newton if that was not the corrector (its own failure is not
+            // reported: the corrector's says why)
             let mut nls = self.correct_settled();
+            let stalled = self.recent_failures >= STALLED_FAILURES
+                && matches!(nls, Err(SolveError::Convergence { .. }));
             if nls.is_err()
-                && ncf >= DAMPED_AFTER
+                && (ncf >= DAMPED_AFTER || stalled)
                 && self.has_states()
                 && self.correct_damped().is_ok()
             {
@@ -901,6 +912,8 @@ impl<S: DaeSystem> Ida<S> {
                             continue;
                         }
                         self.resumed = false;
+                        self.recent_failures =
+                            self.recent_failures * (1.0 - 1.0 / FAILURE_MEMORY) + unsettled as f64;
                         self.complete_step(t.1, t.2, t.3);
                         return Ok(());
                     }
@@ -915,6 +928,9 @@ impl<S: DaeSystem> Ida<S> {
                     self.restore(saved_t);
                     self.stats.step_newton_fails += 1;
                     ncf += 1;
+                    if matches!(e, SolveError::Convergence { .. }) {
+                        unsettled += 1;
+                    }
                     self.phase = 1;
                     if ncf >= 10 || self.h.abs() <= 1e-14 * saved_t.abs().max(1.0) {
                         return Err(e);

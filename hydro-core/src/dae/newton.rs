@@ -26,6 +26,35 @@ const NEGLIGIBLE: f64 = 1e-290;
 /// [`Ida::correct_damped`].
 pub(crate) const DAMPED_AFTER: usize = 3;
 
+/// The corrector's recent failures ([`Ida`]'s `recent_failures`: each
+/// step's convergence failures added, the sum decaying by 1/[`FAILURE_MEMORY`] a
+/// step) from which [`Ida::correct_damped`] is tried at a step's first
+/// failure, before h is cut. A law without a bounded slope defeats the
+/// modified Newton at every h but the tiniest: a Fixed Orifice with its
+/// Re_cr at 1/100 of the default, whose √Δp law meets its 0.24 mPa
+/// laminar band as the 2-way valve loop's piston settles, sent the
+/// iterate from +Δp to about −Δp and back on a fresh matrix at every h
+/// above 4e-9 s (500,000 steps at t = 0.5537 s). Each step then failed
+/// once, h was cut fourfold, and the step passed short of the next
+/// failure, so no step reached [`DAMPED_AFTER`]. Measured on the 18 demos:
+/// trying the damped solve at every first failure cost the stick-slip
+/// system 1.41x and the 2-way valve loop 1.23x their instructions (each
+/// damped solve forms a matrix at every iterate, and where a switch
+/// discontinuous in the residual made the corrector fail it failed too);
+/// after sustained failures only, 1.7 % more matrices in the stick-slip
+/// system, fewer steps in the 2-way valve loop, and no other demo moves.
+/// Only iterations that did not settle count, and only such a failure
+/// tries it: a matrix singular at absolute vacuum (a chamber's gas law
+/// without bulk modulus) made the damped solve end its line search on
+/// the vacuum, where the next predictor's matrix was singular too (the
+/// variable chamber rig with a converter's area ×100 stopped there; with
+/// the modified Newton's failures counted alone it runs to its end as
+/// before).
+pub(crate) const STALLED_FAILURES: f64 = 4.0;
+
+/// Steps over which [`STALLED_FAILURES`] counts, as a decay time.
+pub(crate) const FAILURE_MEMORY: f64 = 16.0;
+
 /// Most iterations of [`Ida::correct_damped`].
 const DAMPED_ITERATIONS: usize = 30;
 
