@@ -2,6 +2,9 @@
 //! gap, so x₁ − x₂ is bounded by the stop's bounds (±5 mm) plus the contact
 //! penetration (force / stiffness, here under 0.01 mm), and reaches both.
 
+mod common;
+
+use common::run_model;
 use hydro::prelude::*;
 
 #[allow(dead_code)]
@@ -50,21 +53,48 @@ fn looser_tolerances_follow_the_bounces_instead_of_stopping_as_chattering() {
             "rtol {rtol}: {} contacts",
             r.stats.roots
         );
-        let x1 = r.get("sensor1.P").unwrap();
-        let x2 = r.get("sensor2.P").unwrap();
-        for ((t, a), b) in r.time.iter().zip(x1).zip(x2) {
-            // within the gap, or in contact by less than 0.1 mm
-            assert!(
-                (a - b).abs() < 0.005 + 1e-4,
-                "rtol {rtol}, t {t}: x1 - x2 = {}",
-                a - b
-            );
-            let exact = 0.1 / std::f64::consts::PI * (1.0 - (std::f64::consts::PI * t).cos());
-            // the driven mass to 0.5 % of its 31.8 mm amplitude
-            assert!(
-                (a - exact).abs() < 1.5e-4,
-                "rtol {rtol}, t {t}: x1 {a} vs {exact}"
-            );
-        }
+        held_to_the_physics(&r, &format!("rtol {rtol}"));
+    }
+}
+
+/// Within the gap or in contact by less than 0.1 mm; the driven mass on
+/// x1 = 0.1/π·(1 − cos πt) to 0.5 % of its 31.8 mm amplitude.
+fn held_to_the_physics(r: &hydro::core::results::Results, case: &str) {
+    let x1 = r.get("sensor1.P").unwrap();
+    let x2 = r.get("sensor2.P").unwrap();
+    for ((t, a), b) in r.time.iter().zip(x1).zip(x2) {
+        assert!(
+            (a - b).abs() < 0.005 + 1e-4,
+            "{case}, t {t}: x1 - x2 = {}",
+            a - b
+        );
+        let exact = 0.1 / std::f64::consts::PI * (1.0 - (std::f64::consts::PI * t).cos());
+        assert!(
+            (a - exact).abs() < 1.5e-4,
+            "{case}, t {t}: x1 {a} vs {exact}"
+        );
+    }
+}
+
+#[test]
+fn stiff_stops_run_to_their_end() {
+    // a steel-like contact, 1e9 to 1e11 N/m: at each contact the restart's
+    // consistent initialisation stalled on IDA's matrix, whose h_ic (2 µs)
+    // is long against the contact's k/d (6.7e6 /s at 1e9 N/m); the run went
+    // on from the state before the contact, whose force of 0 the first
+    // step's error test then measured against the contact's d·v at every h,
+    // and stopped (at 3.54 s, 5.60 s and 0.18 s)
+    let text = std::fs::read_to_string("models/translational_hardstop.toml").unwrap();
+    for (k_lower, k_upper, rtol) in [(1e9, 10e6, 1e-3), (1e10, 1e10, 1e-4), (1e11, 1e11, 1e-3)] {
+        let case = format!("k {k_lower:e} / {k_upper:e} N/m, rtol {rtol}");
+        let settings = [
+            format!("stop.k_lower={k_lower}"),
+            format!("stop.k_upper={k_upper}"),
+            format!("simulation.rtol={rtol}"),
+        ];
+        let r = run_model(&text, &settings, &case);
+        assert_eq!(r.time.last(), Some(&6.0), "{case}");
+        assert!(r.stats.roots > 50, "{case}: {} contacts", r.stats.roots);
+        held_to_the_physics(&r, &case);
     }
 }

@@ -233,6 +233,8 @@ impl<S: DaeSystem> Ida<S> {
         // fourteen matrices at each of five lengths, 71 matrices in all)
         let lengths = if self.has_states() { 5 } else { 1 };
         let mut attempts = 0;
+        // whether IDA's matrix stalled, the exact one tried after it
+        let mut ida_stalled = false;
         while attempts < lengths {
             let solved = self.ic_newton(y, yp, 1.0 / hic, &alg, NEWTON);
             match solved {
@@ -244,19 +246,36 @@ impl<S: DaeSystem> Ida<S> {
                     last = Some(e);
                     y.copy_from_slice(&y0);
                     yp.copy_from_slice(&yp0);
+                    // the exact matrix failed: IDA's at this length, unless
+                    // that already stalled here
+                    if std::mem::take(&mut self.ic_exact) {
+                        if ida_stalled {
+                            break;
+                        }
+                        continue;
+                    }
                     // a stall on IDA's matrix is the law, not the length:
                     // the modes must follow the iterate (the semi-smooth
                     // pass), and a shorter h_ic stalls again (the
                     // single-acting cylinder's restarts at its pulse
-                    // edges, five times); on the exact matrix, IDA's is
-                    // tried still
-                    if self.ic_stalled && !self.ic_exact {
-                        break;
+                    // edges, five times). Or it is a length long against
+                    // a time constant of the circuit, where IDA's matrix
+                    // is wrong and the exact one is not: that is tried
+                    // once before giving up (a hard stop of 1e9 N/m, its
+                    // contact's k/d = 6.7e6 /s against cj = 5e5 /s,
+                    // stalled at a contact, and the run stopped there),
+                    // unless it came first; without states the two
+                    // matrices are one
+                    if self.ic_stalled {
+                        if self.opts.exact_ic_jacobian || lengths == 1 {
+                            break;
+                        }
+                        ida_stalled = true;
+                        self.ic_exact = true;
+                        continue;
                     }
-                    if !std::mem::take(&mut self.ic_exact) {
-                        hic *= 0.1;
-                        attempts += 1;
-                    }
+                    hic *= 0.1;
+                    attempts += 1;
                 }
             }
         }
