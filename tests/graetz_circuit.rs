@@ -7,20 +7,15 @@ mod common;
 #[path = "../examples/graetz_circuit.rs"]
 mod demo;
 
-use common::at;
+use common::{at, run_model};
 
 use hydro::prelude::*;
 
 /// The demo's circuit file run with `settings` applied (`hydro run
 /// --set`'s); a run that stops fails the test, naming the settings.
 fn run_demo(settings: &[&str]) -> hydro::core::results::Results {
-    let mut model =
-        hydro::model::ModelFile::open(std::path::Path::new("models/graetz_circuit.toml")).unwrap();
-    for setting in settings {
-        hydro::model::apply_setting(&mut model, setting).unwrap();
-    }
-    simulate(model.network().unwrap(), &model.options)
-        .unwrap_or_else(|e| panic!("{settings:?}: {e}"))
+    let text = std::fs::read_to_string("models/graetz_circuit.toml").unwrap();
+    run_model(&text, settings, &format!("{settings:?}"))
 }
 
 /// The demo's control orifice's flow at a drop `dp` in a fluid of density
@@ -179,18 +174,18 @@ fn a_chamber_at_the_valve_inlet_keeps_the_compensator_on_its_law() {
             "[connections]",
             "[blocks.chamber]\nblock = \"Constant Volume Chamber\"\nvolume = 1e-5\n\n[connections]",
         );
+    let model = hydro::model::ModelFile::parse("chamber.toml", &text).unwrap();
+    assert!(model.block_names().contains(&"chamber"));
     for opening in [1e-6, 2.5e-6, 5e-6] {
         for rtol in [1e-3, 1e-4] {
-            let mut model = hydro::model::ModelFile::parse("chamber.toml", &text).unwrap();
-            assert!(model.block_names().contains(&"chamber"));
-            for setting in [
-                format!("opening.value={opening}"),
-                format!("simulation.rtol={rtol}"),
-            ] {
-                hydro::model::apply_setting(&mut model, &setting).unwrap();
-            }
-            let r = simulate(model.network().unwrap(), &model.options)
-                .unwrap_or_else(|e| panic!("opening {opening}, rtol {rtol}: {e}"));
+            let r = run_model(
+                &text,
+                &[
+                    format!("opening.value={opening}"),
+                    format!("simulation.rtol={rtol}"),
+                ],
+                &format!("opening {opening}, rtol {rtol}"),
+            );
             regulated_to_the_end(&r, opening, &format!("rtol {rtol}, with the chamber"));
         }
     }
