@@ -15,7 +15,7 @@
 use std::collections::HashMap;
 use std::error::Error;
 
-use hydro::core::dae::{ErrorTest, FirstStep, MATRIX_STEPS};
+use hydro::core::dae::{ErrorTest, FirstStep, MATRIX_STEPS, OrderRise};
 use hydro::core::results::Results;
 use hydro::prelude::*;
 
@@ -134,18 +134,20 @@ fn error(run: &Results, reference: &Results, signals: &[&str]) -> Result<f64, Bo
     Ok(worst)
 }
 
-/// The three controllers compared: error test, first step and matrix age
-/// limit (IDA's: none).
-const CONTROLLERS: [(ErrorTest, FirstStep, Option<usize>); 3] = [
-    (ErrorTest::All, FirstStep::Ida, None),
+/// The three controllers compared: error test, first step, order rise and
+/// matrix age limit (IDA's: none).
+const CONTROLLERS: [(ErrorTest, FirstStep, OrderRise, Option<usize>); 3] = [
+    (ErrorTest::All, FirstStep::Ida, OrderRise::Ida, None),
     (
         ErrorTest::EquationScaled,
         FirstStep::Ida,
+        OrderRise::Ida,
         Some(MATRIX_STEPS),
     ),
     (
         ErrorTest::EquationScaled,
         FirstStep::Searched,
+        OrderRise::NearlyConstant,
         Some(MATRIX_STEPS),
     ),
 ];
@@ -163,18 +165,20 @@ fn main() -> Result<(), Box<dyn Error>> {
                 atol: case.options.atol * 1e-8 / case.options.rtol,
                 error_test: ErrorTest::All,
                 first_step: FirstStep::Ida,
+                order_rise: OrderRise::Ida,
                 matrix_age: None,
                 ..case.options.clone()
             },
         )?;
         for rtol in [1e-3, 1e-4, 1e-5, 1e-6] {
             let mut row = format!("{:<42} {:>6.0e}", case.name, rtol);
-            for (error_test, first_step, matrix_age) in CONTROLLERS {
+            for (error_test, first_step, order_rise, matrix_age) in CONTROLLERS {
                 let opts = SimOptions {
                     rtol,
                     atol: case.options.atol * rtol / case.options.rtol,
                     error_test,
                     first_step,
+                    order_rise,
                     matrix_age,
                     ..case.options.clone()
                 };

@@ -19,7 +19,13 @@ fn cylinder_extends_to_its_stroke_and_returns() {
     assert_eq!(at(&r, "actuator.O", 0.5), 0.0);
     let half = at(&r, "actuator.O", 0.55);
     assert!((half - 0.01 / 12.0).abs() < 1e-9, "{half}");
-    assert!((at(&r, "actuator.O", 0.6) - 0.01).abs() < 1e-12);
+    // at 0.6 s, the profile's end and an event, the output is the last
+    // step's interpolant before the event (1.2e-12 off with the circuits'
+    // order rise, which interpolates there at order 4); from the event on
+    // the stroke is held exactly
+    let end = at(&r, "actuator.O", 0.6);
+    assert!((end - 0.01).abs() < 1e-9, "{end}");
+    assert!((at(&r, "actuator.O", 0.605) - 0.01).abs() < 1e-12);
     // the output keeps its unit through the connection to the valve
     let mm = r.get_in("actuator.O", "mm").unwrap();
     assert!((mm[r.time.iter().position(|t| (t - 2.0).abs() < 1e-9).unwrap()] - 10.0).abs() < 1e-9);

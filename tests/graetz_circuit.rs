@@ -247,15 +247,24 @@ fn a_point_no_step_converges_from_is_passed_over() {
     // from the settled state and the run would stop there. It goes on from
     // the consistent state 5 ns later (a millionth of the output step),
     // with a warning, and compensates in every half-cycle as in the first,
-    // in the band Δp_set … Δp_set + p_reg by hand
-    let r = run_demo(&["cv_out_tank.re_cr=0.12", "simulation.rtol=1e-3"]);
+    // in the band Δp_set … Δp_set + p_reg by hand. With IDA's order rise:
+    // the circuits' own (a rise after steps of nearly one size) meets no
+    // such point here, and compensates alike without passing over one
+    let settings = ["cv_out_tank.re_cr=0.12", "simulation.rtol=1e-3"];
+    let passed_over = |r: &hydro::core::results::Results| {
+        r.warnings
+            .iter()
+            .filter(|w| w.contains("no step converged"))
+            .count()
+    };
+    let r = run_demo(&[settings[0], settings[1], "simulation.order_rise=ida"]);
     assert_eq!(r.time.last(), Some(&4.0));
-    let passed: Vec<&String> = r
-        .warnings
-        .iter()
-        .filter(|w| w.contains("no step converged"))
-        .collect();
-    assert!(!passed.is_empty() && passed.len() <= 3, "{passed:?}");
+    let passed = passed_over(&r);
+    assert!(passed > 0 && passed <= 3, "{:?}", r.warnings);
+    compensated_alike(&r, 6.5e5);
+    let r = run_demo(&settings);
+    assert_eq!(r.time.last(), Some(&4.0));
+    assert_eq!(passed_over(&r), 0, "{:?}", r.warnings);
     compensated_alike(&r, 6.5e5);
 }
 

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use hydro::core::dae::{ErrorTest, FirstStep};
+use hydro::core::dae::{ErrorTest, FirstStep, OrderRise};
 use hydro::model::ModelFile;
 use hydro::prelude::*;
 
@@ -212,9 +212,14 @@ fn options_match_in_any_case_and_a_wrong_one_gets_the_nearest() {
 #[test]
 fn the_solver_options_are_read_from_the_simulation_table() {
     let file = |first: &str| {
+        let rise = if first == "IDA" {
+            "ida"
+        } else {
+            "Nearly constant"
+        };
         format!(
             "[simulation]\nerror_test = \"all\"\nfirst_step = \"{first}\"\nmatrix_age = 0\n\
-             max_order = 2\n\
+             max_order = 2\norder_rise = \"{rise}\"\n\
              [blocks.f]\nblock = \"Hydraulic Fluid\"\n[blocks.g]\nblock = \"Hydraulic Reference\"\n\
              [blocks.r]\nblock = \"Linear Hydraulic Resistance\"\n\
              [connections]\n\"r.A\" = \"f.A\"\n\"r.B\" = \"g.A\"\n"
@@ -222,9 +227,14 @@ fn the_solver_options_are_read_from_the_simulation_table() {
     };
     let defaults = SimOptions::default();
     assert_eq!(defaults.first_step, FirstStep::Searched);
-    for (name, first) in [("IDA", FirstStep::Ida), ("searched", FirstStep::Searched)] {
+    assert_eq!(defaults.order_rise, OrderRise::NearlyConstant);
+    for (name, first, rise) in [
+        ("IDA", FirstStep::Ida, OrderRise::Ida),
+        ("searched", FirstStep::Searched, OrderRise::NearlyConstant),
+    ] {
         let model = ModelFile::parse("ok.toml", &file(name)).unwrap();
         assert_eq!(model.options.first_step, first);
+        assert_eq!(model.options.order_rise, rise);
         assert_eq!(model.options.error_test, ErrorTest::All);
         assert_eq!(model.options.matrix_age, None, "0: IDA's rule");
         assert_eq!(model.options.max_order, 2);

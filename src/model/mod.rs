@@ -50,7 +50,8 @@
 //! - `[simulation]`: `t0`, `t1`, `rtol`, `atol`, `max_step`, `output_step`,
 //!   `max_steps`, `linear_solver` (`auto`, `dense`, `sparse`), `error_test`
 //!   (`equation scaled`, `all`, `differential`), `first_step` (`searched`,
-//!   `ida`), `matrix_age` (steps, 0 for no limit), `max_order` (1 to 5),
+//!   `ida`), `order_rise` (`nearly constant`, `ida`), `matrix_age` (steps,
+//!   0 for no limit), `max_order` (1 to 5),
 //!   and `record`, the signals
 //!   a run writes (all when omitted).
 //!
@@ -63,7 +64,7 @@ mod signal;
 use std::ops::Range;
 
 use hydro_core::dae::linalg::Choice;
-use hydro_core::dae::{ErrorTest, FirstStep};
+use hydro_core::dae::{ErrorTest, FirstStep, OrderRise};
 use hydro_core::network::{AnyPort, BuildError, Circuit, Item, MAX_ORDER, Network, SimOptions};
 use hydro_core::param::{Quantity, Rows, Value, Values, nearest};
 use hydro_core::signal::Source;
@@ -393,6 +394,7 @@ impl ModelFile {
             "linear_solver",
             "error_test",
             "first_step",
+            "order_rise",
             "matrix_age",
             "max_order",
             "record",
@@ -471,6 +473,10 @@ impl ModelFile {
             "first_step" => {
                 o.first_step =
                     [FirstStep::Searched, FirstStep::Ida][value.option(&["searched", "ida"])?]
+            }
+            "order_rise" => {
+                o.order_rise = [OrderRise::NearlyConstant, OrderRise::Ida]
+                    [value.option(&["nearly constant", "ida"])?]
             }
             // 0 is IDA's rule: no age limit
             "matrix_age" => {

@@ -12,8 +12,8 @@
 use super::linalg::{self, LinearSolver};
 use super::newton::{DAMPED_AFTER, FAILURE_MEMORY, STALLED_FAILURES, Verify};
 use super::{
-    DaeSystem, ErrorTest, FIRST_STEP_GROWTH, FIRST_STEP_TRIES, FirstStep, Options, SolveError,
-    Stats, wrms,
+    DaeSystem, ErrorTest, FIRST_STEP_GROWTH, FIRST_STEP_TRIES, FirstStep, NEARLY_CONSTANT, Options,
+    OrderRise, SolveError, Stats, wrms,
 };
 
 /// How many times a step is corrected again after its continuous switches
@@ -251,6 +251,10 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) k: usize,
     kused: usize,
     ns: usize,
+    /// Accepted steps in a row at the order of the last, each within
+    /// [`NEARLY_CONSTANT`] of the size of the one before
+    /// ([`OrderRise::NearlyConstant`]).
+    alike: usize,
     phase: u8,
     pub(crate) phi: Vec<Vec<f64>>,
     psi: [f64; MAXORD + 1],
@@ -410,6 +414,7 @@ impl<S: DaeSystem> Ida<S> {
             k: 1,
             kused: 0,
             ns: 0,
+            alike: 0,
             phase: 0,
             phi,
             psi: [0.0; MAXORD + 1],
@@ -514,6 +519,7 @@ impl<S: DaeSystem> Ida<S> {
         self.kused = 0;
         self.hused = 0.0;
         self.ns = 0;
+        self.alike = 0;
         self.phase = 0;
         self.first_step_done = false;
         self.force_setup = true;
@@ -581,6 +587,7 @@ impl<S: DaeSystem> Ida<S> {
         self.tn = t;
         self.hused = self.psi[0];
         self.ns = 0;
+        self.alike = 0;
         self.k = 1;
         self.resumed = true;
         self.init_roots();
@@ -713,6 +720,7 @@ impl<S: DaeSystem> Ida<S> {
         self.cjlast = self.cj;
         self.phase = 0;
         self.ns = 0;
+        self.alike = 0;
     }
 
     /// Takes one step towards `tout` (used only to size the first step), never passing `tstop`.
@@ -991,6 +999,15 @@ impl<S: DaeSystem> Ida<S> {
         }
     }
 
+    /// The accepted steps in a row that count as taken at one size and
+    /// order for a rise of the order ([`Options::order_rise`]).
+    fn steps_at_one_size(&self) -> usize {
+        match self.opts.order_rise {
+            OrderRise::Ida => self.ns,
+            OrderRise::NearlyConstant => self.ns.max(self.alike),
+        }
+    }
+
     /// Multiplies h by `eta` before a retry (the first step's φ₁ = h·y'₀ with it).
     fn rescale_first_step(&mut self, eta: f64) {
         self.h *= eta;
@@ -1053,6 +1070,11 @@ impl<S: DaeSystem> Ida<S> {
         let k = self.k;
         self.stats.steps += 1;
         let kdiff = k as isize - self.kused as isize;
+        self.alike = if kdiff == 0 && (self.h / self.hused - 1.0).abs() <= NEARLY_CONSTANT {
+            self.alike + 1
+        } else {
+            1
+        };
         self.kused = k;
         self.hused = self.h;
         if knew == k.saturating_sub(1) && knew != k || k == self.opts.max_order {
@@ -1079,7 +1101,7 @@ impl<S: DaeSystem> Ida<S> {
             let mut action = None;
             if knew + 1 == k {
                 action = Some(Action::Lower);
-            } else if k == self.opts.max_order || k + 1 >= self.ns || kdiff == 1 {
+            } else if k == self.opts.max_order || k + 1 >= self.steps_at_one_size() || kdiff == 1 {
                 action = Some(Action::Maintain);
             }
             let mut errkp1 = 0.0;

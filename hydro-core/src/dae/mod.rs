@@ -126,6 +126,8 @@ pub struct Options {
     pub error_test: ErrorTest,
     /// How the first step after the start or a restart is sized.
     pub first_step: FirstStep,
+    /// When the order may rise.
+    pub order_rise: OrderRise,
     /// Steps after which the iteration matrix is formed afresh, whatever
     /// the corrector says (CVODE's `MSBP`; [`MATRIX_STEPS`] for circuits).
     /// `None` (the default) is IDA's rule: a matrix lives while cj stays
@@ -180,6 +182,7 @@ impl Default for Options {
             max_order: 5,
             error_test: ErrorTest::All,
             first_step: FirstStep::Ida,
+            order_rise: OrderRise::Ida,
             matrix_age: None,
             exact_ic_jacobian: false,
             max_steps: 500_000,
@@ -240,6 +243,34 @@ pub enum FirstStep {
     /// corrector solve a try; then IDA's start-up doubling goes on.
     Searched,
 }
+
+/// When the BDF order may rise after an accepted step. Either way it rises
+/// only where the estimate of the local error at order k + 1 is the
+/// smaller (IDA's test, terk+1 < terk); what differs is which steps may
+/// make that estimate, from the difference of the last two steps' error
+/// estimates (the (k + 2)-th difference).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum OrderRise {
+    /// IDA's: after k + 1 steps at one step size and order. After an
+    /// error-test failure the accepted step is never of the size of the
+    /// one before, so a run whose growth of h fails at every other step
+    /// stays at order 1 (the Flapper-Nozzle circuit at rtol 1e-6: 5,503
+    /// steps, 4,866 of them followed by a doubling that failed).
+    #[default]
+    Ida,
+    /// After k + 1 steps at one order whose sizes are each within
+    /// [`NEARLY_CONSTANT`] of the one before (or IDA's k + 1 steps at one
+    /// size). The difference of error estimates over steps of ratio r
+    /// carries a part (r^(k+1) − 1) of the estimate itself, which makes
+    /// the order k + 1 look worse, not better: at most 10 % steps the rise
+    /// is as cautious as IDA's, and every step still passes its own error
+    /// test at the order it is taken at.
+    NearlyConstant,
+}
+
+/// The most a step's size may differ from the one before, as a fraction,
+/// for [`OrderRise::NearlyConstant`] to count both as one size.
+pub const NEARLY_CONSTANT: f64 = 0.1;
 
 /// The age limit of circuits' iteration matrices, in steps
 /// ([`Options::matrix_age`]; CVODE's `MSBP`). IDA keeps a matrix while cj

@@ -23,8 +23,8 @@
 use crate::dae::linalg::Choice;
 use crate::dae::root_time_tolerance;
 use crate::dae::{
-    DaeSystem, ErrorTest, FirstStep, Ida, InitMode, MATRIX_STEPS, Options, SolveError, Stats,
-    StepOutcome,
+    DaeSystem, ErrorTest, FirstStep, Ida, InitMode, MATRIX_STEPS, Options, OrderRise, SolveError,
+    Stats, StepOutcome,
 };
 use crate::fluid::P_ATM;
 use crate::results::Results;
@@ -64,6 +64,10 @@ pub struct SimOptions {
     /// [`FirstStep::Searched`] by default (grown by its own error
     /// estimate); [`FirstStep::Ida`] is IDA's own rule.
     pub first_step: FirstStep,
+    /// When the order may rise: [`OrderRise::NearlyConstant`] by default
+    /// (after k + 1 steps within 10 % of one size); [`OrderRise::Ida`] is
+    /// IDA's own rule (k + 1 steps at one size).
+    pub order_rise: OrderRise,
     /// Steps after which the iteration matrix is formed afresh
     /// ([`Options::matrix_age`]): [`MATRIX_STEPS`] by default, CVODE's
     /// rule; `None` is IDA's own (a matrix kept while it serves).
@@ -90,6 +94,7 @@ impl Default for SimOptions {
             max_steps: 500_000,
             error_test: ErrorTest::EquationScaled,
             first_step: FirstStep::Searched,
+            order_rise: OrderRise::NearlyConstant,
             matrix_age: Some(MATRIX_STEPS),
             max_order: MAX_ORDER,
         }
@@ -235,6 +240,7 @@ pub fn simulate_observed(
         linear_solver: opts.linear_solver,
         error_test: opts.error_test,
         first_step: opts.first_step,
+        order_rise: opts.order_rise,
         matrix_age: opts.matrix_age,
         max_steps: opts.max_steps,
         max_order: opts.max_order,
