@@ -261,10 +261,10 @@ pub enum OrderRise {
     /// After k + 1 steps at one order whose sizes are each within
     /// [`NEARLY_CONSTANT`] of the one before (or IDA's k + 1 steps at one
     /// size). The difference of error estimates over steps of ratio r
-    /// carries a part (r^(k+1) − 1) of the estimate itself, which makes
-    /// the order k + 1 look worse, not better: at most 10 % steps the rise
-    /// is as cautious as IDA's, and every step still passes its own error
-    /// test at the order it is taken at.
+    /// carries a part (r^(k+1) − 1) of the estimate itself, which tends
+    /// to make the order k + 1 look worse, not better, so at steps within
+    /// 10 % the rise stays about as cautious as IDA's; and every step
+    /// still passes its own error test at the order it is taken at.
     NearlyConstant,
 }
 
