@@ -247,9 +247,10 @@ fn a_point_no_step_converges_from_is_passed_over() {
     // from the settled state and the run would stop there. It goes on from
     // the consistent state 5 ns later (a millionth of the output step),
     // with a warning, and compensates in every half-cycle as in the first,
-    // in the band Δp_set … Δp_set + p_reg by hand. With IDA's order rise:
-    // the circuits' own (a rise after steps of nearly one size) meets no
-    // such point here, and compensates alike without passing over one
+    // in the band Δp_set … Δp_set + p_reg by hand. That run keeps IDA's
+    // order rise, which meets the point; with the circuits' own (a rise
+    // after steps of nearly one size) the run meets none, and compensates
+    // alike without passing over one
     let settings = ["cv_out_tank.re_cr=0.12", "simulation.rtol=1e-3"];
     let passed_over = |r: &hydro::core::results::Results| {
         r.warnings
