@@ -1004,7 +1004,8 @@ impl<S: DaeSystem> Ida<S> {
     fn steps_at_one_size(&self) -> usize {
         match self.opts.order_rise {
             OrderRise::Ida => self.ns,
-            OrderRise::NearlyConstant => self.ns.max(self.alike),
+            // steps of one size are within the window too: alike ≥ ns
+            OrderRise::NearlyConstant => self.alike,
         }
     }
 

@@ -259,8 +259,8 @@ pub enum OrderRise {
     #[default]
     Ida,
     /// After k + 1 steps at one order whose sizes are each within
-    /// [`NEARLY_CONSTANT`] of the one before (or IDA's k + 1 steps at one
-    /// size). The difference of error estimates over steps of ratio r
+    /// [`NEARLY_CONSTANT`] of the one before (steps of one size among
+    /// them). The difference of error estimates over steps of ratio r
     /// carries a part (r^(k+1) − 1) of the estimate itself, which tends
     /// to make the order k + 1 look worse, not better, so at steps within
     /// 10 % the rise stays about as cautious as IDA's; and every step
