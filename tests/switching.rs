@@ -252,3 +252,60 @@ fn the_corrector_check_evaluates_the_switched_blocks_as_the_residual_does() {
     }
     assert!(checked > 50, "{checked} rows checked");
 }
+
+#[test]
+fn a_check_that_found_every_switch_settled_leaves_the_settling_pass_nothing() {
+    // the corrector skips its settling pass where the check of the
+    // corrected point found every continuous switch on the side of its
+    // function's sign (`verified_settled`); a switch frozen at its flip
+    // limit by a correction that went back and forth across its surface
+    // is not settled, and the settling pass (which starts the flips
+    // afresh) would flip it
+    use hydro::core::dae::DaeSystem;
+    let (mut settled, mut unsettled) = (0, 0);
+    for entry in std::fs::read_dir("models").unwrap() {
+        let path = entry.unwrap().path();
+        let model = hydro::model::ModelFile::open(&path).unwrap();
+        let mut net = model.network().unwrap();
+        let n = net.len();
+        let y0 = net.start();
+        let at = |s: f64| -> (Vec<f64>, Vec<f64>) {
+            let y = y0
+                .iter()
+                .enumerate()
+                .map(|(i, y)| y + s * (1.0 + y.abs()) * (1.0 + i as f64 % 3.0))
+                .collect();
+            (y, vec![s; n])
+        };
+        let mut r = vec![0.0; n];
+        for (a, b) in [(1e-3, -2e-3), (1e3, -1e3), (1e5, -3e4), (0.5, -0.5)] {
+            let ((ya, ypa), (yb, ypb)) = (at(a), at(b));
+            net.begin_correction();
+            // back and forth within one correction, then the check at b
+            for (y, yp) in [
+                (&ya, &ypa),
+                (&yb, &ypb),
+                (&ya, &ypa),
+                (&yb, &ypb),
+                (&ya, &ypa),
+            ] {
+                net.residual(0.1, y, yp, &mut r).unwrap();
+            }
+            net.verify_residual(0.1, &yb, &ypb, &mut r).unwrap();
+            if net.verified_settled() {
+                settled += 1;
+                assert!(
+                    !net.settle_continuous(0.1, &yb, &ypb),
+                    "{}: a switch moved after a settled check",
+                    path.display()
+                );
+            } else {
+                unsettled += 1;
+            }
+        }
+    }
+    assert!(
+        settled > 20 && unsettled > 0,
+        "{settled} settled, {unsettled} not"
+    );
+}

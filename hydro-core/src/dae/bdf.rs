@@ -290,6 +290,11 @@ pub struct Ida<S: DaeSystem> {
     pub(crate) constraint_rr: Option<f64>,
     /// The next step is the first after a switch without restart.
     resumed: bool,
+    /// The last correction's check ([`Options::verify_algebraic`]) found
+    /// every continuous switch settled at the corrected point, which the
+    /// constraints left as it was ([`DaeSystem::verified_settled`]): a
+    /// settling pass there would change no mode.
+    pub(crate) settled_by_verify: bool,
     /// The corrector's solves of recent steps that did not settle, decaying
     /// by 1/`FAILURE_MEMORY` a step; a restart keeps it, since a run's
     /// recovery restarts are at its state (`newton::STALLED_FAILURES`).
@@ -445,6 +450,7 @@ impl<S: DaeSystem> Ida<S> {
             force_setup: true,
             constraint_rr: None,
             resumed: false,
+            settled_by_verify: false,
             recent_failures: 0.0,
             ic_exact: false,
             matrix_step: 0,
@@ -866,7 +872,15 @@ impl<S: DaeSystem> Ida<S> {
         };
         correct(self)?;
         for _ in 0..SETTLE_PASSES {
-            if !self.sys.settle_continuous(self.tn, &self.yy, &self.yp) {
+            let changed = if self.settled_by_verify {
+                // the check followed every switch at this very point; what
+                // a settling pass would still do is start the flips afresh
+                self.sys.begin_correction();
+                false
+            } else {
+                self.sys.settle_continuous(self.tn, &self.yy, &self.yp)
+            };
+            if !changed {
                 break;
             }
             correct(self)?;

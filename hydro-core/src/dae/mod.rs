@@ -75,6 +75,13 @@ pub trait DaeSystem {
     fn settle_continuous(&mut self, _t: f64, _y: &[f64], _yp: &[f64]) -> bool {
         false
     }
+    /// Whether the last [`DaeSystem::verify_residual`] left every continuous
+    /// switch settled: each mode the side its function's sign gives at the
+    /// point evaluated, so that [`DaeSystem::settle_continuous`] there would
+    /// change none (false when that is not known).
+    fn verified_settled(&self) -> bool {
+        false
+    }
     /// The equations [`DaeSystem::verify_residual`] evaluates; `None`: all.
     fn verified_rows(&self) -> Option<Vec<bool>> {
         None

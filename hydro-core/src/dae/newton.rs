@@ -189,6 +189,7 @@ impl<S: DaeSystem> Ida<S> {
 
     /// Solves the corrector equation; on success `yy`, `yp`, `ee` hold the corrected step.
     pub(crate) fn correct(&mut self) -> Result<(), SolveError> {
+        self.settled_by_verify = false;
         self.sys.begin_correction();
         self.predict();
         self.ypred.copy_from_slice(&self.yy);
@@ -288,6 +289,7 @@ impl<S: DaeSystem> Ida<S> {
                 .verify_residual(self.tn, &self.yy, &self.yp, &mut v.residual);
             self.residual_usable(evaluated, &v.residual, "the corrected step")?;
             let Some(row) = v.off() else {
+                self.settled_by_verify = self.sys.verified_settled();
                 return Ok(());
             };
             if round == VERIFY_ROUNDS {
@@ -323,6 +325,7 @@ impl<S: DaeSystem> Ida<S> {
     /// is below [`DAMPED_TOL`], at most [`DAMPED_ITERATIONS`] iterations;
     /// a failure names the unknown of the largest last correction.
     pub(crate) fn correct_damped(&mut self) -> Result<(), SolveError> {
+        self.settled_by_verify = false;
         self.predict();
         self.ypred.copy_from_slice(&self.yy);
         self.yppred.copy_from_slice(&self.yp);
@@ -540,6 +543,8 @@ impl<S: DaeSystem> Ida<S> {
             return Ok(());
         }
         if self.norm(&v) <= EPCON {
+            // the corrected point moves: the check was of another
+            self.settled_by_verify = false;
             for i in 0..self.n {
                 self.ee[i] -= v[i];
                 self.yy[i] -= v[i];

@@ -107,6 +107,10 @@ pub struct Network {
     flips: Vec<u8>,
     /// Continuous-switch changes so far (a counter, to tell whether a pass changed any).
     switched: u64,
+    /// A switch was left unsettled since the last [`DaeSystem::verify_residual`]
+    /// began: its flip was frozen at [`MAX_FLIPS`], or its block's second
+    /// pass still changed a mode.
+    unsettled: bool,
     /// Scratch for one block's relation functions.
     scratch_g: Vec<f64>,
     /// Modes the event iteration may not change: those a located crossing
@@ -297,6 +301,7 @@ impl Network {
             flips: vec![0; continuous.len()],
             continuous,
             switched: 0,
+            unsettled: false,
             scratch_g: vec![0.0; max_relations],
             modes: vec![false; rel],
             ops,
@@ -683,6 +688,7 @@ impl Network {
         );
         let rels = roff..roff + nr;
         let mut g = std::mem::take(&mut self.scratch_g);
+        let mut settled = false;
         for _ in 0..2 {
             self.blocks[bi]
                 .1
@@ -695,21 +701,27 @@ impl Network {
                 .zip(&self.ops[rels.clone()])
                 .zip(&self.continuous[rels.clone()])
             {
-                if !*continuous || *gj == 0.0 || *flips >= MAX_FLIPS {
+                if !*continuous || *gj == 0.0 {
                     continue;
                 }
                 let m = op.holds(*gj);
                 if m != *mode {
+                    if *flips >= MAX_FLIPS {
+                        self.unsettled = true;
+                        continue;
+                    }
                     *mode = m;
                     *flips += 1;
                     changed = true;
                 }
             }
             if !changed {
+                settled = true;
                 break;
             }
             self.switched += 1;
         }
+        self.unsettled |= !settled;
         self.scratch_g = g;
     }
 
@@ -1262,6 +1274,13 @@ impl DaeSystem for Network {
         Some(rows)
     }
 
+    /// Every block with a continuous switch is among those
+    /// [`DaeSystem::verify_residual`] evaluates, each following its switches
+    /// first.
+    fn verified_settled(&self) -> bool {
+        !self.unsettled
+    }
+
     /// Gathers and evaluates the blocks with relations only.
     fn verify_residual(
         &mut self,
@@ -1270,6 +1289,7 @@ impl DaeSystem for Network {
         yp: &[f64],
         r: &mut [f64],
     ) -> Result<(), ResidualError> {
+        self.unsettled = false;
         let yhat = self.take_velocities(y, yp);
         let mut rb = std::mem::take(&mut self.scratch_r);
         for k in 0..self.entries.len() {
