@@ -108,8 +108,8 @@ pub struct Network {
     /// Continuous-switch changes so far (a counter, to tell whether a pass changed any).
     switched: u64,
     /// A switch was left unsettled since the last [`DaeSystem::verify_residual`]
-    /// began: its flip was frozen at [`MAX_FLIPS`], or its block's second
-    /// pass still changed a mode.
+    /// began: its mode against its function's sign, its flip frozen at
+    /// [`MAX_FLIPS`], or its block's second pass still changing a mode.
     unsettled: bool,
     /// Scratch for one block's relation functions.
     scratch_g: Vec<f64>,
