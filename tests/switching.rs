@@ -309,3 +309,66 @@ fn a_check_that_found_every_switch_settled_leaves_the_settling_pass_nothing() {
         "{settled} settled, {unsettled} not"
     );
 }
+
+hydro::component! {
+    /// Three continuous switches in a chain (not a library block): each
+    /// one's function reads the side of the one before, so following them
+    /// from stale sides can take more than the two passes a block gets.
+    pub SwitchChain {
+        inputs {
+            /// The signal the chain switches on.
+            S: "1",
+        }
+        variables {
+            /// The sum of the three sides.
+            y: 0.0 "1",
+        }
+        intermediates {
+            a = if no_event(S > 0.0) { 1.0 } else { -1.0 };
+            b = if no_event(S > 0.5 * a) { 1.0 } else { -1.0 };
+            c = if no_event(S > 0.5 * b) { 1.0 } else { -1.0 };
+        }
+        equations {
+            y == a + b + c;
+        }
+    }
+}
+
+#[test]
+fn a_check_whose_second_pass_still_changed_a_mode_is_not_settled() {
+    // from the sides at S = −0.3 (a −, b +, c −), following at S = 0.3
+    // sets a in the first pass and b in the second, which leaves c on the
+    // side b had: the check may not claim the switches settled, and the
+    // settling pass does flip c
+    use hydro::core::dae::DaeSystem;
+    use hydro::prelude::*;
+    let mut c = Circuit::new();
+    let signal = c.add("signal", Source::new(Signal::Constant(0.3)));
+    let chain = c.add("chain", SwitchChain::default());
+    c.connect_signal(signal.Y, chain.S);
+    let mut net = c.build().unwrap();
+    let n = net.len();
+    let s = net
+        .names()
+        .iter()
+        .position(|name| name == "signal.Y")
+        .unwrap();
+    let at = |v: f64| {
+        let mut y = vec![0.0; n];
+        y[s] = v;
+        y
+    };
+    let (before, after, yp) = (at(-0.3), at(0.3), vec![0.0; n]);
+    let mut r = vec![0.0; n];
+    net.begin_correction();
+    net.residual(0.0, &before, &yp, &mut r).unwrap();
+    net.begin_correction();
+    net.verify_residual(0.0, &after, &yp, &mut r).unwrap();
+    assert!(!net.verified_settled());
+    assert!(net.settle_continuous(0.0, &after, &yp));
+    // settled now: a check there finds every switch on its side
+    net.begin_correction();
+    net.verify_residual(0.0, &after, &yp, &mut r).unwrap();
+    assert!(net.verified_settled());
+    assert!(!net.settle_continuous(0.0, &after, &yp));
+}
