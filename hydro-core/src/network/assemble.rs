@@ -134,7 +134,10 @@ pub struct Network {
     jyp: Vec<Vec<f64>>,
     /// Unknowns of the circuit as built (the dummy derivatives follow).
     n_base: usize,
-    reduction: Option<Reduction>,
+    /// Boxed: every evaluation takes it out and puts it back, which moves
+    /// a pointer instead of copying the whole struct twice (0.5 % of the
+    /// 18 demos' instructions, callgrind).
+    reduction: Option<Box<Reduction>>,
     /// Why a circuit of index two or more was not reduced.
     unreduced: Option<String>,
     /// The slot derivatives blocks see: y' with the dummy derivatives in
@@ -989,7 +992,7 @@ impl Network {
             .max()
             .unwrap_or(0);
         self.yhat = vec![0.0; n];
-        self.reduction = Some(Reduction {
+        self.reduction = Some(Box::new(Reduction {
             jy: dt_values(|dt| dt.jac_y.len()),
             jyp: dt_values(|dt| dt.jac_yp.len()),
             differentiated,
@@ -997,7 +1000,7 @@ impl Network {
             blocks,
             balances,
             r: vec![0.0; max_vars],
-        });
+        }));
         self.pattern = pattern;
     }
 
