@@ -622,39 +622,22 @@ impl<S: DaeSystem> Ida<S> {
 
     /// Solution and derivative at `t` by the interpolating polynomial (IDAGetSolution).
     pub fn solution_at(&self, t: f64, y: &mut [f64], yp: &mut [f64]) {
-        y.copy_from_slice(&self.phi[0]);
-        yp.iter_mut().for_each(|v| *v = 0.0);
         let (c, d, k) = self.interpolation(t);
         if t == self.tn {
             // the newest node, where the root functions are checked after
             // every step: each c_j is zero, and y is φ₀
-            for j in 1..=k {
-                for (ypi, p) in yp.iter_mut().zip(&self.phi[j]) {
-                    *ypi += d[j] * p;
-                }
-            }
+            y.copy_from_slice(&self.phi[0]);
+            sums::<false, true>(&self.phi, k, (&c, &d), &mut [], yp);
             return;
         }
-        // one pass over each difference for both sums (the same
-        // arithmetic, in the same order, as two passes)
-        for j in 1..=k {
-            for ((yi, ypi), p) in y.iter_mut().zip(yp.iter_mut()).zip(&self.phi[j]) {
-                *yi += c[j] * p;
-                *ypi += d[j] * p;
-            }
-        }
+        sums::<true, true>(&self.phi, k, (&c, &d), y, yp);
     }
 
     /// The solution alone at `t` ([`Ida::solution_at`] without the
     /// derivative): what an output records.
     pub fn solution_y_at(&self, t: f64, y: &mut [f64]) {
-        y.copy_from_slice(&self.phi[0]);
-        let (c, _, k) = self.interpolation(t);
-        for j in 1..=k {
-            for (yi, p) in y.iter_mut().zip(&self.phi[j]) {
-                *yi += c[j] * p;
-            }
-        }
+        let (c, d, k) = self.interpolation(t);
+        sums::<true, false>(&self.phi, k, (&c, &d), y, &mut []);
     }
 
     /// [`Ida::solution_at`] for the unknowns `only` (the others of `y` and
@@ -813,15 +796,15 @@ impl<S: DaeSystem> Ida<S> {
     }
 
     pub(crate) fn predict(&mut self) {
-        self.yy.copy_from_slice(&self.phi[0]);
-        self.yp.iter_mut().for_each(|v| *v = 0.0);
-        for j in 1..=self.k {
-            let g = self.gamma[j];
-            for ((y, yp), p) in self.yy.iter_mut().zip(&mut self.yp).zip(&self.phi[j]) {
-                *y += p;
-                *yp += g * p;
-            }
-        }
+        // y += 1·φ_j is y += φ_j to the bit
+        let ones = [1.0; MAXORD + 1];
+        sums::<true, true>(
+            &self.phi,
+            self.k,
+            (&ones, &self.gamma[..]),
+            &mut self.yy,
+            &mut self.yp,
+        );
     }
 
     /// Full Newton ([`Ida::correct_damped`]); where its fresh matrix is
@@ -1184,9 +1167,64 @@ impl<S: DaeSystem> Ida<S> {
     }
 }
 
+/// The sums over the differences φ₁..φ_k of the predictor and of the
+/// interpolating polynomial, in one pass over the unknowns: y_i = φ₀,i +
+/// Σ_j a_j·φ_j,i (if `Y`) and y'_i = 0 + Σ_j b_j·φ_j,i (if `YP`), j
+/// ascending. That is the arithmetic, in the same order, of one pass per
+/// difference, with each unknown's sums kept in registers across the
+/// differences instead of stored and loaded k times.
+fn sums<const Y: bool, const YP: bool>(
+    phi: &[Vec<f64>],
+    k: usize,
+    coefficients: (&[f64], &[f64]),
+    y: &mut [f64],
+    yp: &mut [f64],
+) {
+    let run = match k.min(MAXORD) {
+        0 => sums_of::<0, Y, YP>,
+        1 => sums_of::<1, Y, YP>,
+        2 => sums_of::<2, Y, YP>,
+        3 => sums_of::<3, Y, YP>,
+        4 => sums_of::<4, Y, YP>,
+        _ => sums_of::<MAXORD, Y, YP>,
+    };
+    run(phi, coefficients, y, yp);
+}
+
+/// [`sums`] over `K` differences.
+fn sums_of<const K: usize, const Y: bool, const YP: bool>(
+    phi: &[Vec<f64>],
+    (a, b): (&[f64], &[f64]),
+    y: &mut [f64],
+    yp: &mut [f64],
+) {
+    let n = phi[0].len();
+    let base = &phi[0][..n];
+    let p: [&[f64]; K] = std::array::from_fn(|j| &phi[j + 1][..n]);
+    let (a, b) = (&a[1..=K], &b[1..=K]);
+    let y = if Y { &mut y[..n] } else { &mut [][..] };
+    let yp = if YP { &mut yp[..n] } else { &mut [][..] };
+    for i in 0..n {
+        if Y {
+            let mut s = base[i];
+            for j in 0..K {
+                s += a[j] * p[j][i];
+            }
+            y[i] = s;
+        }
+        if YP {
+            let mut s = 0.0;
+            for j in 0..K {
+                s += b[j] * p[j][i];
+            }
+            yp[i] = s;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::TermScale;
+    use super::{MAXORD, TermScale, sums};
 
     #[test]
     fn an_algebraic_unknown_is_scaled_by_its_equations_largest_term() {
@@ -1203,5 +1241,45 @@ mod tests {
         let mut ts = TermScale::of(entries[..3].to_vec(), &differential);
         ts.refresh(&jvals, &y);
         assert_eq!(ts.scale, vec![700.0, 0.0, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn the_fused_sums_are_one_pass_per_difference_to_the_bit() {
+        // values of many magnitudes and signs, a negative zero among them,
+        // so that any other order of the additions rounds differently
+        let n = 7;
+        let value = |j: usize, i: usize| {
+            let x = ((j * 31 + i * 17) % 23) as f64 - 11.0;
+            if x == 0.0 {
+                -0.0
+            } else {
+                x * 10f64.powi((i * j) as i32 % 9 - 4) / 3.0
+            }
+        };
+        let phi: Vec<Vec<f64>> = (0..=MAXORD + 1)
+            .map(|j| (0..n).map(|i| value(j, i)).collect())
+            .collect();
+        let a: Vec<f64> = (0..=MAXORD).map(|j| 0.7f64.powi(j as i32) - 0.1).collect();
+        let b: Vec<f64> = (0..=MAXORD).map(|j| 1.0 / (j as f64 + 0.3)).collect();
+        for k in 0..=MAXORD {
+            let (mut y, mut yp) = (phi[0].clone(), vec![0.0; n]);
+            for j in 1..=k {
+                for i in 0..n {
+                    y[i] += a[j] * phi[j][i];
+                    yp[i] += b[j] * phi[j][i];
+                }
+            }
+            let (mut fy, mut fyp) = (vec![f64::NAN; n], vec![f64::NAN; n]);
+            sums::<true, true>(&phi, k, (&a, &b), &mut fy, &mut fyp);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&fy), bits(&y), "y at order {k}");
+            assert_eq!(bits(&fyp), bits(&yp), "y' at order {k}");
+            let mut only_y = vec![f64::NAN; n];
+            sums::<true, false>(&phi, k, (&a, &b), &mut only_y, &mut []);
+            assert_eq!(bits(&only_y), bits(&y), "y alone at order {k}");
+            let mut only_yp = vec![f64::NAN; n];
+            sums::<false, true>(&phi, k, (&a, &b), &mut [], &mut only_yp);
+            assert_eq!(bits(&only_yp), bits(&yp), "y' alone at order {k}");
+        }
     }
 }
