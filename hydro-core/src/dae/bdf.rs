@@ -1027,24 +1027,23 @@ impl<S: DaeSystem> Ida<S> {
     /// The local error test. Returns (passed, knew, err_knew, [err_{k-2}, err_{k-1}, err_k]).
     fn error_test(&mut self) -> (bool, usize, f64, [f64; 3]) {
         let k = self.k;
-        let enorm = self.err_norm(&self.ee);
+        let ewt = self.term_scale.as_ref().map_or(&self.ewt, |ts| &ts.ewt);
+        let [enorm, norm_km1, norm_km2] = error_norms(
+            &self.ee,
+            (&self.phi[k], &self.phi[k - 1]),
+            ewt,
+            self.mask.as_deref(),
+        );
         let errk = self.sigma[k] * enorm;
         let terk = (k as f64 + 1.0) * errk;
         let mut knew = k;
         let mut errkm1 = 0.0;
         let mut errkm2 = 0.0;
         if k > 1 {
-            let mut delta = std::mem::take(&mut self.work);
-            for ((d, a), b) in delta.iter_mut().zip(&self.phi[k]).zip(&self.ee) {
-                *d = a + b;
-            }
-            errkm1 = self.sigma[k - 1] * self.err_norm(&delta);
+            errkm1 = self.sigma[k - 1] * norm_km1;
             let terkm1 = k as f64 * errkm1;
             if k > 2 {
-                for (d, p) in delta.iter_mut().zip(&self.phi[k - 1]) {
-                    *d += p;
-                }
-                errkm2 = self.sigma[k - 2] * self.err_norm(&delta);
+                errkm2 = self.sigma[k - 2] * norm_km2;
                 let terkm2 = (k as f64 - 1.0) * errkm2;
                 if terkm1.max(terkm2) <= terk {
                     knew = k - 1;
@@ -1052,7 +1051,6 @@ impl<S: DaeSystem> Ida<S> {
             } else if terkm1 <= 0.5 * terk {
                 knew = k - 1;
             }
-            self.work = delta;
         }
         let err_knew = if knew == k - 1 { errkm1 } else { errk };
         (
@@ -1167,6 +1165,34 @@ impl<S: DaeSystem> Ida<S> {
     }
 }
 
+/// The error test's three weighted RMS norms in one pass over the
+/// unknowns: of the error estimate e, of e + φ_k and of e + φ_k + φ_{k−1}
+/// (the estimates at orders k, k − 1 and k − 2, before their σ), each
+/// summed in the order [`wrms`] sums it, so that each is [`wrms`]'s to
+/// the bit.
+fn error_norms(
+    e: &[f64],
+    (phi_k, phi_km1): (&[f64], &[f64]),
+    w: &[f64],
+    mask: Option<&[bool]>,
+) -> [f64; 3] {
+    let n = e.len();
+    let (phi_k, phi_km1, w) = (&phi_k[..n], &phi_km1[..n], &w[..n]);
+    let mut s = [0.0; 3];
+    for i in 0..n {
+        if mask.is_some_and(|m| !m[i]) {
+            continue;
+        }
+        let d1 = phi_k[i] + e[i];
+        let d2 = d1 + phi_km1[i];
+        s[0] += (e[i] * w[i]).powi(2);
+        s[1] += (d1 * w[i]).powi(2);
+        s[2] += (d2 * w[i]).powi(2);
+    }
+    let n = n.max(1) as f64;
+    s.map(|s| (s / n).sqrt())
+}
+
 /// The sums over the differences φ₁..φ_k of the predictor and of the
 /// interpolating polynomial, in one pass over the unknowns: y_i = φ₀,i +
 /// Σ_j a_j·φ_j,i (if `Y`) and y'_i = 0 + Σ_j b_j·φ_j,i (if `YP`), j
@@ -1224,7 +1250,8 @@ fn sums_of<const K: usize, const Y: bool, const YP: bool>(
 
 #[cfg(test)]
 mod tests {
-    use super::{MAXORD, TermScale, sums};
+    use super::{MAXORD, TermScale, error_norms, sums};
+    use crate::dae::wrms;
 
     #[test]
     fn an_algebraic_unknown_is_scaled_by_its_equations_largest_term() {
@@ -1280,6 +1307,25 @@ mod tests {
             let mut only_yp = vec![f64::NAN; n];
             sums::<false, true>(&phi, k, (&a, &b), &mut [], &mut only_yp);
             assert_eq!(bits(&only_yp), bits(&yp), "y' alone at order {k}");
+        }
+    }
+
+    #[test]
+    fn the_error_tests_norms_in_one_pass_are_those_of_each_vector() {
+        // differences that nearly cancel, so that any other grouping of
+        // the additions rounds differently
+        let n = 9;
+        let e: Vec<f64> = (0..n).map(|i| (i as f64 + 1.0) * 3e-17).collect();
+        let pk: Vec<f64> = (0..n).map(|i| (i as f64 + 1.0) / 3.0).collect();
+        let pkm1: Vec<f64> = (0..n).map(|i| 1e-16 - (i as f64 + 1.0) / 3.0).collect();
+        let w: Vec<f64> = (0..n).map(|i| 10f64.powi(i as i32 % 4 + 2)).collect();
+        let d1: Vec<f64> = pk.iter().zip(&e).map(|(p, e)| p + e).collect();
+        let d2: Vec<f64> = d1.iter().zip(&pkm1).map(|(d, p)| d + p).collect();
+        let mask: Vec<bool> = (0..n).map(|i| i % 3 != 1).collect();
+        for m in [None, Some(&mask[..])] {
+            let got = error_norms(&e, (&pk, &pkm1), &w, m);
+            let want = [wrms(&e, &w, m), wrms(&d1, &w, m), wrms(&d2, &w, m)];
+            assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "mask {m:?}");
         }
     }
 }
