@@ -1314,7 +1314,7 @@ mod tests {
     fn the_error_tests_norms_in_one_pass_are_those_of_each_vector() {
         // differences that nearly cancel, so that any other grouping of
         // the additions rounds differently
-        let n = 9;
+        let n: usize = 9;
         let e: Vec<f64> = (0..n).map(|i| (i as f64 + 1.0) * 3e-17).collect();
         let pk: Vec<f64> = (0..n).map(|i| (i as f64 + 1.0) / 3.0).collect();
         let pkm1: Vec<f64> = (0..n).map(|i| 1e-16 - (i as f64 + 1.0) / 3.0).collect();
