@@ -167,6 +167,79 @@ impl CompactColumns {
     }
 }
 
+/// The sparse LU's triangular solves as two flat lists of operations
+/// (row, column, factor entry), in the order the column-by-column solves
+/// of [`CompactColumns`] perform them: L's columns first to last, U's last
+/// to first, each column's entries in their stored order. A circuit's
+/// factors have one or two entries in most columns and none in many (26
+/// unknowns: 27 entries in L, 64 in U), so the solves' cost was the
+/// columns' bookkeeping more than their arithmetic.
+#[derive(Default)]
+struct SolveOps {
+    lower: Vec<(u32, u32, f64)>,
+    upper: Vec<(u32, u32, f64)>,
+    /// Where each of `upper`'s entries is in U's compact columns (`lower`
+    /// is in the order of L's).
+    upper_at: Vec<usize>,
+}
+
+impl SolveOps {
+    /// The operations of factors with new patterns (a pivoting
+    /// factorisation).
+    fn rebuild(&mut self, lower: &CompactColumns, upper: &CompactColumns) {
+        let n = lower.start.len().saturating_sub(1);
+        self.lower.clear();
+        self.upper.clear();
+        self.upper_at.clear();
+        for k in 0..n {
+            let entries = lower.column(k).iter();
+            self.lower
+                .extend(entries.map(|&(r, l)| (r as u32, k as u32, l)));
+        }
+        for k in (0..n).rev() {
+            let (start, entries) = (upper.start[k], upper.column(k).iter());
+            self.upper
+                .extend(entries.map(|&(r, u)| (r as u32, k as u32, u)));
+            self.upper_at.extend(start..upper.start[k + 1]);
+        }
+    }
+
+    /// The values of factors with the patterns of the last
+    /// [`SolveOps::rebuild`] (a refactorisation).
+    fn refresh(&mut self, lower: &CompactColumns, upper: &CompactColumns) {
+        for (op, e) in self.lower.iter_mut().zip(&lower.entries) {
+            op.2 = e.1;
+        }
+        for (op, &at) in self.upper.iter_mut().zip(&self.upper_at) {
+            op.2 = upper.entries[at].1;
+        }
+    }
+
+    /// Solves L·U·x = b in place, L unit lower triangular, U's diagonal
+    /// given by its reciprocals `inverse_diagonal`. The arithmetic is the
+    /// column solves', to the bit: an entry of column k subtracts the
+    /// multiple of x_k (of b_k·(1/u_kk) in U, formed again for each entry,
+    /// the same product each time) unless that is zero, and every x_k of U
+    /// is scaled at the end, when nothing subtracts from it any more.
+    fn solve(&self, inverse_diagonal: &[f64], b: &mut [f64]) {
+        for &(r, k, l) in &self.lower {
+            let bk = b[k as usize];
+            if bk != 0.0 {
+                b[r as usize] -= bk * l;
+            }
+        }
+        for &(r, k, u) in &self.upper {
+            let xk = b[k as usize] * inverse_diagonal[k as usize];
+            if xk != 0.0 {
+                b[r as usize] -= xk * u;
+            }
+        }
+        for (x, d) in b.iter_mut().zip(inverse_diagonal) {
+            *x *= d;
+        }
+    }
+}
+
 impl DenseLu {
     /// A dense solver for an n×n matrix with `pattern`.
     pub fn new(n: usize, pattern: &[(usize, usize)]) -> Self {
@@ -257,8 +330,9 @@ impl LinearSolver for DenseLu {
 /// refactorisation whose pivot falls below [`REFACTOR_PIVOT`] times the
 /// largest entry left in its column (a multiplier above 1/REFACTOR_PIVOT)
 /// is abandoned for a pivoting factorisation, which chooses new pivots.
-/// The solves run over the factors' compact columns. Nothing is allocated
-/// after the first factorisation but when a pivoting one's fill grows.
+/// The solves run over flat lists of the factors' entries, in the order
+/// of a column-by-column solve. Nothing is allocated after the first
+/// factorisation but when a pivoting one's fill grows.
 pub struct SparseLu {
     n: usize,
     /// The matrix's pattern, column by column, rows sorted.
@@ -281,6 +355,9 @@ pub struct SparseLu {
     /// pivot order; U's rows ascending, the order a refactorisation needs.
     lower: CompactColumns,
     upper: CompactColumns,
+    /// The solves' operations, rebuilt from the factors at each
+    /// factorisation ([`SolveOps`]).
+    ops: SolveOps,
     /// The reciprocals of U's diagonal: the back substitution's chain of
     /// dependent operations multiplies (a division's latency is three to
     /// four times a multiplication's; one line's solves: 5 % of its run).
@@ -340,6 +417,7 @@ impl SparseLu {
             factor_mem,
             lower: CompactColumns::new(0),
             upper: CompactColumns::new(0),
+            ops: SolveOps::default(),
             inverse_diagonal: vec![0.0; n],
             column: vec![0.0; n],
             permuted: vec![0.0; n],
@@ -464,8 +542,11 @@ impl LinearSolver for SparseLu {
         for (&p, v) in self.position.iter().zip(values) {
             self.values[p] += v;
         }
-        if !(self.pivots && self.refactor()) {
+        if self.pivots && self.refactor() {
+            self.ops.refresh(&self.lower, &self.upper);
+        } else {
             self.factor_pivoting()?;
+            self.ops.rebuild(&self.lower, &self.upper);
         }
         self.factored = true;
         Ok(())
@@ -483,9 +564,7 @@ impl LinearSolver for SparseLu {
         for (cj, &r) in c.iter_mut().zip(&self.row_perm) {
             *cj = b[r];
         }
-        self.lower.solve_unit_lower(c);
-        self.upper
-            .solve_upper(|k, v| v * self.inverse_diagonal[k], c);
+        self.ops.solve(&self.inverse_diagonal, c);
         for (cj, &col) in c.iter().zip(&self.col_perm) {
             b[col] = *cj;
         }
@@ -619,5 +698,50 @@ mod tests {
         }
         let (pivoting, reusing) = sparse.counts();
         assert!(pivoting >= 5 && reusing >= 5, "{pivoting} {reusing}");
+    }
+
+    #[test]
+    fn the_flat_solves_are_the_column_solves_to_the_bit() {
+        // after pivoting factorisations and refactorisations alike, the
+        // solve's operation lists give the column-by-column solves' bits
+        let n = 60;
+        let (pattern, base) = line_matrix(n, 0);
+        let mut lu = SparseLu::new(n, &pattern).unwrap();
+        for seed in 1..12 {
+            let (_, fresh) = line_matrix(n, seed);
+            let values: Vec<f64> = if seed % 4 == 0 {
+                fresh
+            } else {
+                base.iter()
+                    .zip(&fresh)
+                    .map(|(b, e)| b * (1.0 + 0.05 * e))
+                    .collect()
+            };
+            lu.factor(&values).unwrap();
+            // a right-hand side with zeros, so that the skipped columns count
+            let b: Vec<f64> = (0..n)
+                .map(|i| {
+                    if i % 5 == 2 {
+                        0.0
+                    } else {
+                        (i as f64 * 0.71).cos() / 3.0
+                    }
+                })
+                .collect();
+            let mut flat = b.clone();
+            lu.solve(&mut flat).unwrap();
+            let mut c: Vec<f64> = lu.row_perm.iter().map(|&r| b[r]).collect();
+            lu.lower.solve_unit_lower(&mut c);
+            lu.upper
+                .solve_upper(|k, v| v * lu.inverse_diagonal[k], &mut c);
+            let mut columns = vec![0.0; n];
+            for (cj, &col) in c.iter().zip(&lu.col_perm) {
+                columns[col] = *cj;
+            }
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&flat), bits(&columns), "seed {seed}");
+        }
+        let (pivoting, reusing) = lu.counts();
+        assert!(pivoting >= 2 && reusing >= 2, "{pivoting} {reusing}");
     }
 }
