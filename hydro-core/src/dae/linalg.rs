@@ -661,6 +661,21 @@ mod tests {
         (pattern, values)
     }
 
+    /// The values of a run's later iteration matrices: `base` drifted by a
+    /// few per cent (as an iteration matrix's values drift), and every
+    /// fourth seed fresh values with weak diagonals.
+    fn drifted(n: usize, base: &[f64], seed: u64) -> Vec<f64> {
+        let (_, fresh) = line_matrix(n, seed);
+        if seed.is_multiple_of(4) {
+            fresh
+        } else {
+            base.iter()
+                .zip(&fresh)
+                .map(|(b, e)| b * (1.0 + 0.05 * e))
+                .collect()
+        }
+    }
+
     #[test]
     fn refactorisations_solve_like_a_fresh_dense_factorisation() {
         // the sparse solver's later factorisations reuse the first one's
@@ -674,15 +689,7 @@ mod tests {
         let mut dense = build(Choice::Dense, n, &pattern).unwrap();
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
         for seed in 1..20 {
-            let (_, fresh) = line_matrix(n, seed);
-            let values: Vec<f64> = if seed % 4 == 0 {
-                fresh
-            } else {
-                base.iter()
-                    .zip(&fresh)
-                    .map(|(b, e)| b * (1.0 + 0.05 * e))
-                    .collect()
-            };
+            let values = drifted(n, &base, seed);
             sparse.factor(&values).unwrap();
             dense.factor(&values).unwrap();
             let b = times(n, &pattern, &values, &x);
@@ -708,15 +715,7 @@ mod tests {
         let (pattern, base) = line_matrix(n, 0);
         let mut lu = SparseLu::new(n, &pattern).unwrap();
         for seed in 1..12 {
-            let (_, fresh) = line_matrix(n, seed);
-            let values: Vec<f64> = if seed % 4 == 0 {
-                fresh
-            } else {
-                base.iter()
-                    .zip(&fresh)
-                    .map(|(b, e)| b * (1.0 + 0.05 * e))
-                    .collect()
-            };
+            let values = drifted(n, &base, seed);
             lu.factor(&values).unwrap();
             // a right-hand side with zeros, so that the skipped columns count
             let b: Vec<f64> = (0..n)
