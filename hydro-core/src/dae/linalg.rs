@@ -355,8 +355,9 @@ pub struct SparseLu {
     /// pivot order; U's rows ascending, the order a refactorisation needs.
     lower: CompactColumns,
     upper: CompactColumns,
-    /// The solves' operations, rebuilt from the factors at each
-    /// factorisation ([`SolveOps`]).
+    /// The solves' operations ([`SolveOps`]): rebuilt with a pivoting
+    /// factorisation's patterns, their values refreshed after a
+    /// refactorisation.
     ops: SolveOps,
     /// The reciprocals of U's diagonal: the back substitution's chain of
     /// dependent operations multiplies (a division's latency is three to
