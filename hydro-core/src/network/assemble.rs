@@ -130,8 +130,9 @@ pub struct Network {
     pattern: Vec<Nonzero>,
     /// The pattern of the circuit as built (before index reduction).
     base_pattern: Vec<Nonzero>,
-    jy: Vec<Vec<f64>>,
-    jyp: Vec<Vec<f64>>,
+    /// Every block's Jacobian values, and where each entry of `pattern`
+    /// reads its own.
+    jac: JacobianValues,
     /// Unknowns of the circuit as built (the dummy derivatives follow).
     n_base: usize,
     /// Boxed: every evaluation takes it out and puts it back, which moves
@@ -158,9 +159,6 @@ struct Reduction {
     blocks: Vec<(usize, Vec<(usize, usize)>)>,
     /// Differentiated balances: (balance, row).
     balances: Vec<(usize, usize)>,
-    /// Values of the time derivatives' Jacobians per block.
-    jy: Vec<Vec<f64>>,
-    jyp: Vec<Vec<f64>>,
     /// Scratch for a block's time derivatives.
     r: Vec<f64>,
 }
@@ -316,8 +314,7 @@ impl Network {
             scratch_r: vec![0.0; max_slots],
             pattern: Vec::new(),
             base_pattern: Vec::new(),
-            jy: Vec::new(),
-            jyp: Vec::new(),
+            jac: JacobianValues::default(),
             n_base: 0,
             reduction: None,
             unreduced: None,
@@ -327,16 +324,7 @@ impl Network {
         net.n_base = net.names.len();
         net.base_pattern = net.full_pattern();
         net.pattern = net.base_pattern.clone();
-        net.jy = net
-            .blocks
-            .iter()
-            .map(|(_, b)| vec![0.0; b.info().jac_y.len()])
-            .collect();
-        net.jyp = net
-            .blocks
-            .iter()
-            .map(|(_, b)| vec![0.0; b.info().jac_yp.len()])
-            .collect();
+        net.jac = JacobianValues::new(&net.blocks, &net.pattern);
         net.check_structure()?;
         net.reduce_index();
         Ok(net)
@@ -979,12 +967,6 @@ impl Network {
                 }
             }
         }
-        let dt_values = |f: fn(&crate::component::TimeDerivatives) -> usize| {
-            self.blocks
-                .iter()
-                .map(|(_, b)| vec![0.0; f(&b.info().dt)])
-                .collect::<Vec<_>>()
-        };
         let max_vars = self
             .blocks
             .iter()
@@ -992,9 +974,8 @@ impl Network {
             .max()
             .unwrap_or(0);
         self.yhat = vec![0.0; n];
+        self.jac = JacobianValues::new(&self.blocks, &pattern);
         self.reduction = Some(Box::new(Reduction {
-            jy: dt_values(|dt| dt.jac_y.len()),
-            jyp: dt_values(|dt| dt.jac_yp.len()),
             differentiated,
             dummies,
             blocks,
@@ -1129,6 +1110,61 @@ fn copy_slots(live: &[(u32, u32)], y: &[f64], yp: &[f64], sy: &mut [f64], syp: &
         let (s, u) = (s as usize, u as usize);
         sy[s] = y[u];
         syp[s] = yp[u];
+    }
+}
+
+/// Every block's Jacobian values in one buffer: block `bi`'s dF/dy values
+/// from `at[bi][0]`, its dF/dy' values from `at[bi][1]`, those of its
+/// equations' time derivatives (an index-reduced circuit's) from
+/// `at[bi][2]` and `at[bi][3]`, up to `at[bi][4]` (zero where the index
+/// was not reduced); after every block, the pattern's constants.
+/// `source[i]` is where entry i of the pattern reads its value, so that
+/// forming the matrix is one gather.
+#[derive(Default)]
+struct JacobianValues {
+    values: Vec<f64>,
+    at: Vec<[usize; 5]>,
+    source: Vec<u32>,
+}
+
+impl JacobianValues {
+    fn new(blocks: &[(String, Box<dyn Block>)], pattern: &[Nonzero]) -> Self {
+        let mut at = Vec::with_capacity(blocks.len());
+        let mut end = 0;
+        for (_, b) in blocks {
+            let info = b.info();
+            let start = end;
+            let lens = [
+                info.jac_y.len(),
+                info.jac_yp.len(),
+                info.dt.jac_y.len(),
+                info.dt.jac_yp.len(),
+            ];
+            let mut offsets = [start; 5];
+            for (i, len) in lens.iter().enumerate() {
+                offsets[i + 1] = offsets[i] + len;
+            }
+            end = offsets[4];
+            at.push(offsets);
+        }
+        let mut values = vec![0.0; end];
+        let source = pattern
+            .iter()
+            .map(|nz| {
+                let i = match nz.src {
+                    Source::Y(b, k) => at[b][0] + k,
+                    Source::Yp(b, k) => at[b][1] + k,
+                    Source::DtY(b, k) => at[b][2] + k,
+                    Source::DtYp(b, k) => at[b][3] + k,
+                    Source::Const(c) => {
+                        values.push(c);
+                        values.len() - 1
+                    }
+                };
+                i as u32
+            })
+            .collect();
+        JacobianValues { values, at, source }
     }
 }
 
@@ -1309,41 +1345,28 @@ impl DaeSystem for Network {
     fn jacobian(&mut self, t: f64, y: &[f64], yp: &[f64], cj: f64, values: &mut [f64]) {
         let yhat = self.take_velocities(y, yp);
         self.gather_all(y, velocities(&yhat, yp));
+        let mut buf = std::mem::take(&mut self.jac.values);
         for k in 0..self.entries.len() {
             let bi = self.entries[k].block;
             self.follow(k, t);
-            let (mut jy, mut jyp) = (
-                std::mem::take(&mut self.jy[bi]),
-                std::mem::take(&mut self.jyp[bi]),
-            );
-            self.blocks[bi]
-                .1
-                .jacobian(&self.eval_of(k, t), &mut jy, &mut jyp);
-            (self.jy[bi], self.jyp[bi]) = (jy, jyp);
+            let [y0, yp0, dt0, _, _] = self.jac.at[bi];
+            let (jy, jyp) = buf[y0..dt0].split_at_mut(yp0 - y0);
+            self.blocks[bi].1.jacobian(&self.eval_of(k, t), jy, jyp);
         }
-        let mut red = self.reduction.take();
-        if let Some(red) = &mut red {
+        if let Some(red) = &self.reduction {
             for (bi, _) in &red.blocks {
-                let e = self.eval_of(*bi, t);
-                self.blocks[*bi].1.time_derivative_jacobian(
-                    &e,
-                    &mut red.jy[*bi],
-                    &mut red.jyp[*bi],
-                );
+                let [_, _, dt0, dtp0, end] = self.jac.at[*bi];
+                let (jy, jyp) = buf[dt0..end].split_at_mut(dtp0 - dt0);
+                self.blocks[*bi]
+                    .1
+                    .time_derivative_jacobian(&self.eval_of(*bi, t), jy, jyp);
             }
         }
-        for (v, nz) in values.iter_mut().zip(&self.pattern) {
-            let x = match (nz.src, &red) {
-                (Source::Y(b, k), _) => self.jy[b][k],
-                (Source::Yp(b, k), _) => self.jyp[b][k],
-                (Source::DtY(b, k), Some(red)) => red.jy[b][k],
-                (Source::DtYp(b, k), Some(red)) => red.jyp[b][k],
-                (Source::DtY(..) | Source::DtYp(..), None) => 0.0,
-                (Source::Const(s), _) => s,
-            };
+        for ((v, nz), &at) in values.iter_mut().zip(&self.pattern).zip(&self.jac.source) {
+            let x = buf[at as usize];
             *v = if nz.cj { cj * x } else { x };
         }
-        self.reduction = red;
+        self.jac.values = buf;
         self.yhat = yhat;
     }
 
