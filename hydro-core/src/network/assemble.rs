@@ -50,8 +50,10 @@ struct Entry {
     /// one (its rows are then consecutive and its residual is written in
     /// place); None when alias elimination dropped one of them.
     rows_in_place: Option<usize>,
-    /// The block's slot, relation and discrete-value counts (from `info`).
+    /// The block's slot, equation, relation and discrete-value counts
+    /// (from `info`, kept here so that the hot loops do not load it).
     slots: usize,
+    equations: usize,
     relations: usize,
     discrete: usize,
     /// Whether any of the block's relations is a continuous switch.
@@ -248,6 +250,7 @@ impl Network {
                 relation_offset: rel,
                 discrete_offset: disc.len(),
                 slots: b.info().slots(),
+                equations: b.info().variables.len(),
                 relations: b.info().relations.len(),
                 discrete: b.info().discrete.len(),
                 continuous: b.info().continuous.contains(&true),
@@ -619,7 +622,7 @@ impl Network {
         let yhat = self.take_velocities(y, yp);
         for k in 0..self.entries.len() {
             let (bi, roff) = (self.entries[k].block, self.entries[k].relation_offset);
-            let nr = self.entries[k].info.relations.len();
+            let nr = self.entries[k].relations;
             if nr == 0 || (events_only && !self.entries[k].events) {
                 continue;
             }
@@ -640,7 +643,7 @@ impl Network {
         let bi = self.entries[k].block;
         self.follow(k, t);
         let e = &self.entries[k];
-        let nv = e.info.variables.len();
+        let nv = e.equations;
         if let Some(first) = e.rows_in_place {
             self.blocks[bi]
                 .1
@@ -1298,7 +1301,7 @@ impl DaeSystem for Network {
     fn verified_rows(&self) -> Option<Vec<bool>> {
         let mut rows = vec![false; self.names.len()];
         for e in self.entries.iter().filter(|e| e.relations > 0) {
-            let nv = e.info.variables.len();
+            let nv = e.equations;
             match e.rows_in_place {
                 Some(first) => rows[first..first + nv].iter_mut().for_each(|v| *v = true),
                 None => {
