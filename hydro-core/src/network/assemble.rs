@@ -1136,14 +1136,13 @@ impl JacobianValues {
         let mut end = 0;
         for (_, b) in blocks {
             let info = b.info();
-            let start = end;
             let lens = [
                 info.jac_y.len(),
                 info.jac_yp.len(),
                 info.dt.jac_y.len(),
                 info.dt.jac_yp.len(),
             ];
-            let mut offsets = [start; 5];
+            let mut offsets = [end; 5];
             for (i, len) in lens.iter().enumerate() {
                 offsets[i + 1] = offsets[i] + len;
             }
