@@ -1,6 +1,10 @@
 //! Circuits of index two, reduced at assembly (Pantelides' algorithm and
-//! dummy derivatives), against their analytic solutions; the diagnostic of
-//! a circuit of index three, which hydro does not reduce.
+//! dummy derivatives), against their analytic solutions; a reduced
+//! circuit's iteration matrix, with a nonlinear differentiated equation,
+//! against finite differences; the diagnostic of a circuit of index three,
+//! which hydro does not reduce.
+
+mod common;
 
 use std::f64::consts::PI;
 
@@ -212,6 +216,60 @@ component! {
             x == S;
         }
     }
+}
+
+component! {
+    /// A velocity constraint nonlinear in its input (not a library
+    /// block): the port's velocity is S²/v0, so that the equation the
+    /// reduction differentiates, R.v' = 2·S·S'/v0, depends on S itself.
+    pub SquareVelocitySource {
+        parameters {
+            /// The velocity scale.
+            v0: 1.0 "m/s",
+        }
+        nodes {
+            /// The driven port.
+            R: Translational,
+        }
+        inputs {
+            /// The velocity whose square over v0 is the port's.
+            S: "m/s",
+        }
+        variables {
+            /// Force into the port.
+            f: 0.0 "N",
+        }
+        branches { f: R.f -> *; }
+        equations {
+            R.v == S * S / v0;
+        }
+    }
+}
+
+#[test]
+fn a_reduced_circuits_matrix_with_a_nonlinear_differentiated_equation_matches_finite_differences() {
+    // the demos' differentiated equations are linear, whose time
+    // derivatives' values with respect to y' repeat those of the
+    // equations with respect to y; this one's depend on S, so a matrix
+    // reading the wrong block values, or none, is off
+    let mut c = Circuit::new();
+    let s = c.add(
+        "s",
+        Source::new(Signal::Sine {
+            amplitude: 0.5,
+            frequency: 1.0,
+            phase: 0.3,
+            bias: 0.2,
+        }),
+    );
+    let v = c.add("v", SquareVelocitySource::default());
+    let mass = c.add("m", Mass::default().mass(2.0));
+    c.connect_signal(s.Y, v.S);
+    c.connect(v.R, mass.M);
+    let mut net = c.build().unwrap();
+    assert!(net.index_reduction().is_some());
+    let nonzero = common::assert_matrix_matches_finite_differences(&mut net, "square velocity");
+    assert!(nonzero > 5, "{nonzero} non-zero entries checked");
 }
 
 #[test]

@@ -79,3 +79,66 @@ pub fn rc_charge(
     c.connect(fluid.A, chamber.A);
     (c, chamber.A)
 }
+
+/// Checks `net`'s assembled iteration matrix dF/dy + cj·dF/dy' against
+/// central differences of its residual along y_j + ε, y'_j + cj·ε, at a
+/// point off the start values (`name` in the failure); returns how many
+/// non-zero entries it checked.
+#[allow(dead_code)]
+pub fn assert_matrix_matches_finite_differences(
+    net: &mut hydro::core::network::Network,
+    name: &str,
+) -> usize {
+    use hydro::core::dae::DaeSystem;
+    let (t, cj) = (0.1, 350.0);
+    let n = net.len();
+    let y: Vec<f64> = net
+        .start()
+        .iter()
+        .enumerate()
+        .map(|(i, y)| y * (1.0 + 1e-3 * (i % 5) as f64) + 1e-4 * (i % 3) as f64)
+        .collect();
+    let yp: Vec<f64> = (0..n).map(|i| 1e-2 * ((i % 7) as f64 - 3.0)).collect();
+    let pattern = net.pattern();
+    let mut values = vec![0.0; pattern.len()];
+    net.begin_correction();
+    net.jacobian(t, &y, &yp, cj, &mut values);
+    let mut exact = vec![vec![0.0; n]; n];
+    for (&(r, c), v) in pattern.iter().zip(&values) {
+        exact[r][c] += v;
+    }
+    let row_scale: Vec<f64> = exact
+        .iter()
+        .map(|row| row.iter().fold(0.0f64, |m, v| m.max(v.abs())))
+        .collect();
+    let (mut rp, mut rm) = (vec![0.0; n], vec![0.0; n]);
+    let mut nonzero = 0;
+    for j in 0..n {
+        let eps = 1e-6 * (1.0 + y[j].abs());
+        let shifted = |s: f64| {
+            let (mut ys, mut yps) = (y.clone(), yp.clone());
+            ys[j] += s * eps;
+            yps[j] += s * cj * eps;
+            (ys, yps)
+        };
+        let ((yplus, ypplus), (yminus, ypminus)) = (shifted(1.0), shifted(-1.0));
+        net.begin_correction();
+        net.residual(t, &yplus, &ypplus, &mut rp).unwrap();
+        net.residual(t, &yminus, &ypminus, &mut rm).unwrap();
+        for i in 0..n {
+            let fd = (rp[i] - rm[i]) / (2.0 * eps);
+            // the difference's rounding: the residual's size over 2ε
+            let rounding = 8.0 * f64::EPSILON * rp[i].abs().max(rm[i].abs()) / eps;
+            let tol = 1e-5 * exact[i][j].abs().max(1e-3 * row_scale[i]) + rounding + 1e-9;
+            assert!(
+                (fd - exact[i][j]).abs() <= tol,
+                "{name}: d{}/d{} = {}, finite difference {fd}",
+                net.equation_name(i),
+                net.names()[j],
+                exact[i][j]
+            );
+            nonzero += usize::from(exact[i][j] != 0.0);
+        }
+    }
+    nonzero
+}
