@@ -181,6 +181,37 @@ fn every_block_jacobian_matches_finite_differences() {
     });
 }
 
+/// The one evaluation of a block's residual and zero-crossing functions
+/// that following its continuous switches makes is, to the bit, the
+/// residual and the functions evaluated each on its own, in every mode.
+#[test]
+fn every_blocks_residual_with_its_crossings_is_each_alone_to_the_bit() {
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    at_every_block_point(|b, e| {
+        let info = b.info();
+        let (nv, nr) = (info.variables.len(), info.relations.len());
+        let (mut r, mut g) = (vec![0.0; nv], vec![0.0; nr]);
+        b.residual(e, &mut r);
+        b.zero_crossings(e, &mut g);
+        let (mut r2, mut g2) = (vec![1.0; nv], vec![1.0; nr]);
+        b.residual_crossings(e, &mut r2, &mut g2);
+        assert_eq!(
+            bits(&r),
+            bits(&r2),
+            "{}: residual, modes {:?}",
+            info.name,
+            e.modes
+        );
+        assert_eq!(
+            bits(&g),
+            bits(&g2),
+            "{}: crossings, modes {:?}",
+            info.name,
+            e.modes
+        );
+    });
+}
+
 #[test]
 fn every_block_time_derivative_matches_finite_differences_along_the_trajectory() {
     at_every_block_point(|b, e| {

@@ -433,6 +433,14 @@ pub trait Block: Send + Sync {
     fn jacobian(&self, e: &Eval, jy: &mut [f64], jyp: &mut [f64]);
     /// Zero-crossing functions, one per relation.
     fn zero_crossings(&self, e: &Eval, g: &mut [f64]);
+    /// [`Block::residual`] into `r` and [`Block::zero_crossings`] into `g`
+    /// at one evaluation, each to the bit as those give it: what following
+    /// a block's continuous switches evaluates at every residual. The
+    /// `component!` macro computes the subexpressions the two share once.
+    fn residual_crossings(&self, e: &Eval, r: &mut [f64], g: &mut [f64]) {
+        self.residual(e, r);
+        self.zero_crossings(e, g);
+    }
     /// Equations of the form `slot_a − slot_b = 0`, as (equation, slot a,
     /// slot b): the network solves them by alias elimination (the two
     /// unknowns become one) instead of keeping them.

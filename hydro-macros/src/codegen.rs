@@ -447,6 +447,36 @@ impl Gen<'_> {
         }
     }
 
+    /// `residual_crossings` for a block with continuous switches (nothing
+    /// for one without): the residual and the zero-crossing functions
+    /// `g_roots` (assigned by `g_assign`) from one set of `let` bindings.
+    /// The arena shares every subexpression the two read, and each is
+    /// computed as `residual` and `zero_crossings` compute it, so both
+    /// outputs are theirs to the bit.
+    fn residual_crossings_fn(
+        &self,
+        g_roots: &[Id],
+        g_assign: &[TokenStream],
+    ) -> Option<TokenStream> {
+        let (m, a) = (self.m, &self.m.arena);
+        if !m.continuous.iter().any(|c| *c) {
+            return None;
+        }
+        let roots: Vec<Id> = m.residuals.iter().chain(g_roots).copied().collect();
+        let lets = self.lets(a, &roots);
+        let r_assign = m.residuals.iter().enumerate().map(|(i, r)| {
+            let v = self.operand(a, *r);
+            quote!(r[#i] = #v;)
+        });
+        Some(quote! {
+            fn residual_crossings(&self, e: &::hydro_core::component::Eval, r: &mut [f64], g: &mut [f64]) {
+                #lets
+                #(#r_assign)*
+                #(#g_assign)*
+            }
+        })
+    }
+
     /// The discrete variables' start values and the event actions;
     /// nothing if there are none.
     fn discrete_fns(&self) -> TokenStream {
@@ -1400,10 +1430,15 @@ fn evaluation(g: &Gen, d: &Derivatives) -> TokenStream {
     });
     let g_roots: Vec<Id> = m.relations.iter().map(|r| r.0).collect();
     let g_lets = g.lets(a, &g_roots);
-    let g_assign = g_roots.iter().enumerate().map(|(k, id)| {
-        let v = g.operand(a, *id);
-        quote!(g[#k] = #v;)
-    });
+    let g_assign: Vec<TokenStream> = g_roots
+        .iter()
+        .enumerate()
+        .map(|(k, id)| {
+            let v = g.operand(a, *id);
+            quote!(g[#k] = #v;)
+        })
+        .collect();
+    let fused_fn = g.residual_crossings_fn(&g_roots, &g_assign);
     let discrete_fns = g.discrete_fns();
     let s_lets = g.lets(a, &m.starts);
     let s_assign = m.starts.iter().enumerate().map(|(k, id)| {
@@ -1427,6 +1462,8 @@ fn evaluation(g: &Gen, d: &Derivatives) -> TokenStream {
             #g_lets
             #(#g_assign)*
         }
+
+        #fused_fn
 
         #alias_fn
 

@@ -271,6 +271,49 @@ fn stage_fixture() -> crate::ast::ComponentDef {
     }
 }
 
+/// A block with a continuous switch (`no_event`), whose generated code
+/// has the fused `residual_crossings` besides `residual` and
+/// `zero_crossings`.
+#[test]
+fn a_continuous_switchs_generated_code_is_pinned() {
+    let def: crate::ast::ComponentDef = syn::parse_quote! {
+        @domain [Hydraulic { across p: "Pa", through q: "m^3/s", fluid }]
+        /// Continuous fixture: a conductance whose pressure saturates.
+        pub ContinuousFixture {
+            nodes {
+                /// Inlet.
+                A: Hydraulic,
+                /// Outlet.
+                B: Hydraulic,
+            }
+            parameters {
+                /// Conductance.
+                k: 1e-6 "m^3/s/Pa",
+                /// Saturation pressure.
+                p_max: 1e6 "Pa",
+            }
+            variables {
+                /// Flow from A to B.
+                q: 0.0 "m^3/s",
+            }
+            branches { q: A.q -> B.q; }
+            intermediates {
+                p = A.p - B.p;
+                p_sat = if no_event(p > p_max) { p_max } else { p };
+            }
+            equations {
+                q == k * p_sat * sqrt(1.0 + p * p / (p_max * p_max));
+            }
+        }
+    };
+    let model = crate::lower::Lowerer::new(&def)
+        .lower()
+        .expect("the fixture lowers");
+    let tokens = crate::codegen::generate(model).expect("the fixture generates");
+    let file: syn::File = syn::parse2(tokens).expect("generated code parses");
+    insta::assert_snapshot!("continuous_generated", prettyplease::unparse(&file));
+}
+
 #[test]
 fn every_stage_of_the_fixture_is_pinned() {
     use std::fmt::Write;

@@ -640,23 +640,23 @@ impl Network {
     /// rows are not in place), its continuous switches following first.
     #[inline(always)]
     fn entry_residual(&mut self, k: usize, t: f64, r: &mut [f64], rb: &mut [f64]) {
-        let bi = self.entries[k].block;
-        self.follow(k, t);
         let e = &self.entries[k];
-        let nv = e.equations;
-        if let Some(first) = e.rows_in_place {
-            self.blocks[bi]
-                .1
-                .residual(&self.eval_of(k, t), &mut r[first..first + nv]);
-            return;
+        let (bi, nv, in_place) = (e.block, e.equations, e.rows_in_place);
+        let out = match in_place {
+            Some(first) => &mut r[first..first + nv],
+            None => &mut rb[..nv],
+        };
+        if self.entries[k].continuous {
+            self.follow_switches(k, t, Some(out));
+        } else {
+            self.blocks[bi].1.residual(&self.eval_of(k, t), out);
         }
-        let rows = e.row_start..e.row_start + nv;
-        self.blocks[bi]
-            .1
-            .residual(&self.eval_of(k, t), &mut rb[..nv]);
-        for (&row, v) in self.row_at[rows].iter().zip(rb.iter()) {
-            if row != NONE {
-                r[row as usize] = *v;
+        if in_place.is_none() {
+            let rows = self.entries[k].row_start..self.entries[k].row_start + nv;
+            for (&row, v) in self.row_at[rows].iter().zip(rb.iter()) {
+                if row != NONE {
+                    r[row as usize] = *v;
+                }
             }
         }
     }
@@ -669,12 +669,16 @@ impl Network {
     #[inline(always)]
     fn follow(&mut self, k: usize, t: f64) {
         if self.entries[k].continuous {
-            self.follow_switches(k, t);
+            self.follow_switches(k, t, None);
         }
     }
 
-    /// [`Network::follow`] for an entry with continuous switches.
-    fn follow_switches(&mut self, k: usize, t: f64) {
+    /// [`Network::follow`] for an entry with continuous switches; with
+    /// `r`, the block's residual at the modes it settles on is written
+    /// there too, from the evaluation that found them settled
+    /// ([`Block::residual_crossings`](crate::component::Block::residual_crossings)),
+    /// or evaluated at the last modes where they did not settle.
+    fn follow_switches(&mut self, k: usize, t: f64, mut r: Option<&mut [f64]>) {
         let (bi, roff, nr) = (
             self.entries[k].block,
             self.entries[k].relation_offset,
@@ -684,9 +688,11 @@ impl Network {
         let mut g = std::mem::take(&mut self.scratch_g);
         let mut settled = false;
         for _ in 0..2 {
-            self.blocks[bi]
-                .1
-                .zero_crossings(&self.eval_of(k, t), &mut g[..nr]);
+            let (block, e) = (&self.blocks[bi].1, self.eval_of(k, t));
+            match r.as_deref_mut() {
+                Some(r) => block.residual_crossings(&e, r, &mut g[..nr]),
+                None => block.zero_crossings(&e, &mut g[..nr]),
+            }
             let mut changed = false;
             for ((((gj, mode), flips), op), continuous) in g[..nr]
                 .iter()
@@ -717,6 +723,9 @@ impl Network {
         }
         self.unsettled |= !settled;
         self.scratch_g = g;
+        if let (false, Some(r)) = (settled, r) {
+            self.blocks[bi].1.residual(&self.eval_of(k, t), r);
+        }
     }
 
     /// Event iteration: re-evaluates the modes; with `keep_zero`, a relation
