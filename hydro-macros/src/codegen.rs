@@ -4,7 +4,8 @@
 //! value with a unit), the typed port handles, and `impl Block`: static
 //! metadata with the Jacobian sparsity, `prepare` (checks and tables),
 //! `start`, `residual`, `jacobian` (exact symbolic entries, shared
-//! subexpressions bound once with `let`), and `zero_crossings`.
+//! subexpressions bound once with `let`), `zero_crossings`, and for a
+//! block with continuous switches `residual_crossings` (the two in one).
 
 use std::collections::BTreeSet;
 
@@ -263,6 +264,22 @@ impl Gen<'_> {
         self.block(a, roots, &BTreeSet::new())
     }
 
+    /// `out[k] = ...;` for each (k, node) of `outputs`: a function's
+    /// results, read from its `let` bindings.
+    fn assignments(
+        &self,
+        out: &str,
+        outputs: impl Iterator<Item = (usize, Id)>,
+    ) -> Vec<TokenStream> {
+        let out = format_ident!("{out}");
+        outputs
+            .map(|(k, id)| {
+                let v = self.operand(&self.m.arena, id);
+                quote!(#out[#k] = #v;)
+            })
+            .collect()
+    }
+
     /// The nodes whose values the code of node `id` reads: its children,
     /// but for a subtraction the negated operand itself (printed `x - z`,
     /// the negation is not computed), and for a selection only its
@@ -412,10 +429,7 @@ impl Gen<'_> {
         let a = &self.m.arena;
         let roots: Vec<Id> = rows.iter().map(|r| r.1).collect();
         let lets = self.lets(a, &roots);
-        let assign = rows.iter().map(|(i, r)| {
-            let v = self.operand(a, *r);
-            quote!(r[#i] = #v;)
-        });
+        let assign = self.assignments("r", rows.iter().copied());
         let jac_roots: Vec<Id> = jac.iter().map(|j| j.3).collect();
         let jac_lets = self.lets(a, &jac_roots);
         let jac_assign = |prime: bool| {
@@ -464,10 +478,7 @@ impl Gen<'_> {
         }
         let roots: Vec<Id> = m.residuals.iter().chain(g_roots).copied().collect();
         let lets = self.lets(a, &roots);
-        let r_assign = m.residuals.iter().enumerate().map(|(i, r)| {
-            let v = self.operand(a, *r);
-            quote!(r[#i] = #v;)
-        });
+        let r_assign = self.assignments("r", m.residuals.iter().copied().enumerate());
         Some(quote! {
             fn residual_crossings(&self, e: &::hydro_core::component::Eval, r: &mut [f64], g: &mut [f64]) {
                 #lets
@@ -482,19 +493,13 @@ impl Gen<'_> {
     fn discrete_fns(&self) -> TokenStream {
         let (g, m, a) = (self, self.m, &self.m.arena);
         let d_lets = g.lets(a, &m.discrete_starts);
-        let d_assign = m.discrete_starts.iter().enumerate().map(|(k, id)| {
-            let v = g.operand(a, *id);
-            quote!(d[#k] = #v;)
-        });
+        let d_assign = g.assignments("d", m.discrete_starts.iter().copied().enumerate());
         let event_arms = m.events.iter().map(|ev| {
             let (rel, then, otherwise) = (ev.relation as usize, &ev.then, &ev.otherwise);
             let arm = |list: &crate::lower::Assignments| {
                 let roots: Vec<Id> = list.iter().map(|(_, id)| *id).collect();
                 let lets = g.lets(a, &roots);
-                let sets = list.iter().map(|(k, id)| {
-                    let (k, v) = (*k as usize, g.operand(a, *id));
-                    quote!(d[#k] = #v;)
-                });
+                let sets = g.assignments("d", list.iter().map(|(k, id)| (*k as usize, *id)));
                 quote!({ #lets #(#sets)* })
             };
             let (t, o) = (arm(then), arm(otherwise));
@@ -1430,21 +1435,11 @@ fn evaluation(g: &Gen, d: &Derivatives) -> TokenStream {
     });
     let g_roots: Vec<Id> = m.relations.iter().map(|r| r.0).collect();
     let g_lets = g.lets(a, &g_roots);
-    let g_assign: Vec<TokenStream> = g_roots
-        .iter()
-        .enumerate()
-        .map(|(k, id)| {
-            let v = g.operand(a, *id);
-            quote!(g[#k] = #v;)
-        })
-        .collect();
+    let g_assign = g.assignments("g", g_roots.iter().copied().enumerate());
     let fused_fn = g.residual_crossings_fn(&g_roots, &g_assign);
     let discrete_fns = g.discrete_fns();
     let s_lets = g.lets(a, &m.starts);
-    let s_assign = m.starts.iter().enumerate().map(|(k, id)| {
-        let v = g.operand(a, *id);
-        quote!(y[#k] = #v;)
-    });
+    let s_assign = g.assignments("y", m.starts.iter().copied().enumerate());
     let unused_e = m.relations.is_empty().then(|| quote!(let _ = e;));
     let unused_start = m.starts.is_empty().then(|| quote!(let _ = y;));
     quote! {
