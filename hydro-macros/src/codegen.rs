@@ -433,17 +433,8 @@ impl Gen<'_> {
         let jac_roots: Vec<Id> = jac.iter().map(|j| j.3).collect();
         let jac_lets = self.lets(a, &jac_roots);
         let jac_assign = |prime: bool| {
-            let out = if prime { quote!(jyp) } else { quote!(jy) };
-            let sets: Vec<TokenStream> = jac
-                .iter()
-                .filter(|j| j.2 == prime)
-                .enumerate()
-                .map(|(k, j)| {
-                    let v = self.operand(a, j.3);
-                    quote!(#out[#k] = #v;)
-                })
-                .collect();
-            sets
+            let entries = jac.iter().filter(|j| j.2 == prime).map(|j| j.3);
+            self.assignments(if prime { "jyp" } else { "jy" }, entries.enumerate())
         };
         let (jy_assign, jyp_assign) = (jac_assign(false), jac_assign(true));
         quote! {
