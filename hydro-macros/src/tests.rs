@@ -306,12 +306,17 @@ fn a_continuous_switchs_generated_code_is_pinned() {
             }
         }
     };
-    let model = crate::lower::Lowerer::new(&def)
+    insta::assert_snapshot!("continuous_generated", generated(&def));
+}
+
+/// The Rust that `def` generates, formatted.
+fn generated(def: &crate::ast::ComponentDef) -> String {
+    let model = crate::lower::Lowerer::new(def)
         .lower()
         .expect("the fixture lowers");
     let tokens = crate::codegen::generate(model).expect("the fixture generates");
     let file: syn::File = syn::parse2(tokens).expect("generated code parses");
-    insta::assert_snapshot!("continuous_generated", prettyplease::unparse(&file));
+    prettyplease::unparse(&file)
 }
 
 #[test]
@@ -354,10 +359,5 @@ fn every_stage_of_the_fixture_is_pinned() {
         crate::text::derivatives_text(&model, &derivs)
     );
     // generated Rust
-    let model = crate::lower::Lowerer::new(&def)
-        .lower()
-        .expect("the fixture lowers");
-    let tokens = crate::codegen::generate(model).expect("the fixture generates");
-    let file: syn::File = syn::parse2(tokens).expect("generated code parses");
-    insta::assert_snapshot!("stage_3_generated", prettyplease::unparse(&file));
+    insta::assert_snapshot!("stage_3_generated", generated(&def));
 }
