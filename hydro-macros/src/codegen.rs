@@ -454,15 +454,10 @@ impl Gen<'_> {
 
     /// `residual_crossings` for a block with continuous switches (nothing
     /// for one without): the residual and the zero-crossing functions
-    /// `g_roots` (assigned by `g_assign`) from one set of `let` bindings.
-    /// The arena shares every subexpression the two read, and each is
-    /// computed as `residual` and `zero_crossings` compute it, so both
-    /// outputs are theirs to the bit.
-    fn residual_crossings_fn(
-        &self,
-        g_roots: &[Id],
-        g_assign: &[TokenStream],
-    ) -> Option<TokenStream> {
+    /// `g_roots` from one set of `let` bindings. The arena shares every
+    /// subexpression the two read, and each is computed as `residual` and
+    /// `zero_crossings` compute it, so both outputs are theirs to the bit.
+    fn residual_crossings_fn(&self, g_roots: &[Id]) -> Option<TokenStream> {
         let (m, a) = (self.m, &self.m.arena);
         if !m.continuous.iter().any(|c| *c) {
             return None;
@@ -470,6 +465,7 @@ impl Gen<'_> {
         let roots: Vec<Id> = m.residuals.iter().chain(g_roots).copied().collect();
         let lets = self.lets(a, &roots);
         let r_assign = self.assignments("r", m.residuals.iter().copied().enumerate());
+        let g_assign = self.assignments("g", g_roots.iter().copied().enumerate());
         Some(quote! {
             fn residual_crossings(&self, e: &::hydro_core::component::Eval, r: &mut [f64], g: &mut [f64]) {
                 #lets
@@ -1427,7 +1423,7 @@ fn evaluation(g: &Gen, d: &Derivatives) -> TokenStream {
     let g_roots: Vec<Id> = m.relations.iter().map(|r| r.0).collect();
     let g_lets = g.lets(a, &g_roots);
     let g_assign = g.assignments("g", g_roots.iter().copied().enumerate());
-    let fused_fn = g.residual_crossings_fn(&g_roots, &g_assign);
+    let fused_fn = g.residual_crossings_fn(&g_roots);
     let discrete_fns = g.discrete_fns();
     let s_lets = g.lets(a, &m.starts);
     let s_assign = g.assignments("y", m.starts.iter().copied().enumerate());
