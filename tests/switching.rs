@@ -372,3 +372,33 @@ fn a_check_whose_second_pass_still_changed_a_mode_is_not_settled() {
     assert!(net.verified_settled());
     assert!(!net.settle_continuous(0.0, &after, &yp));
 }
+
+#[test]
+fn a_block_left_unsettled_gives_the_residual_of_the_sides_it_was_left_on() {
+    // the case above: following at S = 0.3 from the sides at S = −0.3
+    // changes a mode in each of its two passes, ending on a +, b −, c −;
+    // the residual y − (a + b + c) is the law of those sides (y = 0: +1),
+    // not that of the sides the second pass evaluated (a +, b +, c −: −1)
+    use hydro::core::dae::DaeSystem;
+    use hydro::prelude::*;
+    let mut c = Circuit::new();
+    let signal = c.add("signal", Source::new(Signal::Constant(0.3)));
+    let chain = c.add("chain", SwitchChain::default());
+    c.connect_signal(signal.Y, chain.S);
+    let mut net = c.build().unwrap();
+    let n = net.len();
+    let s = net.names().iter().position(|u| u == "signal.Y").unwrap();
+    let mut before = vec![0.0; n];
+    before[s] = -0.3;
+    let mut after = vec![0.0; n];
+    after[s] = 0.3;
+    let (yp, mut r) = (vec![0.0; n], vec![0.0; n]);
+    net.begin_correction();
+    net.residual(0.0, &before, &yp, &mut r).unwrap();
+    net.begin_correction();
+    net.residual(0.0, &after, &yp, &mut r).unwrap();
+    let row = (0..n)
+        .find(|&i| net.equation_name(i).contains("chain"))
+        .unwrap();
+    assert_eq!(r[row], 1.0, "{}", net.equation_name(row));
+}
