@@ -334,6 +334,27 @@ hydro::component! {
     }
 }
 
+/// A [`SwitchChain`] driven by a constant signal, and the unknowns with
+/// that signal at each of `values` (the others zero).
+fn switch_chain<const K: usize>(
+    values: [f64; K],
+) -> (hydro::core::network::Network, [Vec<f64>; K]) {
+    use hydro::core::dae::DaeSystem;
+    use hydro::prelude::*;
+    let mut c = Circuit::new();
+    let signal = c.add("signal", Source::new(Signal::Constant(0.3)));
+    let chain = c.add("chain", SwitchChain::default());
+    c.connect_signal(signal.Y, chain.S);
+    let net = c.build().unwrap();
+    let s = net.names().iter().position(|u| u == "signal.Y").unwrap();
+    let points = values.map(|v| {
+        let mut y = vec![0.0; net.len()];
+        y[s] = v;
+        y
+    });
+    (net, points)
+}
+
 #[test]
 fn a_check_whose_second_pass_still_changed_a_mode_is_not_settled() {
     // from the sides at S = −0.3 (a −, b +, c −), following at S = 0.3
@@ -341,25 +362,9 @@ fn a_check_whose_second_pass_still_changed_a_mode_is_not_settled() {
     // side b had: the check may not claim the switches settled, and the
     // settling pass does flip c
     use hydro::core::dae::DaeSystem;
-    use hydro::prelude::*;
-    let mut c = Circuit::new();
-    let signal = c.add("signal", Source::new(Signal::Constant(0.3)));
-    let chain = c.add("chain", SwitchChain::default());
-    c.connect_signal(signal.Y, chain.S);
-    let mut net = c.build().unwrap();
+    let (mut net, [before, after]) = switch_chain([-0.3, 0.3]);
     let n = net.len();
-    let s = net
-        .names()
-        .iter()
-        .position(|name| name == "signal.Y")
-        .unwrap();
-    let at = |v: f64| {
-        let mut y = vec![0.0; n];
-        y[s] = v;
-        y
-    };
-    let (before, after, yp) = (at(-0.3), at(0.3), vec![0.0; n]);
-    let mut r = vec![0.0; n];
+    let (yp, mut r) = (vec![0.0; n], vec![0.0; n]);
     net.begin_correction();
     net.residual(0.0, &before, &yp, &mut r).unwrap();
     net.begin_correction();
@@ -380,18 +385,8 @@ fn a_block_left_unsettled_gives_the_residual_of_the_sides_it_was_left_on() {
     // the residual y − (a + b + c) is the law of those sides (y = 0: +1),
     // not that of the sides the second pass evaluated (a +, b +, c −: −1)
     use hydro::core::dae::DaeSystem;
-    use hydro::prelude::*;
-    let mut c = Circuit::new();
-    let signal = c.add("signal", Source::new(Signal::Constant(0.3)));
-    let chain = c.add("chain", SwitchChain::default());
-    c.connect_signal(signal.Y, chain.S);
-    let mut net = c.build().unwrap();
+    let (mut net, [before, after]) = switch_chain([-0.3, 0.3]);
     let n = net.len();
-    let s = net.names().iter().position(|u| u == "signal.Y").unwrap();
-    let mut before = vec![0.0; n];
-    before[s] = -0.3;
-    let mut after = vec![0.0; n];
-    after[s] = 0.3;
     let (yp, mut r) = (vec![0.0; n], vec![0.0; n]);
     net.begin_correction();
     net.residual(0.0, &before, &yp, &mut r).unwrap();
