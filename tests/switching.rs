@@ -334,25 +334,32 @@ hydro::component! {
     }
 }
 
-/// A [`SwitchChain`] driven by a constant signal, and the unknowns with
-/// that signal at each of `values` (the others zero).
-fn switch_chain<const K: usize>(
-    values: [f64; K],
-) -> (hydro::core::network::Network, [Vec<f64>; K]) {
+/// A [`SwitchChain`] driven by a constant signal, its sides followed at
+/// S = −0.3 (a −, b +, c −) and a new correction begun; the unknowns with
+/// S = 0.3 (the others zero), and zero derivatives.
+fn switch_chain_on_stale_sides() -> (hydro::core::network::Network, Vec<f64>, Vec<f64>) {
     use hydro::core::dae::DaeSystem;
     use hydro::prelude::*;
     let mut c = Circuit::new();
     let signal = c.add("signal", Source::new(Signal::Constant(0.3)));
     let chain = c.add("chain", SwitchChain::default());
     c.connect_signal(signal.Y, chain.S);
-    let net = c.build().unwrap();
-    let s = net.names().iter().position(|u| u == "signal.Y").unwrap();
-    let points = values.map(|v| {
-        let mut y = vec![0.0; net.len()];
+    let mut net = c.build().unwrap();
+    let (n, s) = (
+        net.len(),
+        net.names().iter().position(|u| u == "signal.Y").unwrap(),
+    );
+    let at = |v: f64| {
+        let mut y = vec![0.0; n];
         y[s] = v;
         y
-    });
-    (net, points)
+    };
+    let yp = vec![0.0; n];
+    net.begin_correction();
+    net.residual(0.0, &at(-0.3), &yp, &mut vec![0.0; n])
+        .unwrap();
+    net.begin_correction();
+    (net, at(0.3), yp)
 }
 
 #[test]
@@ -362,12 +369,8 @@ fn a_check_whose_second_pass_still_changed_a_mode_is_not_settled() {
     // side b had: the check may not claim the switches settled, and the
     // settling pass does flip c
     use hydro::core::dae::DaeSystem;
-    let (mut net, [before, after]) = switch_chain([-0.3, 0.3]);
-    let n = net.len();
-    let (yp, mut r) = (vec![0.0; n], vec![0.0; n]);
-    net.begin_correction();
-    net.residual(0.0, &before, &yp, &mut r).unwrap();
-    net.begin_correction();
+    let (mut net, after, yp) = switch_chain_on_stale_sides();
+    let mut r = vec![0.0; net.len()];
     net.verify_residual(0.0, &after, &yp, &mut r).unwrap();
     assert!(!net.verified_settled());
     assert!(net.settle_continuous(0.0, &after, &yp));
@@ -385,12 +388,9 @@ fn a_block_left_unsettled_gives_the_residual_of_the_sides_it_was_left_on() {
     // the residual y − (a + b + c) is the law of those sides (y = 0: +1),
     // not that of the sides the second pass evaluated (a +, b +, c −: −1)
     use hydro::core::dae::DaeSystem;
-    let (mut net, [before, after]) = switch_chain([-0.3, 0.3]);
+    let (mut net, after, yp) = switch_chain_on_stale_sides();
     let n = net.len();
-    let (yp, mut r) = (vec![0.0; n], vec![0.0; n]);
-    net.begin_correction();
-    net.residual(0.0, &before, &yp, &mut r).unwrap();
-    net.begin_correction();
+    let mut r = vec![0.0; n];
     net.residual(0.0, &after, &yp, &mut r).unwrap();
     let row = (0..n)
         .find(|&i| net.equation_name(i).contains("chain"))
