@@ -80,7 +80,7 @@ pub struct SimOptions {
     /// undamped one: from h·ω ≈ 0.05 and 0.13, against 0.72), so a cap of 3
     /// or 4 is no safer than 5: a segmented line of 400 segments without
     /// trapped air (its tubes laminar) came out 67-130 % off with it, and
-    /// 8e-4 off with 2 (ARCHITECTURE.md, "Long lines").
+    /// 8e-4 off with 2 (docs/solver-experiments.md, "Long lines").
     pub max_order: usize,
 }
 

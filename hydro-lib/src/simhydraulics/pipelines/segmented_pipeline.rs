@@ -19,7 +19,7 @@
 //! `inertia[0..=N]`, `chamber[1..=N]`), named `name.tube0`, `name.inertia0`,
 //! `name.chamber1`, … in the results.
 //!
-//! Simulating many segments (measured; ARCHITECTURE.md, "Long lines"):
+//! Simulating many segments (measured; docs/solver-experiments.md, "Long lines"):
 //! the line's highest modes, at about 2c·N/L, are lightly damped (the
 //! laminar damping rate 32ν/d² does not grow with N). With trapped air a
 //! pressure front steepens to one segment's width and rings at those
