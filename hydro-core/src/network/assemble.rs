@@ -641,24 +641,22 @@ impl Network {
     #[inline(always)]
     fn entry_residual(&mut self, k: usize, t: f64, r: &mut [f64], rb: &mut [f64]) {
         let e = &self.entries[k];
-        let (bi, nv, in_place, continuous, row_start) = (
-            e.block,
-            e.equations,
-            e.rows_in_place,
-            e.continuous,
-            e.row_start,
-        );
+        let (bi, nv, in_place) = (e.block, e.equations, e.rows_in_place);
         let out = match in_place {
             Some(first) => &mut r[first..first + nv],
             None => &mut rb[..nv],
         };
-        if continuous {
+        if self.entries[k].continuous {
             self.follow_switches(k, t, Some(out));
         } else {
             self.blocks[bi].1.residual(&self.eval_of(k, t), out);
         }
         if in_place.is_none() {
-            for (&row, v) in self.row_at[row_start..row_start + nv].iter().zip(rb.iter()) {
+            // the entry is read again after the block's call rather than
+            // kept across it: held over the dyn call, its fields cost the
+            // 18 demos 0.37 % more instructions (805.3M → 808.3M, callgrind)
+            let rows = self.entries[k].row_start..self.entries[k].row_start + nv;
+            for (&row, v) in self.row_at[rows].iter().zip(rb.iter()) {
                 if row != NONE {
                     r[row as usize] = *v;
                 }
